@@ -1,0 +1,113 @@
+#include "algorithms/tour/held_karp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdint>
+#include <limits>
+
+#include "algorithms/core/timer.h"
+
+namespace castbench::tour {
+
+double HeldKarpTableBytes(int n) {
+  const int m = std::max(0, n - 1);
+  return std::ldexp(1.0, m) * m * static_cast<double>(sizeof(double));
+}
+
+Result HeldKarp::Solve(const Problem& problem, const Options& options) const {
+  Result r;
+  if (!CheckInput(problem, options, "held_karp", &r)) return r;
+  r.summary.method = "held_karp";
+  Stopwatch watch;
+  const int n = problem.size();
+  const int s = problem.start;
+  const int m = n - 1;  // nodes other than the start, relabelled 0..m-1
+  const double bytes = HeldKarpTableBytes(n);
+  if (m > 30 || bytes > options.memory_limit_mb * 1024.0 * 1024.0) {
+    r.summary.termination = Termination::kRefused;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "held_karp needs a table of 2^%d x %d doubles = %.1f MB for %d nodes, over "
+                  "the limit of %.0f MB (raise memory_limit_mb, or use branch_bound)",
+                  m, m, bytes / (1024.0 * 1024.0), n, options.memory_limit_mb);
+    r.summary.message = buf;
+    return r;
+  }
+  std::vector<int> node(m);
+  for (int i = 0, k = 0; i < n; ++i)
+    if (i != s) node[k++] = i;
+
+  if (m == 0) {
+    r.order = {s};
+  } else {
+    const std::size_t full = (std::size_t{1} << m) - 1;
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> dp((full + 1) * m, inf);
+    std::vector<double> d(static_cast<std::size_t>(m) * m);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) d[a * m + b] = problem.d(node[a], node[b]);
+    for (int j = 0; j < m; ++j) dp[(std::size_t{1} << j) * m + j] = problem.d(s, node[j]);
+    // Push forward in increasing mask order: every subset is final before it is extended.
+    for (std::size_t mask = 1; mask <= full; ++mask) {
+      const double* row = &dp[mask * m];
+      for (int j = 0; j < m; ++j) {
+        if (!(mask >> j & 1U)) continue;
+        const double v = row[j];
+        const double* dj = &d[j * m];
+        for (int k = 0; k < m; ++k) {
+          if (mask >> k & 1U) continue;
+          double& t = dp[(mask | (std::size_t{1} << k)) * m + k];
+          const double c = v + dj[k];
+          if (c < t) t = c;
+        }
+      }
+    }
+    // Best end node, with the closing leg for a closed tour.
+    int end = 0;
+    double best = inf;
+    for (int j = 0; j < m; ++j) {
+      const double c = dp[full * m + j] + (problem.closed ? problem.d(node[j], s) : 0.0);
+      if (c < best) {
+        best = c;
+        end = j;
+      }
+    }
+    // Walk back: the predecessor k of j in `mask` is one whose value plus the leg k->j is
+    // exactly the stored value (it was stored as that sum).
+    std::vector<int> rev;
+    std::size_t mask = full;
+    int j = end;
+    while (true) {
+      rev.push_back(node[j]);
+      const std::size_t prev = mask & ~(std::size_t{1} << j);
+      if (prev == 0) break;
+      int pk = -1;
+      for (int k = 0; k < m; ++k) {
+        if (!(prev >> k & 1U)) continue;
+        if (dp[prev * m + k] + d[k * m + j] == dp[mask * m + j]) {
+          pk = k;
+          break;
+        }
+      }
+      if (pk < 0) {  // cannot happen with exact recomputation; report rather than guess
+        r.summary.termination = Termination::kFailed;
+        r.summary.message = "held_karp: table walk-back found no predecessor";
+        return r;
+      }
+      mask = prev;
+      j = pk;
+    }
+    r.order.push_back(s);
+    r.order.insert(r.order.end(), rev.rbegin(), rev.rend());
+  }
+  r.length = TourLength(problem, r.order);
+  r.summary.termination = Termination::kOptimal;
+  r.summary.optimal = true;
+  r.summary.lower_bound = r.length;
+  r.summary.iterations = static_cast<long long>(std::ldexp(1.0, m));
+  r.summary.seconds = watch.Seconds();
+  return r;
+}
+
+}  // namespace castbench::tour

@@ -1,0 +1,57 @@
+#include "apps/cli.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace castbench::cli {
+
+void PrintJson(const Json& j) { std::cout << j.dump(2) << std::endl; }
+
+Json ToJson(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Vec3 ParseVec3(const std::string& text, const std::string& flag) {
+  std::vector<double> vals;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(part, &used);
+      if (used != part.size() || !std::isfinite(v)) throw std::invalid_argument("bad");
+      vals.push_back(v);
+    } catch (const std::exception&) {
+      throw UsageError(flag + " expects x,y,z with finite numbers, found '" + text + "'");
+    }
+  }
+  if (vals.size() != 2 && vals.size() != 3) {
+    throw UsageError(flag + " expects x,y,z (or x,y), found '" + text + "'");
+  }
+  return Vec3(vals[0], vals[1], vals.size() == 3 ? vals[2] : 0.0);
+}
+
+std::string SharedDataDir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("CASTBENCH_DATA")) {
+    if (fs::is_directory(env)) return env;
+    throw UsageError(std::string("CASTBENCH_DATA=") + env + " is not a directory");
+  }
+  std::vector<fs::path> roots = {fs::current_path()};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) roots.push_back(exe.parent_path());
+  for (fs::path p : roots) {
+    for (int up = 0; up < 8 && !p.empty(); ++up) {
+      for (const fs::path& c : {p / "shared" / "data", p.parent_path() / "shared" / "data"}) {
+        if (fs::is_directory(c / "tsplib")) return c.string();
+      }
+      if (p == p.parent_path()) break;
+      p = p.parent_path();
+    }
+  }
+  throw UsageError("cannot find shared/data (set CASTBENCH_DATA to its path)");
+}
+
+}  // namespace castbench::cli

@@ -1,0 +1,39 @@
+// Shared pieces of the castbench command line: errors with exit codes, JSON output, and
+// parsing helpers. Verbs live one per file (verb_*.cc) and are added in main.cc.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "algorithms/core/types.h"
+
+namespace castbench::cli {
+
+// Bad input or usage: exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using Json = nlohmann::ordered_json;
+
+// Prints one JSON object on stdout.
+void PrintJson(const Json& j);
+Json ToJson(const Vec3& v);
+
+// "x,y,z" or "x,y" (z = 0); throws UsageError naming the flag.
+Vec3 ParseVec3(const std::string& text, const std::string& flag);
+
+// The shared/data directory: $CASTBENCH_DATA, or shared/data beside an ancestor of the
+// working directory or of the executable. Throws UsageError if not found.
+std::string SharedDataDir();
+
+// Each verb registers a subcommand; its callback does the work and may throw.
+void AddListVerb(CLI::App& app);
+void AddPlanVerb(CLI::App& app);
+void AddEvaluateVerb(CLI::App& app);
+void AddReportVerb(CLI::App& app);
+
+}  // namespace castbench::cli

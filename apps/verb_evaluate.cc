@@ -1,0 +1,74 @@
+#include <filesystem>
+#include <iostream>
+
+#include "apps/cli.h"
+#include "benchmarks/tour_accuracy.h"
+
+namespace castbench::cli {
+
+namespace {
+
+struct EvalArgs {
+  std::string suite, out;
+  std::uint64_t seed = 1;
+  double time_limit = 2.0;
+  int instances = 2;
+  std::vector<int> sizes;
+  std::vector<std::string> methods, datasets, tsplib;
+  bool quiet = false;
+};
+
+const char* kSuites = "tour_comparison, tsplib";
+
+void RunEvaluate(const EvalArgs& a) {
+  std::filesystem::create_directories(a.out);
+  std::ostream* progress = a.quiet ? nullptr : &std::cerr;
+  std::vector<bench::Record> recs;
+  if (a.suite == "tour_comparison") {
+    bench::TourSuiteOptions o;
+    if (!a.sizes.empty()) o.sizes = a.sizes;
+    if (!a.datasets.empty()) o.datasets = a.datasets;
+    o.methods = a.methods;
+    o.instances = a.instances;
+    o.seed = a.seed;
+    o.time_limit = a.time_limit;
+    for (int n : o.sizes)
+      if (n < 1) throw UsageError("--sizes must be positive");
+    recs = bench::RunTourComparison(o, progress);
+  } else if (a.suite == "tsplib") {
+    bench::TsplibSuiteOptions o;
+    o.directory = SharedDataDir() + "/tsplib";
+    if (!a.tsplib.empty()) o.instances = a.tsplib;
+    o.methods = a.methods;
+    o.time_limit = a.time_limit;
+    recs = bench::RunTsplibSuite(o, progress);
+  } else {
+    throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
+  }
+  const std::string path = a.out + "/" + a.suite + ".jsonl";
+  bench::WriteRecords(path, recs);
+  std::cerr << "castbench: wrote " << recs.size() << " records to " << path << "\n";
+}
+
+}  // namespace
+
+void AddEvaluateVerb(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand("evaluate", "Run an accuracy suite, writing JSON-line records");
+  cmd->add_option("--suite", a->suite, std::string("Suite: ") + kSuites)->required();
+  cmd->add_option("--out", a->out, "Directory for SUITE.jsonl")->required();
+  cmd->add_option("--seed", a->seed, "Catalogue seed")->default_val(1);
+  cmd->add_option("--time-limit", a->time_limit, "Seconds per time-limited run")
+      ->default_val(2.0);
+  cmd->add_option("--instances", a->instances, "Instances per (dataset, size)")
+      ->default_val(2)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sizes", a->sizes, "Feature counts (tour_comparison)")->delimiter(',');
+  cmd->add_option("--methods", a->methods, "Methods (default: all)")->delimiter(',');
+  cmd->add_option("--datasets", a->datasets, "Catalogue datasets")->delimiter(',');
+  cmd->add_option("--tsplib", a->tsplib, "TSPLIB instance names (tsplib)")->delimiter(',');
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a] { RunEvaluate(*a); });
+}
+
+}  // namespace castbench::cli

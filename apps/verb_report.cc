@@ -1,0 +1,60 @@
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/cli.h"
+#include "benchmarks/records.h"
+#include "reports/paper.h"
+#include "reports/tour_tables.h"
+
+namespace castbench::cli {
+
+namespace {
+
+struct ReportArgs {
+  std::string kind, out;
+  std::vector<std::string> records;
+};
+
+void RunReport(const ReportArgs& a) {
+  if (a.kind == "paper") {
+    const std::string path = reports::WritePaperReport(a.out);
+    std::cerr << "castbench: wrote " << path << "\n";
+    return;
+  }
+  if (a.kind == "tour") {
+    if (a.records.empty()) throw UsageError("report tour needs --records FILE.jsonl");
+    std::vector<bench::Record> recs;
+    for (const auto& f : a.records) {
+      if (!std::filesystem::exists(f)) throw UsageError(f + ": no such records file");
+      auto r = bench::ReadRecords(f);
+      recs.insert(recs.end(), r.begin(), r.end());
+    }
+    std::filesystem::create_directories(a.out);
+    const std::string path = a.out + "/tour_comparison.md";
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    out << "# Tour methods compared\n\nOpen path from the start O (the paper's problem) on "
+           "generated layouts; closed tours on TSPLIB. Gap is to the proven optimum where an "
+           "exact method finished (or the published optimum), else to the Held-Karp lower "
+           "bound.\n\n"
+        << reports::TourComparisonSection(recs);
+    std::cerr << "castbench: wrote " << path << "\n";
+    return;
+  }
+  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour)");
+}
+
+}  // namespace
+
+void AddReportVerb(CLI::App& app) {
+  auto a = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand("report", "Turn records into Markdown tables; 'paper' "
+                                           "regenerates the paper's tables");
+  cmd->add_option("kind", a->kind, "paper | tour")->required();
+  cmd->add_option("--out", a->out, "Output directory")->required();
+  cmd->add_option("--records", a->records, "Records files (report tour)");
+  cmd->callback([a] { RunReport(*a); });
+}
+
+}  // namespace castbench::cli

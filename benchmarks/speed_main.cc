@@ -1,0 +1,15 @@
+// castbench_speed: Google Benchmark suites registered from the method registries.
+#include <benchmark/benchmark.h>
+
+namespace castbench::bench {
+void RegisterTourBenchmarks();
+}  // namespace castbench::bench
+
+int main(int argc, char** argv) {
+  castbench::bench::RegisterTourBenchmarks();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,2 @@
+add_library(castbench_generators tour_layouts.cc)
+target_link_libraries(castbench_generators PUBLIC castbench_core PRIVATE castbench_warnings)

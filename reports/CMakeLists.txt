@@ -1,0 +1,3 @@
+add_library(castbench_reports markdown.cc tour_tables.cc paper.cc)
+target_link_libraries(castbench_reports PUBLIC castbench_bench_records castbench_datasets
+  castbench_tour PRIVATE castbench_warnings)
