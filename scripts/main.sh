@@ -5,9 +5,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 BUILD_DIR=${CASTBENCH_BUILD_DIR:-build}
+BIN="$BUILD_DIR/apps/castbench"
 OUT=${1:-reports/out}
 mkdir -p "$OUT"
-"$BUILD_DIR/apps/castbench" report paper --out "$OUT"
-"$BUILD_DIR/apps/castbench" evaluate --suite tour_comparison --out "$OUT"
-"$BUILD_DIR/apps/castbench" report tour --records "$OUT/tour_comparison.jsonl" --out "$OUT"
+"$BIN" report paper --out "$OUT"
+"$BIN" evaluate --suite tour_comparison --out "$OUT" --quiet
+"$BIN" evaluate --suite tsplib --out "$OUT" --quiet
+"$BIN" report tour --records "$OUT/tour_comparison.jsonl" "$OUT/tsplib.jsonl" --out "$OUT"
 echo "castbench: wrote $OUT/paper.md and $OUT/tour_comparison.md"
