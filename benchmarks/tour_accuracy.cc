@@ -117,6 +117,8 @@ std::vector<Record> RunTourComparison(const TourSuiteOptions& options, std::ostr
           const tour::Result r = tour::Solvers().Get(m).Solve(problem, opt);
           recs.push_back(MakeRecord(m, ds.name + "_n" + std::to_string(n), options.seed, i,
                                     problem, r));
+          recs.back().metrics["features"] = n;
+          recs.back().labels["layout"] = ds.name;
           if (progress) {
             *progress << "tour_comparison " << ds.name << " n=" << n << " #" << i << " " << m
                       << ": " << recs.back().termination << " " << r.summary.seconds << " s\n";

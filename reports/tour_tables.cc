@@ -91,43 +91,79 @@ std::string PaperTable3Section(const Table3Options& options) {
   md += "Features uniform in the 600 × 450 mm field of view of the example, start O at the "
         "origin, " + std::to_string(options.layouts) + " layouts per row (catalogue "
         "`uniform_fov`, seed " + std::to_string(options.seed) + "), every order enumerated. "
-        "Both ratios are scale-free, so the size of the field of view does not change them. "
+        "Both ratios are scale-free: scaling the field of view with O at its corner changes "
+        "nothing, so to be of comparable scale each published row is also run with O moved "
+        "away until the median d_min equals the published one. "
         "Efficiency is the paper's (d_max − d_min)/d_max, the best case against the worst "
         "order; the saving against a random order, (mean − d_min)/mean, is what planning "
         "gains over an unplanned visit and is the fairer figure.\n\n";
-  Table g({"features", "published d_min / d_max (mm)", "median d_min / d_max (mm)",
+  const auto& ds = datasets::FindTourDataset("uniform_fov");
+  // Statistics of `layouts` layouts with n features and the start O at `offset` (mm) from
+  // the field of view's corner, along the diagonal away from it.
+  struct RowStats {
+    std::vector<double> effs, savs, mins, maxs;
+  };
+  auto run = [&](int n, double offset, int layouts) {
+    RowStats acc;
+    for (int i = 0; i < layouts; ++i) {
+      tour::Problem prob = datasets::MakeTourProblem(ds, n, options.seed, i);
+      if (offset > 0) {
+        Points3 moved = prob.instance->points();
+        moved[0] = Vec3(-0.8 * offset, -0.6 * offset, 0.0);
+        prob.instance = std::make_shared<tour::Instance>(
+            tour::Instance::FromPoints(std::move(moved), tour::Metric::kEuclidean));
+      }
+      const auto s = tour::EnumerateAllOrders(prob);
+      acc.effs.push_back((s.longest - s.shortest) / s.longest);
+      acc.savs.push_back((s.mean - s.shortest) / s.mean);
+      acc.mins.push_back(s.shortest);
+      acc.maxs.push_back(s.longest);
+    }
+    return acc;
+  };
+  auto dist = [](const std::vector<double>& v) {
+    return Percent(Mean(v)) + " (" + Percent(Quantile(v, 0.1)) + "–" + Percent(Quantile(v, 0.9)) +
+           ")";
+  };
+  Table g({"features", "start O", "published d_min / d_max (mm)", "median d_min / d_max (mm)",
            "published efficiency", "efficiency mean (p10–p90)",
            "saving vs random mean (p10–p90)"});
-  const auto& ds = datasets::FindTourDataset("uniform_fov");
-  std::vector<double> mean_eff_35;
+  std::vector<double> corner_35, offset_35;
   for (int n = 3; n <= options.max_features; ++n) {
-    std::vector<double> effs, savs, mins, maxs;
-    for (int i = 0; i < options.layouts; ++i) {
-      const tour::Problem prob = datasets::MakeTourProblem(ds, n, options.seed, i);
-      const auto s = tour::EnumerateAllOrders(prob);
-      effs.push_back((s.longest - s.shortest) / s.longest);
-      savs.push_back((s.mean - s.shortest) / s.mean);
-      mins.push_back(s.shortest);
-      maxs.push_back(s.longest);
-    }
-    std::string pub_len = "—", pub_eff = "—";
-    for (const auto& row : kTable3) {
-      if (row.features == n) {
-        pub_len = Fmt(row.d_min, 1) + " / " + Fmt(row.d_max, 1);
-        pub_eff = Fmt(row.efficiency, 1) + " %";
+    const Published* pub = nullptr;
+    for (const auto& row : kTable3)
+      if (row.features == n) pub = &row;
+    std::vector<std::pair<std::string, double>> starts = {{"at the corner", 0.0}};
+    if (pub) {
+      // The offset at which the median shortest path equals the published d_min (bisection
+      // on 200 layouts; d_min grows monotonically with the offset).
+      double lo = 0, hi = 20000;
+      for (int it = 0; it < 30; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (Quantile(run(n, mid, 200).mins, 0.5) < pub->d_min ? lo : hi) = mid;
       }
+      starts.push_back({Fmt(0.5 * (lo + hi), 0) + " mm away (matches published d_min)",
+                        0.5 * (lo + hi)});
     }
-    if (n <= 5) mean_eff_35.push_back(Mean(effs));
-    g.Row({std::to_string(n), pub_len,
-           Fmt(Quantile(mins, 0.5), 1) + " / " + Fmt(Quantile(maxs, 0.5), 1), pub_eff,
-           Percent(Mean(effs)) + " (" + Percent(Quantile(effs, 0.1)) + "–" +
-               Percent(Quantile(effs, 0.9)) + ")",
-           Percent(Mean(savs)) + " (" + Percent(Quantile(savs, 0.1)) + "–" +
-               Percent(Quantile(savs, 0.9)) + ")"});
+    for (const auto& [label, offset] : starts) {
+      const RowStats rs = run(n, offset, options.layouts);
+      if (n <= 5) (offset > 0 ? offset_35 : corner_35).push_back(Mean(rs.effs));
+      g.Row({std::to_string(n), label,
+             pub ? Fmt(pub->d_min, 1) + " / " + Fmt(pub->d_max, 1) : "—",
+             Fmt(Quantile(rs.mins, 0.5), 1) + " / " + Fmt(Quantile(rs.maxs, 0.5), 1),
+             pub ? Fmt(pub->efficiency, 1) + " %" : "—", dist(rs.effs), dist(rs.savs)});
+    }
   }
   md += g.Markdown() + "\n";
-  md += "Average efficiency over 3, 4 and 5 features: published 10.7 %, generated layouts " +
-        Percent(Mean(mean_eff_35)) + ".\n\n";
+  md += "Average efficiency over 3, 4 and 5 features: published 10.7 %; generated layouts " +
+        Percent(Mean(corner_35)) + " with O at the corner of the field of view, " +
+        Percent(Mean(offset_35)) + " with O as far away as the published d_min implies. "
+        "Moving O away lowers the efficiency (the common approach leg weighs on every order) "
+        "but uniform layouts still give about twice the published figures: the published "
+        "rows imply d_max / d_min of only 1.07–1.16, layouts in which every order is nearly "
+        "as long as the best. Without the paper's coordinates for 4 and 5 features this "
+        "cannot be checked further; the saving against a random order is the figure to "
+        "quote.\n\n";
   return md;
 }
 
@@ -144,7 +180,10 @@ std::string TourComparisonSection(const std::vector<bench::Record>& records) {
     if (r.family != "tour") continue;
     if (std::find(method_order.begin(), method_order.end(), r.method) == method_order.end())
       method_order.push_back(r.method);
-    auto& a = groups[{r.dataset, static_cast<int>(r.Metric("n"))}][r.method];
+    // Generated layouts group by (layout, features); TSPLIB instances by (name, nodes).
+    const std::string set = r.labels.count("layout") ? r.labels.at("layout") : r.dataset;
+    const double size = r.Metric("features", r.Metric("n"));
+    auto& a = groups[{set, static_cast<int>(size)}][r.method];
     ++a.count;
     a.term.insert(r.termination);
     const double len = r.Metric("length");
@@ -159,7 +198,7 @@ std::string TourComparisonSection(const std::vector<bench::Record>& records) {
     if (r.labels.count("reference")) a.ref.insert(r.labels.at("reference"));
   }
   std::string md;
-  Table t({"dataset", "n", "method", "ran", "mean length", "mean gap", "max gap", "proven optimal",
+  Table t({"dataset", "features (layouts) / nodes (TSPLIB)", "method", "ran", "mean length", "mean gap", "max gap", "proven optimal",
            "mean time (s)", "reference"});
   for (const auto& [key, by_method] : groups) {
     for (const auto& m : method_order) {
