@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <utility>
-#include <cstdlib>
-#include <cstdio>
-static double P(const char* k,double d){const char* v=std::getenv(k);return v?std::atof(v):d;}
 
+#include "algorithms/core/rng.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/tour/one_tree.h"
 
@@ -176,8 +175,8 @@ class LocalSearch {
               if (u == p) v = nx;  // after removal p is followed by nx
               if (in_segment(u) || in_segment(v) || (u == p && v == nx)) continue;
               // side 0: u=c next to s; side 1: v=c next to s.
-              const double added = side == 0 ? d(u, s) + d(other, v) - d(u, v)
-                                             : d(u, other) + d(s, v) - d(u, v);
+              const double added =
+                  side == 0 ? d(u, s) + d(other, v) - d(u, v) : d(u, other) + d(s, v) - d(u, v);
               const double g = removed - added;
               if (Gain(g, removed) && g > best_gain) {
                 best_gain = g;
@@ -221,12 +220,15 @@ class LocalSearch {
   std::vector<int> pos_;
 };
 
-// Best of nearest neighbour + local search from a few starts (always `first` among them).
-std::vector<int> InitialTour(const Instance& inst, int first, const Deadline& deadline) {
+// Best of nearest neighbour + local search from a few starts (always `first` among them),
+// then iterated local search: double-bridge kicks (Martin, Otto & Felten 1991) on
+// positions drawn from Rng(seed), a fixed number of them, so the tour is reproducible.
+std::vector<int> InitialTour(const Instance& inst, int first, std::uint64_t seed,
+                             const Deadline& deadline) {
   const int n = inst.size();
   const auto nb = NeighbourLists(inst, 10);
   LocalSearch ls(inst, nb, deadline);
-  const int starts = n <= 200 ? std::min(n, 20) : (n <= 1000 ? 3 : 1);
+  const int starts = n <= 200 ? std::min(n, 10) : (n <= 1000 ? 3 : 1);
   std::vector<int> best;
   double best_len = kInf;
   for (int k = 0; k < starts; ++k) {
@@ -238,7 +240,31 @@ std::vector<int> InitialTour(const Instance& inst, int first, const Deadline& de
       best_len = len;
       best = std::move(tour);
     }
-    if (deadline.Expired()) break;
+    if (deadline.Expired()) return best;
+  }
+  if (n < 8) return best;
+  const long long nn = static_cast<long long>(n) * n;
+  const long long kicks = n <= 200 ? 30LL * n : std::max(100LL, 30'000'000LL / nn);
+  Rng rng(seed);
+  std::vector<int> tour;
+  for (long long k = 0; k < kicks && !deadline.Expired(); ++k) {
+    // Cut points 0 < p1 < p2 < p3 < n: A B C D -> A C B D.
+    int cut[3];
+    do {
+      for (int& c : cut) c = 1 + static_cast<int>(rng.Below(static_cast<std::uint64_t>(n - 1)));
+      std::sort(cut, cut + 3);
+    } while (cut[0] == cut[1] || cut[1] == cut[2]);
+    tour.clear();
+    tour.insert(tour.end(), best.begin(), best.begin() + cut[0]);
+    tour.insert(tour.end(), best.begin() + cut[1], best.begin() + cut[2]);
+    tour.insert(tour.end(), best.begin() + cut[0], best.begin() + cut[1]);
+    tour.insert(tour.end(), best.begin() + cut[2], best.end());
+    ls.Run(tour);
+    const double len = CycleLength(inst, tour);
+    if (len < best_len - 1e-12 * std::max(1.0, best_len)) {
+      best_len = len;
+      best = tour;
+    }
   }
   return best;
 }
@@ -346,15 +372,19 @@ struct TourSolution {
 
 class Search {
  public:
-  Search(const Instance& inst, std::vector<Decision> root, const Deadline& deadline)
-      : inst_(inst), n_(inst.size()), integral_(inst.integral()), deadline_(deadline),
+  Search(const Instance& inst, std::vector<Decision> root, std::uint64_t seed,
+         const Deadline& deadline)
+      : inst_(inst),
+        n_(inst.size()),
+        integral_(inst.integral()),
+        seed_(seed),
+        deadline_(deadline),
         root_(std::move(root)) {}
 
   TourSolution Run(int first) {
     TourSolution out;
-    out.tour = InitialTour(inst_, first, deadline_);
+    out.tour = InitialTour(inst_, first, seed_, deadline_);
     ub_ = CycleLength(inst_, out.tour);
-    if (P("DBG",0)>0) fprintf(stderr, "initial ub %.1f\n", ub_);
     best_ = &out;
     out.length = ub_;
 
@@ -390,8 +420,7 @@ class Search {
         bool ok = true;
         for (const Decision& d : extra) ok = ok && cs.Apply(d);
         if (!ok) continue;
-        const OneTreeBoundResult r =
-            HeldKarpBound(inst_, Options(true), node.pi, &cs.edges());
+        const OneTreeBoundResult r = HeldKarpBound(inst_, Options(true), node.pi, &cs.edges());
         ++out.nodes;
         if (r.timed_out) {
           timed_out = true;
@@ -421,15 +450,15 @@ class Search {
   // parent's penalties below it.
   HeldKarpOptions Options(bool child) const {
     HeldKarpOptions o;
-    o.max_iterations = child ? int(P("CIT",60)) : std::max(1000, 20 * n_);
+    o.max_iterations = child ? 60 : std::max(1000, 20 * n_);
     o.upper_bound = ub_;
     o.special = n_ - 1;
     o.deadline = &deadline_;
     o.stop_above = integral_ ? ub_ - 1.0 + Tolerance() : ub_ * (1.0 - 1e-12);
     if (child) {
-      o.initial_lambda = P("CLAM",0.5);
-      o.lambda_period = int(P("CPER",5));
-      o.min_lambda = P("CMIN",1e-3);
+      o.initial_lambda = 0.5;
+      o.lambda_period = 10;
+      o.min_lambda = 1e-3;
     }
     return o;
   }
@@ -471,10 +500,21 @@ class Search {
                                             const std::vector<double>& pi) {
     OneTreeBoundResult tree;
     ComputeOneTree(inst_, pi.data(), n_ - 1, &state.edges(), &tree);
-    // The node of largest degree (lowest index on ties).
+    // The node of degree > 2 at the free tree edge of largest cost under pi (lowest index on
+    // ties): that edge is the least likely to be in a tour, so excluding it comes first.
     int i = -1;
-    for (int v = 0; v < n_; ++v)
-      if (tree.degree[v] > 2 && (i < 0 || tree.degree[v] > tree.degree[i])) i = v;
+    double worst = -kInf;
+    for (const auto& [a, b] : tree.edges) {
+      if (state.edges()(a, b) != EdgeConstraints::kFree) continue;
+      const double c = inst_(a, b) + pi[a] + pi[b];
+      for (int v : {a, b}) {
+        if (tree.degree[v] <= 2) continue;
+        if (c > worst || (c == worst && v < i)) {
+          worst = c;
+          i = v;
+        }
+      }
+    }
     if (i < 0) {  // a tour (not reached: the node's bound evaluation would have stopped)
       if (tree.feasible) {
         OneTreeBoundResult t = HeldKarpBound(inst_, Options(true), pi, &state.edges());
@@ -490,9 +530,8 @@ class Search {
       if (state.edges()(i, j) == EdgeConstraints::kFree) free.push_back(j);
     }
     auto cost = [&](int j) { return inst_(i, j) + pi[j]; };
-    std::sort(free.begin(), free.end(), [&](int x, int y) {
-      if (P("ASC",0)>0) return cost(x) < cost(y) || (cost(x) == cost(y) && x < y); return cost(x) > cost(y) || (cost(x) == cost(y) && x < y);
-    });
+    std::sort(free.begin(), free.end(),
+              [&](int x, int y) { return cost(x) > cost(y) || (cost(x) == cost(y) && x < y); });
     std::vector<std::vector<Decision>> kids;
     if (free.empty()) return kids;  // cannot happen: forced edges are at most 2
     const int e1 = free[0];
@@ -510,6 +549,7 @@ class Search {
   const Instance& inst_;
   int n_;
   bool integral_;
+  std::uint64_t seed_;
   const Deadline& deadline_;
   std::vector<Decision> root_;
   double ub_ = kInf;
@@ -532,14 +572,14 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     std::vector<int> order{s};
     for (int v = 0; v < n; ++v)
       if (v != s) order.push_back(v);
-    if (!problem.closed && n == 3 && TourLength(problem, {s, order[2], order[1]}) <
-                                         TourLength(problem, order)) {
+    if (!problem.closed && n == 3 &&
+        TourLength(problem, {s, order[2], order[1]}) < TourLength(problem, order)) {
       std::swap(order[1], order[2]);
     }
     r.order = order;
     r.summary.iterations = 0;
   } else if (problem.closed) {
-    Search search(*problem.instance, {}, deadline);
+    Search search(*problem.instance, {}, options.seed, deadline);
     TourSolution sol = search.Run(s);
     r.order = RotateToStart(std::move(sol.tour), s);
     r.summary.optimal = sol.optimal;
@@ -547,7 +587,7 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     r.summary.iterations = sol.nodes;
   } else {
     const DummyReduction red = ReduceOpenPathToTour(problem);
-    Search search(red.instance, {{n, s, true}}, deadline);
+    Search search(red.instance, {{n, s, true}}, options.seed, deadline);
     TourSolution sol = search.Run(n);
     r.order = PathFromDummyTour(problem, sol.tour);
     r.summary.optimal = sol.optimal;

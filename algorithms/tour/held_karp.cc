@@ -1,6 +1,7 @@
 #include "algorithms/tour/held_karp.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -48,19 +49,23 @@ Result HeldKarp::Solve(const Problem& problem, const Options& options) const {
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b) d[a * m + b] = problem.d(node[a], node[b]);
     for (int j = 0; j < m; ++j) dp[(std::size_t{1} << j) * m + j] = problem.d(s, node[j]);
-    // Push forward in increasing mask order: every subset is final before it is extended.
+    // Pull in increasing mask order: dp[mask][k] = min over j in mask\{k} of
+    // dp[mask\{k}][j] + d(j, k). The row dp[mask\{k}] is contiguous, and the loops visit
+    // only set bits, so the work is sum |S|^2 ~ 2^m m^2 / 4 cache-friendly updates.
     for (std::size_t mask = 1; mask <= full; ++mask) {
-      const double* row = &dp[mask * m];
-      for (int j = 0; j < m; ++j) {
-        if (!(mask >> j & 1U)) continue;
-        const double v = row[j];
-        const double* dj = &d[j * m];
-        for (int k = 0; k < m; ++k) {
-          if (mask >> k & 1U) continue;
-          double& t = dp[(mask | (std::size_t{1} << k)) * m + k];
-          const double c = v + dj[k];
-          if (c < t) t = c;
+      if ((mask & (mask - 1)) == 0) continue;  // singletons are initialised
+      double* out = &dp[mask * m];
+      for (std::size_t ks = mask; ks != 0; ks &= ks - 1) {
+        const int k = std::countr_zero(ks);
+        const std::size_t prev = mask & ~(std::size_t{1} << k);
+        const double* row = &dp[prev * m];
+        double best_k = inf;
+        for (std::size_t js = prev; js != 0; js &= js - 1) {
+          const int j = std::countr_zero(js);
+          const double c = row[j] + d[j * m + k];
+          if (c < best_k) best_k = c;
         }
+        out[k] = best_k;
       }
     }
     // Best end node, with the closing leg for a closed tour.

@@ -76,24 +76,28 @@ double OneTreeImpl(const Instance& inst, const double* pi, int special, const Ed
         best = k;
     }
   }
-  while (!ws.rest.empty()) {
+  // `rest` stays in ascending order (compacted in place as nodes join), so each pass reads
+  // the row of the new tree node front to back.
+  int m = static_cast<int>(ws.rest.size());
+  while (m > 0) {
     const int u = ws.rest[best];
-    ws.rest[best] = ws.rest.back();
-    ws.rest.pop_back();
     total += ws.key[u];
     if (ws.prio[u] == kPriority[EdgeConstraints::kForbidden]) out->feasible = false;
     const int p = ws.parent[u];
     out->edges.emplace_back(std::min(p, u), std::max(p, u));
     ++out->degree[p];
     ++out->degree[u];
-    // Relax the keys from u and find the next node in the same pass.
+    // Relax the keys from u, drop u from `rest` and find the next node, in one pass.
     const double pu = pen(u);
+    const int skip = best;
     best = -1;
     signed char best_prio = 0;
     double best_key = kInf;
-    const int m = static_cast<int>(ws.rest.size());
+    int kept = 0;
     for (int k = 0; k < m; ++k) {
+      if (k == skip) continue;
       const int v = ws.rest[k];
+      ws.rest[kept] = v;
       const double w = inst(u, v) + pu + pen(v);
       const signed char pr = prio_of(u, v);
       if (better(pr, w, ws.prio[v], ws.key[v])) {
@@ -102,12 +106,15 @@ double OneTreeImpl(const Instance& inst, const double* pi, int special, const Ed
         ws.parent[v] = u;
       }
       if (best < 0 || better(ws.prio[v], ws.key[v], best_prio, best_key)) {
-        best = k;
+        best = kept;
         best_prio = ws.prio[v];
         best_key = ws.key[v];
       }
+      ++kept;
     }
+    m = kept;
   }
+  ws.rest.clear();
 
   // The two best edges at the special node.
   int a = -1, b = -1;
@@ -271,14 +278,14 @@ OneTreeBoundResult HeldKarpBound(const Instance& inst, const HeldKarpOptions& op
       norm2 += dir[i] * dir[i];
     }
     if (!(norm2 > 0)) break;
-    const double gap = std::max(ub - value, 1e-9 * std::max(1.0, std::abs(value)));
+    // Polyak step towards the upper bound, measured from the best bound so far rather than
+    // the current value: a bad step then does not make the next one longer.
+    const double gap = std::max(ub - best.bound, 1e-9 * std::max(1.0, std::abs(best.bound)));
     const double t = lambda * gap / norm2;
     for (int i = 0; i < n; ++i) pi[i] += t * dir[i];
     if (since_best >= period) {
-      // No progress for a while: shorter steps, from the best penalties so far.
-      lambda *= 0.5;
+      lambda *= 0.5;  // no progress for a while: shorter steps
       since_best = 0;
-      pi = best.pi;
       if (lambda < options.min_lambda) break;
     }
   }

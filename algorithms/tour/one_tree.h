@@ -31,8 +31,7 @@ struct EdgeConstraints {
 
   EdgeConstraints() = default;
   explicit EdgeConstraints(int nodes)
-      : n(nodes), state(static_cast<std::size_t>(nodes) * static_cast<std::size_t>(nodes),
-                        kFree) {}
+      : n(nodes), state(static_cast<std::size_t>(nodes) * static_cast<std::size_t>(nodes), kFree) {}
   signed char operator()(int i, int j) const { return state[static_cast<std::size_t>(i) * n + j]; }
   void Set(int i, int j, State s) {
     state[static_cast<std::size_t>(i) * n + j] = s;
@@ -44,14 +43,14 @@ struct EdgeConstraints {
 };
 
 struct OneTreeBoundResult {
-  double bound = 0;          // best lower bound over the iterations (the tour length if is_tour)
-  std::vector<double> pi;    // the penalties that gave `bound`
-  bool is_tour = false;      // the best 1-tree is a tour: `bound` is then optimal (for the
-                             // constrained subproblem) and `tour` is that tour
-  std::vector<int> tour;     // when is_tour: the tour, starting at node 0
-  bool feasible = true;      // false: the constraints leave no tour (bound is +infinity)
-  bool timed_out = false;    // the deadline stopped the ascent
-  int iterations = 0;        // 1-trees computed
+  double bound = 0;        // best lower bound over the iterations (the tour length if is_tour)
+  std::vector<double> pi;  // the penalties that gave `bound`
+  bool is_tour = false;    // the best 1-tree is a tour: `bound` is then optimal (for the
+                           // constrained subproblem) and `tour` is that tour
+  std::vector<int> tour;   // when is_tour: the tour, starting at node 0
+  bool feasible = true;    // false: the constraints leave no tour (bound is +infinity)
+  bool timed_out = false;  // the deadline stopped the ascent
+  int iterations = 0;      // 1-trees computed
   // The 1-tree at `pi` (n edges, i < j in each pair) and the node degrees in it.
   std::vector<std::pair<int, int>> edges;
   std::vector<int> degree;
@@ -59,8 +58,9 @@ struct OneTreeBoundResult {
 
 struct HeldKarpOptions {
   int max_iterations = 1000;
-  // Target value for the Polyak step t = lambda (upper_bound - L) / |g|^2; a tour length
-  // (or any value above the bound). <= 0: the nearest-neighbour tour length is used.
+  // Target of the Polyak step t = lambda (upper_bound - best bound so far) / |d|^2, d the
+  // smoothed subgradient: a tour length (or any value above the bound). <= 0: the
+  // nearest-neighbour tour length is used.
   double upper_bound = 0;
   double initial_lambda = 2.0;
   // Lambda is halved after this many iterations without a new best bound; <= 0: automatic
