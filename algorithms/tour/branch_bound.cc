@@ -373,13 +373,14 @@ struct TourSolution {
 class Search {
  public:
   Search(const Instance& inst, std::vector<Decision> root, std::uint64_t seed,
-         const Deadline& deadline)
+         const Deadline& deadline, long long max_nodes)
       : inst_(inst),
         n_(inst.size()),
         integral_(inst.integral()),
         seed_(seed),
         deadline_(deadline),
-        root_(std::move(root)) {}
+        root_(std::move(root)),
+        max_nodes_(max_nodes) {}
 
   TourSolution Run(int first) {
     TourSolution out;
@@ -405,7 +406,9 @@ class Search {
     std::vector<SearchNode> stack;
     stack.push_back(SearchNode{root_, root.pi, root.bound});
     while (!stack.empty()) {
-      if (deadline_.Expired()) return Finish(out, OpenBound(stack, kInf));
+      if (deadline_.Expired() || (max_nodes_ >= 0 && out.nodes >= max_nodes_)) {
+        return Finish(out, OpenBound(stack, kInf));
+      }
       SearchNode node = std::move(stack.back());
       stack.pop_back();
       if (Prunable(node.bound)) continue;
@@ -554,6 +557,7 @@ class Search {
   std::vector<Decision> root_;
   double ub_ = kInf;
   TourSolution* best_ = nullptr;
+  long long max_nodes_ = -1;  // Options::max_iterations: a node budget; -1 none
 };
 
 }  // namespace
@@ -579,7 +583,7 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     r.order = order;
     r.summary.iterations = 0;
   } else if (problem.closed) {
-    Search search(*problem.instance, {}, options.seed, deadline);
+    Search search(*problem.instance, {}, options.seed, deadline, options.max_iterations);
     TourSolution sol = search.Run(s);
     r.order = RotateToStart(std::move(sol.tour), s);
     r.summary.optimal = sol.optimal;
@@ -587,7 +591,8 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     r.summary.iterations = sol.nodes;
   } else {
     const DummyReduction red = ReduceOpenPathToTour(problem);
-    Search search(red.instance, {{n, s, true}}, options.seed, deadline);
+    Search search(red.instance, {{n, s, true}}, options.seed, deadline,
+                  options.max_iterations);
     TourSolution sol = search.Run(n);
     r.order = PathFromDummyTour(problem, sol.tour);
     r.summary.optimal = sol.optimal;
@@ -600,9 +605,11 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     r.summary.termination = Termination::kOptimal;
     r.summary.lower_bound = r.length;
   } else {
-    r.summary.termination = Termination::kTimeLimit;
+    const bool capped = options.max_iterations >= 0 && r.summary.iterations >= options.max_iterations;
+    r.summary.termination = capped ? Termination::kMaxIterations : Termination::kTimeLimit;
     r.summary.lower_bound = std::min(r.summary.lower_bound, r.length);
-    r.summary.message = "time limit reached before optimality was proven";
+    r.summary.message = capped ? "node budget (max_iterations) reached before optimality was proven"
+                               : "time limit reached before optimality was proven";
   }
   r.summary.seconds = watch.Seconds();
   return r;

@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -15,10 +14,17 @@
 namespace castbench::tour {
 namespace {
 
-constexpr int kBruteForceLimit = 5000;  // candidate lists by brute force up to this size
+constexpr int kBruteForceLimit = 5000;  // brute-force candidate lists at most up to this size
 constexpr int kMaxSegment = 3;          // Or-opt moves segments of 1..3 nodes
-static const int kMaxKickSegment = std::getenv("LS_SEG") ? std::atoi(std::getenv("LS_SEG")) : 50;     // the kick swaps two segments of 1..50 nodes
-constexpr long long kDefaultKicksPerNode = 100;
+// The kick swaps two adjacent segments of 1..kShortKick nodes, or with probability
+// kLongKickRate of 1..n/4 nodes: the short kicks refine, the rare long ones move whole
+// regions (clusters) of the tour. Measured on TSPLIB (pr1002, dsj1000, gr666: mean gap after
+// 2 s 0.37 % with short kicks only, 0.25 % with 1/20 long; 1/10 about the same, 1/5 worse).
+constexpr int kShortKick = 50;
+constexpr double kLongKickRate = 0.05;
+// Automatic stall limit: stop after max(kStallMin, kStallPerNode n) kicks without a new best.
+constexpr long long kStallMin = 20000;
+constexpr long long kStallPerNode = 1000;
 
 // K nearest neighbours of every node, nearest first (ties by index), with their distances.
 struct Candidates {
@@ -49,97 +55,133 @@ Candidates BruteForceCandidates(const Instance& inst, int k) {
   return c;
 }
 
-// Candidates from a uniform grid over the coordinates: the K nearest in plain Euclidean
-// distance (exact for the Euclidean-type metrics up to rounding ties, an approximation for
-// GEO), then ordered by the instance's own distance.
-Candidates GridCandidates(const Instance& inst, int k) {
-  const int n = inst.size();
-  const Points3& pts = inst.points();
-  Vec3 lo = pts[0], hi = pts[0];
-  for (const Vec3& p : pts) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Vec3 ext = hi - lo;
-  int active = 0;
-  double volume = 1;
-  for (int a = 0; a < 3; ++a) {
-    if (ext[a] > 0) {
-      ++active;
-      volume *= ext[a];
+// A uniform grid over the coordinates (about two points per cell) for neighbour searches in
+// plain Euclidean distance: exact for the Euclidean-type metrics up to rounding ties, an
+// approximation for GEO. Points can be removed (for nearest neighbour).
+class Grid {
+ public:
+  explicit Grid(const Points3& pts) : pts_(pts) {
+    const int n = static_cast<int>(pts.size());
+    Vec3 lo = pts[0], hi = pts[0];
+    for (const Vec3& p : pts) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    lo_ = lo;
+    const Vec3 ext = hi - lo;
+    int active = 0;
+    double volume = 1;
+    for (int a = 0; a < 3; ++a) {
+      if (ext[a] > 0) {
+        ++active;
+        volume *= ext[a];
+      }
+    }
+    const double h = active == 0 ? 1.0 : std::pow(volume / (0.5 * n), 1.0 / active);
+    for (int a = 0; a < 3; ++a) {
+      cells_[a] = ext[a] > 0 ? std::clamp(static_cast<int>(ext[a] / h) + 1, 1, 1 << 20) : 1;
+      width_[a] = ext[a] > 0 ? ext[a] / cells_[a] : 1.0;
+      if (cells_[a] > 1) min_width_ = min_width_ == 0 ? width_[a] : std::min(min_width_, width_[a]);
+    }
+    const std::size_t ncells = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
+    start_.assign(ncells + 1, 0);
+    alive_.assign(ncells, 0);
+    members_.resize(n);
+    slot_.resize(n);
+    std::vector<std::size_t> cell(n);
+    for (int i = 0; i < n; ++i) {
+      cell[i] = Index(CellOf(pts[i], 0), CellOf(pts[i], 1), CellOf(pts[i], 2));
+      ++start_[cell[i] + 1];
+    }
+    for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
+    for (int i = 0; i < n; ++i) {
+      slot_[i] = start_[cell[i]] + alive_[cell[i]]++;
+      members_[slot_[i]] = i;
     }
   }
-  // About two points per cell.
-  const double h = active == 0 ? 1.0 : std::pow(volume / (0.5 * n), 1.0 / active);
-  int cells[3];
-  double width[3];
-  for (int a = 0; a < 3; ++a) {
-    cells[a] = ext[a] > 0 ? std::clamp(static_cast<int>(ext[a] / h) + 1, 1, 1 << 20) : 1;
-    width[a] = ext[a] > 0 ? ext[a] / cells[a] : 1.0;
-  }
-  double min_width = 0;
-  for (int a = 0; a < 3; ++a) {
-    if (cells[a] > 1) min_width = min_width == 0 ? width[a] : std::min(min_width, width[a]);
-  }
-  auto cell_of = [&](const Vec3& p, int a) {
-    if (cells[a] == 1) return 0;
-    return std::clamp(static_cast<int>((p[a] - lo[a]) / width[a]), 0, cells[a] - 1);
-  };
-  const std::size_t ncells = static_cast<std::size_t>(cells[0]) * cells[1] * cells[2];
-  std::vector<int> start(ncells + 1, 0), members(n);
-  std::vector<std::size_t> cell_index(n);
-  for (int i = 0; i < n; ++i) {
-    const Vec3& p = pts[i];
-    cell_index[i] = (static_cast<std::size_t>(cell_of(p, 2)) * cells[1] + cell_of(p, 1)) *
-                        cells[0] + cell_of(p, 0);
-    ++start[cell_index[i] + 1];
-  }
-  for (std::size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int i = 0; i < n; ++i) members[fill[cell_index[i]]++] = i;
+
+  // Calls visit(j, squared distance) for the live points j != i in ever larger shells of
+  // cells around i, until done(r) says that the points outside the cube of radius r, which
+  // are at least r * min_width away, are not needed, or the grid is exhausted.
+  template <typename Visit, typename Done>
+  void Search(int i, Visit visit, Done done) const {
+    const Vec3& p = pts_[i];
+    const int ci[3] = {CellOf(p, 0), CellOf(p, 1), CellOf(p, 2)};
+    for (int r = 0;; ++r) {
+      bool covers_all = true;
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::max(0, ci[a] - r);
+        hi[a] = std::min(cells_[a] - 1, ci[a] + r);
+        if (lo[a] > 0 || hi[a] < cells_[a] - 1) covers_all = false;
+      }
+      auto scan = [&](int x, int y, int z) {
+        const std::size_t c = Index(x, y, z);
+        for (int m = start_[c], e = start_[c] + alive_[c]; m < e; ++m) {
+          const int j = members_[m];
+          if (j != i) visit(j, (pts_[j] - p).squaredNorm());
+        }
+      };
+      for (int z = lo[2]; z <= hi[2]; ++z) {
+        for (int y = lo[1]; y <= hi[1]; ++y) {
+          if (std::abs(z - ci[2]) < r && std::abs(y - ci[1]) < r) {
+            // Inside the cube in y and z: only the two ends of the row are on the shell.
+            if (ci[0] - r >= 0) scan(ci[0] - r, y, z);
+            if (ci[0] + r < cells_[0]) scan(ci[0] + r, y, z);
+          } else {
+            for (int x = lo[0]; x <= hi[0]; ++x) scan(x, y, z);
+          }
+        }
+      }
+      if (covers_all || done(r * min_width_)) return;
+    }
   }
 
+  void Remove(int i) {
+    const std::size_t c = Index(CellOf(pts_[i], 0), CellOf(pts_[i], 1), CellOf(pts_[i], 2));
+    const int last = start_[c] + --alive_[c];
+    const int j = members_[last];
+    members_[slot_[i]] = j;
+    slot_[j] = slot_[i];
+    members_[last] = i;
+    slot_[i] = last;
+  }
+
+ private:
+  int CellOf(const Vec3& p, int a) const {
+    if (cells_[a] == 1) return 0;
+    return std::clamp(static_cast<int>((p[a] - lo_[a]) / width_[a]), 0, cells_[a] - 1);
+  }
+  std::size_t Index(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x;
+  }
+
+  const Points3& pts_;
+  Vec3 lo_;
+  int cells_[3] = {1, 1, 1};
+  double width_[3] = {1, 1, 1};
+  double min_width_ = 0;
+  std::vector<int> start_, alive_, members_, slot_;
+};
+
+// Candidates from the grid: the K nearest in Euclidean distance, then ordered by the
+// instance's own distance.
+Candidates GridCandidates(const Instance& inst, const Grid& grid, int k) {
+  const int n = inst.size();
   Candidates out;
   out.k = k;
   out.node.resize(static_cast<std::size_t>(n) * k);
   out.dist.resize(out.node.size());
   std::vector<std::pair<double, int>> found;
   for (int i = 0; i < n; ++i) {
-    const Vec3& p = pts[i];
-    const int ci[3] = {cell_of(p, 0), cell_of(p, 1), cell_of(p, 2)};
     found.clear();
-    for (int r = 0;; ++r) {
-      bool covers_all = true;
-      int lo_c[3], hi_c[3];
-      for (int a = 0; a < 3; ++a) {
-        lo_c[a] = std::max(0, ci[a] - r);
-        hi_c[a] = std::min(cells[a] - 1, ci[a] + r);
-        if (lo_c[a] > 0 || hi_c[a] < cells[a] - 1) covers_all = false;
-      }
-      for (int z = lo_c[2]; z <= hi_c[2]; ++z) {
-        for (int y = lo_c[1]; y <= hi_c[1]; ++y) {
-          for (int x = lo_c[0]; x <= hi_c[0]; ++x) {
-            const int cheb =
-                std::max({std::abs(x - ci[0]), std::abs(y - ci[1]), std::abs(z - ci[2])});
-            if (cheb != r) continue;  // only the shell at distance r
-            const std::size_t c = (static_cast<std::size_t>(z) * cells[1] + y) * cells[0] + x;
-            for (int m = start[c]; m < start[c + 1]; ++m) {
-              const int j = members[m];
-              if (j != i) found.emplace_back((pts[j] - p).squaredNorm(), j);
-            }
-          }
-        }
-      }
-      if (covers_all) break;
-      // Points outside the cube of radius r are at least r * min_width away.
-      if (static_cast<int>(found.size()) >= k) {
-        std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
-        const double kth = found[k - 1].first;
-        const double reach = r * min_width;
-        if (kth <= reach * reach) break;
-      }
-    }
+    grid.Search(
+        i, [&](int j, double d2) { found.emplace_back(d2, j); },
+        [&](double reach) {
+          if (static_cast<int>(found.size()) < k) return false;
+          std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
+          return found[k - 1].first <= reach * reach;
+        });
     std::partial_sort(found.begin(), found.begin() + k, found.end());
     for (int m = 0; m < k; ++m) found[m].first = inst(i, found[m].second);
     std::sort(found.begin(), found.begin() + k);
@@ -151,14 +193,20 @@ Candidates GridCandidates(const Instance& inst, int k) {
   return out;
 }
 
-Candidates BuildCandidates(const Instance& inst, int k) {
-  if (inst.size() > kBruteForceLimit && !inst.points().empty()) return GridCandidates(inst, k);
-  return BruteForceCandidates(inst, k);
+// The grid is used for coordinate instances above kBruteForceLimit nodes, and from
+// kGridLimit nodes for the metrics where it is exact (not GEO).
+constexpr int kGridLimit = 1000;
+bool UseGrid(const Instance& inst) {
+  if (inst.points().empty()) return false;
+  return inst.size() > kBruteForceLimit ||
+         (inst.size() > kGridLimit && inst.metric() != Metric::kGeo);
 }
 
-// Nearest neighbour from `first`: the nearest unvisited candidate, or a scan of the
-// unvisited nodes when every candidate is visited (ties by the lower index).
-std::vector<int> NearestNeighbourTour(const Instance& inst, const Candidates& cand, int first) {
+// Nearest neighbour from `first`: the nearest unvisited candidate or, when every candidate is
+// visited, the nearest unvisited node from the grid (if any) or a scan of the unvisited
+// nodes (ties by the lower index).
+std::vector<int> NearestNeighbourTour(const Instance& inst, const Candidates& cand, Grid* grid,
+                                      int first) {
   const int n = inst.size();
   std::vector<int> unvisited(n), where(n);
   std::iota(unvisited.begin(), unvisited.end(), 0);
@@ -170,6 +218,7 @@ std::vector<int> NearestNeighbourTour(const Instance& inst, const Candidates& ca
     where[last] = w;
     unvisited.pop_back();
     where[v] = -1;
+    if (grid != nullptr) grid->Remove(v);
   };
   std::vector<int> tour;
   tour.reserve(n);
@@ -184,6 +233,18 @@ std::vector<int> NearestNeighbourTour(const Instance& inst, const Candidates& ca
         next = cand.node[row + m];
         break;
       }
+    }
+    if (next < 0 && grid != nullptr) {
+      double best = 0;
+      grid->Search(
+          cur,
+          [&](int j, double d2) {
+            if (next < 0 || d2 < best || (d2 == best && j < next)) {
+              best = d2;
+              next = j;
+            }
+          },
+          [&](double reach) { return next >= 0 && best <= reach * reach; });
     }
     if (next < 0) {
       double best = 0;
@@ -206,18 +267,25 @@ std::vector<int> NearestNeighbourTour(const Instance& inst, const Candidates& ca
 class Optimiser {
  public:
   Optimiser(const Instance& inst, const Candidates& cand, const std::vector<int>& tour)
-      : inst_(inst), cand_(cand), n_(inst.size()), tour_(tour), pos_(n_), queue_(n_),
+      : inst_(inst),
+        cand_(cand),
+        n_(inst.size()),
+        tour_(tour),
+        pos_(n_),
+        queue_(n_),
         queued_(n_, 0) {
-    for (int i = 0; i < n_; ++i) pos_[tour_[i]] = i;
-    double len = 0;
-    for (int i = 0; i < n_; ++i) len += D(tour_[i], tour_[i + 1 == n_ ? 0 : i + 1]);
-    eps_ = n_ > 0 ? 1e-9 * len / n_ : 0.0;
+    SetTour(tour);
+    eps_ = n_ > 0 ? 1e-9 * Length() / n_ : 0.0;
   }
 
   const std::vector<int>& tour() const { return tour_; }
   void SetTour(const std::vector<int>& t) {
     tour_ = t;
-    for (int i = 0; i < n_; ++i) pos_[tour_[i]] = i;
+    edge_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      pos_[tour_[i]] = i;
+      edge_[i] = D(tour_[i], tour_[i + 1 == n_ ? 0 : i + 1]);
+    }
   }
 
   void Push(int v) {
@@ -253,11 +321,12 @@ class Optimiser {
     return total;
   }
 
-  // Segment double bridge: A B C D -> A C B D with B and C short adjacent segments at a
-  // random place. Returns the change in length; pushes the six end nodes.
+  // Segment double bridge: A B C D -> A C B D with B and C adjacent segments at a random
+  // place. Returns the change in length; pushes the six end nodes.
   double Kick(Rng& rng) {
     // l1 + l2 <= n / 2, so no reversal below takes the complement and positions stay put.
-    const int max_len = std::max(1, std::min(kMaxKickSegment, n_ / 4));
+    const int quarter = std::max(1, n_ / 4);
+    const int max_len = rng.Uniform() < kLongKickRate ? quarter : std::min(kShortKick, quarter);
     const int i = static_cast<int>(rng.Below(static_cast<std::uint64_t>(n_)));
     const int l1 = 1 + static_cast<int>(rng.Below(static_cast<std::uint64_t>(max_len)));
     const int l2 = 1 + static_cast<int>(rng.Below(static_cast<std::uint64_t>(max_len)));
@@ -266,8 +335,8 @@ class Optimiser {
               d1 = at(l1 + l2 + 1);
     const double delta = D(a, c1) + D(cl, b1) + D(bl, d1) - D(a, b1) - D(bl, c1) - D(cl, d1);
     const int p = (i + 1) % n_;
-    Reverse(p, (i + l1 + l2) % n_);  // a cl..c1 bl..b1 d1
-    Reverse(p, (i + l2) % n_);       // a c1..cl bl..b1 d1
+    Reverse(p, (i + l1 + l2) % n_);                  // a cl..c1 bl..b1 d1
+    Reverse(p, (i + l2) % n_);                       // a c1..cl bl..b1 d1
     Reverse((i + l2 + 1) % n_, (i + l1 + l2) % n_);  // a c1..cl b1..bl d1
     for (int v : {a, b1, bl, c1, cl, d1}) Push(v);
     return delta;
@@ -277,16 +346,10 @@ class Optimiser {
   void ClearLog() { log_.clear(); }
   void Undo() {
     for (auto it = log_.rbegin(); it != log_.rend(); ++it) ReverseRaw(it->first, it->second);
-  }
-  void Redo() {
-    for (const auto& r : log_) ReverseRaw(r.first, r.second);
+    log_.clear();
   }
 
-  double Length() const {
-    double len = 0;
-    for (int i = 0; i < n_; ++i) len += D(tour_[i], tour_[i + 1 == n_ ? 0 : i + 1]);
-    return len;
-  }
+  double Length() const { return std::accumulate(edge_.begin(), edge_.end(), 0.0); }
   double eps() const { return eps_; }
 
  private:
@@ -299,6 +362,11 @@ class Optimiser {
     const int p = pos_[v];
     return tour_[p == 0 ? n_ - 1 : p - 1];
   }
+  double NextLen(int v) const { return edge_[pos_[v]]; }  // d(v, Next(v))
+  double PrevLen(int v) const {                           // d(v, Prev(v))
+    const int p = pos_[v];
+    return edge_[p == 0 ? n_ - 1 : p - 1];
+  }
   void ClearQueue() {
     while (count_ > 0) {
       queued_[queue_[head_]] = 0;
@@ -307,11 +375,22 @@ class Optimiser {
     }
   }
 
-  // Reverses the tour positions i..j (cyclically, going forward from i).
+  // Reverses the tour positions i..j (cyclically, going forward from i), i..j at most half
+  // the tour, and updates the edge lengths.
   void ReverseRaw(int i, int j) {
     int len = j - i;
     if (len < 0) len += n_;
     len += 1;
+    const int before = i == 0 ? n_ - 1 : i - 1;
+    // The edges inside the segment, edge_[i..j-1], come out in the reverse order.
+    for (int s = (len - 1) / 2, x = i, y = j == 0 ? n_ - 1 : j - 1; s > 0; --s) {
+      std::swap(edge_[x], edge_[y]);
+      x = x + 1 == n_ ? 0 : x + 1;
+      y = y == 0 ? n_ - 1 : y - 1;
+    }
+    const int after = j + 1 == n_ ? 0 : j + 1;
+    edge_[before] = D(tour_[before], tour_[j]);
+    edge_[j] = D(tour_[i], tour_[after]);
     for (int s = len / 2; s > 0; --s) {
       const int vi = tour_[i], vj = tour_[j];
       tour_[i] = vj;
@@ -351,14 +430,14 @@ class Optimiser {
     const std::size_t row = static_cast<std::size_t>(a) * cand_.k;
     for (int dir = 0; dir < 2; ++dir) {
       const int b = dir == 0 ? Next(a) : Prev(a);
-      const double dab = D(a, b);
+      const double dab = dir == 0 ? NextLen(a) : PrevLen(a);
       for (int m = 0; m < cand_.k; ++m) {
         const double dac = cand_.dist[row + m];
         if (dac >= dab - eps_) break;
         const int c = cand_.node[row + m];
         const int d = dir == 0 ? Next(c) : Prev(c);
         if (c == b || d == a) continue;
-        const double delta = dac + D(b, d) - dab - D(c, d);
+        const double delta = dac + D(b, d) - dab - (dir == 0 ? NextLen(c) : PrevLen(c));
         if (delta < -eps_) {
           Make2(a, b, c, d);
           Push(a);
@@ -388,7 +467,7 @@ class Optimiser {
         }
         const int mid = len == 3 ? Next(s1) : -1;
         const int p = Prev(s1), n2 = Next(s2);
-        const double g0 = D(p, s1) + D(s2, n2) - D(p, n2);
+        const double g0 = PrevLen(s1) + NextLen(s2) - D(p, n2);
         if (g0 <= eps_) continue;
         for (int end = 0; end < (len == 1 ? 1 : 2); ++end) {
           const int e = end == 0 ? s1 : s2;
@@ -400,10 +479,10 @@ class Optimiser {
             for (int w = 0; w < 2; ++w) {
               const int u = w == 0 ? c : Prev(c);
               const int v = w == 0 ? Next(c) : c;
-              if (u == s2 || v == s1) continue;  // the edge touches the segment
+              if (u == s2 || v == s1) continue;            // the edge touches the segment
               const bool forward = (e == s1) == (w == 0);  // u s1..s2 v, else u s2..s1 v
               const double add = forward ? D(u, s1) + D(s2, v) : D(u, s2) + D(s1, v);
-              const double delta = add - D(u, v) - g0;
+              const double delta = add - NextLen(u) - g0;
               if (delta < -eps_) {
                 MoveSegment(s1, s2, p, n2, u, v, forward);
                 return delta;
@@ -439,7 +518,8 @@ class Optimiser {
   const Candidates& cand_;
   int n_;
   std::vector<int> tour_, pos_;
-  std::vector<int> queue_;  // ring buffer of active nodes
+  std::vector<double> edge_;  // edge_[i] = d(tour_[i], tour_[i + 1]), cyclically
+  std::vector<int> queue_;    // ring buffer of active nodes
   std::vector<char> queued_;
   int head_ = 0, count_ = 0;
   std::vector<std::pair<int, int>> log_;
@@ -483,8 +563,13 @@ double Improve(const Instance& inst, std::vector<int>& tour, const LocalSearchPa
     return len;
   }
   const int k = std::clamp(p.neighbours, 1, n - 1);
-  const Candidates cand = BuildCandidates(inst, k);
-  if (tour.empty()) tour = NearestNeighbourTour(inst, cand, std::clamp(nn_first, 0, n - 1));
+  std::unique_ptr<Grid> grid;
+  if (UseGrid(inst)) grid = std::make_unique<Grid>(inst.points());
+  const Candidates cand = grid ? GridCandidates(inst, *grid, k) : BruteForceCandidates(inst, k);
+  if (tour.empty()) {
+    tour = NearestNeighbourTour(inst, cand, grid.get(), std::clamp(nn_first, 0, n - 1));
+  }
+  grid.reset();
 
   Optimiser opt(inst, cand, tour);
   opt.PushAll();
@@ -492,15 +577,15 @@ double Improve(const Instance& inst, std::vector<int>& tour, const LocalSearchPa
   out_of_time = deadline.Expired();
 
   if (p.perturb && n >= 8 && !out_of_time) {
-    long long budget = p.max_kicks;
-    if (budget < 0 && p.time_limit <= 0) budget = kDefaultKicksPerNode * n;
+    long long stall = p.stall_kicks;
+    if (stall == 0 || (stall < 0 && p.time_limit <= 0 && p.max_kicks < 0)) {
+      stall = std::max(kStallMin, kStallPerNode * n);
+    }
     Rng rng(p.seed);
     const double eps = opt.eps();
-    static const double thr_f = std::getenv("LS_THR") ? std::atof(std::getenv("LS_THR")) : 0.0;
-    double cur = opt.Length(), best = cur;
-    std::vector<int> best_tour;
-    bool best_is_current = true;
-    while (budget < 0 || kicks < budget) {
+    long long last_improvement = 0;
+    while (p.max_kicks < 0 || kicks < p.max_kicks) {
+      if (stall > 0 && kicks - last_improvement >= stall) break;
       if ((kicks & 15) == 0 && deadline.Expired()) {
         out_of_time = true;
         break;
@@ -509,25 +594,14 @@ double Improve(const Instance& inst, std::vector<int>& tour, const LocalSearchPa
       opt.ClearLog();
       double delta = opt.Kick(rng);
       delta += opt.Descend(nullptr);
-      const double next = cur + delta;
-      if (next < best - eps) {
-        best = next;
-        cur = next;
-        best_is_current = true;
-      } else if (delta <= eps || next < best + thr_f * best / n) {
-        if (best_is_current && next > best + eps) {
-          opt.Undo();
-          best_tour = opt.tour();
-          opt.Redo();
-          best_is_current = false;
-        }
-        cur = next;
-        if (next <= best + eps) best_is_current = true;
-      } else {
+      // Accept if not worse, so the current tour is always the best one. (Accepting slightly
+      // worse tours, up to 0.02..0.2 of a mean edge above the best, measured no better.)
+      if (delta > eps) {
         opt.Undo();
+      } else if (delta < -eps) {
+        last_improvement = kicks;
       }
     }
-    if (!best_is_current) opt.SetTour(best_tour);
   }
   tour = opt.tour();
   if (iterations != nullptr) *iterations = kicks;
@@ -553,6 +627,7 @@ Result LocalSearch::Solve(const Problem& problem, const Options& options) const 
   p.perturb = perturb_;
   p.seed = options.seed;
   p.time_limit = options.time_limit;
+  p.max_kicks = options.max_iterations;
   long long kicks = 0;
   bool timed_out = false;
   try {
