@@ -251,3 +251,34 @@ TEST(TsplibTours, OptimalTourFilesMeasureToThePublishedOptima) {
 
 }  // namespace
 }  // namespace castbench::tour
+
+namespace castbench::tour {
+namespace {
+
+TEST(LocalSearch, WithinOnePercentOfTsplibOptimaUnderAFixedKickBudget) {
+  // A kick budget instead of the wall clock keeps this deterministic on any machine.
+  for (const std::string name : {"kroA100", "ch130", "lin105", "eil101", "a280"}) {
+    const Problem p = Tsplib(name);
+    Options o;
+    o.time_limit = 0;
+    o.max_iterations = 20000;
+    o.seed = 1;
+    const Result r = Solvers().Get("local_search").Solve(p, o);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << name;
+    EXPECT_LT(r.length / PublishedOptimum(name) - 1.0, 0.01) << name << " " << r.length;
+  }
+}
+
+TEST(ExactMethods, AgreeOnOpenPathsBeyondBruteForce) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Problem p = RandomProblem(16, seed, false);
+    const Result hk = Solvers().Get("held_karp").Solve(p, Options{});
+    const Result bb = Solvers().Get("branch_bound").Solve(p, Options{});
+    ASSERT_TRUE(hk.summary.optimal);
+    ASSERT_TRUE(bb.summary.optimal);
+    EXPECT_NEAR(hk.length, bb.length, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace castbench::tour
