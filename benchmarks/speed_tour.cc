@@ -62,7 +62,8 @@ void RegisterTourBenchmarks() {
         tour::Result r;
         for (auto _ : state) {
           r = tour::Solvers().Get(name).Solve(problem, opt);
-          benchmark::DoNotOptimize(r.length);
+          double length = r.length;  // a copy: DoNotOptimize on the member corrupts it (GCC 12)
+          benchmark::DoNotOptimize(length);
         }
         state.counters["length"] = r.length;
         state.counters["optimal"] = r.summary.optimal ? 1 : 0;

@@ -9,8 +9,8 @@ namespace castbench {
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
-using Points2 = std::vector<Vec2>;  // Vector2d/3d are not fixed-size vectorisable: no aligned
-using Points3 = std::vector<Vec3>;  // allocator needed.
+using Points2 = std::vector<Vec2>;  // C++17 aligned new makes std::vector of fixed-size
+using Points3 = std::vector<Vec3>;  // Eigen vectors safe without Eigen's aligned_allocator.
 using Normals3 = std::vector<Vec3>;
 using Isometry3 = Eigen::Isometry3d;  // named T_to_from: T_base_camera maps camera -> base
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdint>
 #include <limits>
+#include <memory>
 
 #include "algorithms/core/timer.h"
 
@@ -44,7 +45,10 @@ Result HeldKarp::Solve(const Problem& problem, const Options& options) const {
   } else {
     const std::size_t full = (std::size_t{1} << m) - 1;
     const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> dp((full + 1) * m, inf);
+    // Uninitialised on purpose: the pull loop writes dp[mask][k] for every k in mask before
+    // any read, and reads only entries with j in mask; skipping the fill saves a pass over
+    // the whole table (168 MB at m = 20).
+    std::unique_ptr<double[]> dp(new double[(full + 1) * m]);
     std::vector<double> d(static_cast<std::size_t>(m) * m);
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b) d[a * m + b] = problem.d(node[a], node[b]);
@@ -62,8 +66,7 @@ Result HeldKarp::Solve(const Problem& problem, const Options& options) const {
         double best_k = inf;
         for (std::size_t js = prev; js != 0; js &= js - 1) {
           const int j = std::countr_zero(js);
-          const double c = row[j] + d[j * m + k];
-          if (c < best_k) best_k = c;
+          best_k = std::min(best_k, row[j] + d[j * m + k]);
         }
         out[k] = best_k;
       }
