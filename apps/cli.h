@@ -35,5 +35,7 @@ void AddListVerb(CLI::App& app);
 void AddPlanVerb(CLI::App& app);
 void AddEvaluateVerb(CLI::App& app);
 void AddReportVerb(CLI::App& app);
+void AddFitCircleVerb(CLI::App& app);
+void AddFitPlaneVerb(CLI::App& app);
 
 }  // namespace castbench::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   cli::AddPlanVerb(app);
   cli::AddEvaluateVerb(app);
   cli::AddReportVerb(app);
+  cli::AddFitCircleVerb(app);
+  cli::AddFitPlaneVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

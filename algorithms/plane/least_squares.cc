@@ -1,0 +1,68 @@
+#include "algorithms/plane/least_squares.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+namespace castbench::plane {
+
+Result FitLeastSquaresPlane(const Points3& points, const std::vector<int>* indices) {
+  Result r;
+  const std::size_t n = indices ? indices->size() : points.size();
+  auto at = [&](std::size_t i) -> const Vec3& {
+    return indices ? points[static_cast<std::size_t>((*indices)[i])] : points[i];
+  };
+  if (n < 3) {
+    r.summary.termination = Termination::kDegenerate;
+    r.summary.message = "a plane needs at least 3 points, got " + std::to_string(n);
+    return r;
+  }
+  // Two passes: the centroid, then the scatter of the centred points.
+  Vec3 c = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) c += at(i);
+  c /= static_cast<double>(n);
+  Vec3 corr = Vec3::Zero();  // a second pass removes the centroid's rounding error
+  for (std::size_t i = 0; i < n; ++i) corr += at(i) - c;
+  c += corr / static_cast<double>(n);
+  // The SVD of the centred points, not the eigenvectors of their scatter matrix: the
+  // singular values keep their relative accuracy (so a collinear cloud is recognised) and the
+  // normal's error grows like 1/gap of singular values, not of their squares.
+  Eigen::MatrixXd centred(static_cast<Eigen::Index>(std::max<std::size_t>(n, 3)), 3);
+  centred.setZero();
+  double extent = 0;  // the largest coordinate magnitude: sets the rounding floor of the input
+  for (std::size_t i = 0; i < n; ++i) {
+    centred.row(static_cast<Eigen::Index>(i)) = (at(i) - c).transpose();
+    extent = std::max(extent, at(i).cwiseAbs().maxCoeff());
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinV);
+  const Vec3 s = svd.singularValues();  // descending
+  // Width across the best line relative to its length (zero for collinear points), and in
+  // absolute terms against the rounding of coordinates as large as `extent`.
+  const double width = s[1] / std::sqrt(static_cast<double>(n));
+  if (!(s[0] > 0) || s[1] < 1e-10 * s[0] || width < 1e-13 * extent) {
+    r.summary.termination = Termination::kDegenerate;
+    r.summary.message = s[0] > 0 ? "points are collinear: the plane is undetermined"
+                                 : "all points are identical: the plane is undetermined";
+    return r;
+  }
+  r.plane.point = c;
+  r.plane.normal = SignConvention(svd.matrixV().col(2).normalized());
+  r.summary.termination = Termination::kOptimal;
+  r.summary.iterations = 0;
+  r.summary.inliers = static_cast<int>(n);
+  double ss = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = r.plane.SignedDistance(at(i));
+    ss += d * d;
+  }
+  r.summary.rms = std::sqrt(ss / static_cast<double>(n));
+  return r;
+}
+
+Result LeastSquares::Fit(const Points3& points, const Options& options) const {
+  Result failed;
+  if (!CheckInput(points, options, &failed)) return failed;
+  return FitLeastSquaresPlane(points);
+}
+
+}  // namespace castbench::plane
