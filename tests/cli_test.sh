@@ -70,6 +70,46 @@ expect 0 'wrote' -- "$BIN" report tour --records "$TMP/e/tour_comparison.jsonl" 
 expect 0 'held_karp' -- cat "$TMP/e/tour_comparison.md"
 expect 0 'wrote' -- "$BIN" report paper --out "$TMP/p"
 expect 0 'Table 3' -- cat "$TMP/p/paper.md"
+# fit-circle / fit-plane: the Gander-Golub-Strebel example, 3D circles, NIST planes.
+printf '1 7\n2 6\n5 8\n7 7\n9 5\n3 7\n' >"$TMP/ggs.xyz"
+printf '1,0,5\n0,1,5\n-1,0,5\n0,-1,5\n0.6,0.8,5\n' >"$TMP/ring.csv"
+printf '0 0\n1 1\n2 2\n3 3\n' >"$TMP/line.xyz"
+printf '0 0 0\n1 1 1\n2 2 2\n3 3 3\n' >"$TMP/line3.xyz"
+printf '0 0\n1 0\n0 nan\n' >"$TMP/nan2.xyz"
+printf '2 2 2\n2 2 2\n2 2 2\n' >"$TMP/same.xyz"
+expect 0 '"circle"' -- "$BIN" list --json
+expect 0 '"least_squares"' -- "$BIN" list --json
+expect 0 'hyper' -- "$BIN" list
+expect 0 'Usage' -- "$BIN" fit-circle --help
+expect 0 'Usage' -- "$BIN" fit-plane --help
+expect 0 '"center": \[\s*4.7397[0-9]*,\s*2.9835[0-9]*\s*\]' -- bash -c "'$BIN' fit-circle --input '$TMP/ggs.xyz' --json | tr -d '\n'"
+expect 0 '"radius": 4.7142' -- "$BIN" fit-circle --input "$TMP/ggs.xyz" --json
+expect 0 '"termination": "converged"' -- "$BIN" fit-circle --input "$TMP/ggs.xyz" --json
+expect 0 '"seconds"' -- "$BIN" fit-circle --input "$TMP/ggs.xyz" --method kasa --json
+expect 0 '"rms"' -- "$BIN" fit-circle --input "$TMP/ggs.xyz" --method ransac --threshold 1 --seed 3 --json
+expect 0 '"normal": \[\s*0.0,\s*0.0,\s*1.0\s*\]' -- bash -c "'$BIN' fit-circle --input '$TMP/ring.csv' --json | tr -d '\n'"
+expect 0 '"radius": (1.0|0.99999999|1.00000000)' -- "$BIN" fit-circle --input "$TMP/ring.csv" --method taubin --json
+expect 0 'radius' -- "$BIN" fit-circle --input "$TMP/ring.csv" --method pratt
+expect 0 '"normal": \[\s*0.737659199497[0-9]*,\s*0.0153064189[0-9]*,\s*-0.674999717731[0-9]*' -- bash -c "'$BIN' fit-plane --input '$DATA/nist/plane/pla1.ds' --json | tr -d '\n'"
+expect 0 '"point"' -- "$BIN" fit-plane --input "$DATA/nist/plane/pla1.ds" --method ransac --threshold 0.2 --json
+expect 0 '"termination": "optimal"' -- "$BIN" fit-plane --input "$TMP/ring.csv" --json
+expect 0 'normal' -- "$BIN" fit-plane --input "$TMP/ring.csv"
+expect 2 'castbench: error: .*collinear' -- "$BIN" fit-circle --input "$TMP/line.xyz"
+expect 2 'castbench: error: .*collinear' -- "$BIN" fit-circle --input "$TMP/line3.xyz" --json
+expect 2 'castbench: error: .*collinear' -- "$BIN" fit-plane --input "$TMP/line3.xyz" --json
+expect 2 'castbench: error: .*identical' -- "$BIN" fit-circle --input "$TMP/same.xyz" --method hyper
+expect 2 'castbench: error: .*at least 3 points' -- "$BIN" fit-circle --input "$TMP/one.xyz"
+expect 2 'castbench: error: .*at least 3 points' -- "$BIN" fit-plane --input "$TMP/one.xyz"
+expect 2 'castbench: error: .*not finite' -- "$BIN" fit-circle --input "$TMP/nan2.xyz"
+expect 2 'castbench: error: .*no points' -- "$BIN" fit-plane --input "$TMP/empty.xyz"
+expect 2 'castbench: error: .*cannot open' -- "$BIN" fit-circle --input "$TMP/missing.xyz"
+expect 2 'castbench: error: .*unknown circle method .*known: geometric' -- "$BIN" fit-circle --input "$TMP/ggs.xyz" --method nope
+expect 2 'castbench: error: .*unknown plane method .*known: least_squares' -- "$BIN" fit-plane --input "$TMP/ring.csv" --method nope
+expect 2 'castbench: error: .*ransac_threshold' -- "$BIN" fit-circle --input "$TMP/ggs.xyz" --threshold -1
+expect 2 'castbench: error' -- "$BIN" fit-circle
+"$BIN" fit-circle --input "$TMP/ggs.xyz" --method ransac --threshold 1 --seed 5 --json | grep -v seconds >"$TMP/c1"
+"$BIN" fit-circle --input "$TMP/ggs.xyz" --method ransac --threshold 1 --seed 5 --json | grep -v seconds >"$TMP/c2"
+expect 0 '' -- cmp "$TMP/c1" "$TMP/c2"
 # Determinism: the same seed gives the same bytes.
 "$BIN" plan --input "$DATA/tsplib/kroA100.tsp" --closed --method local_search --time-limit 0 --seed 4 --json | grep -v seconds >"$TMP/r1"
 "$BIN" plan --input "$DATA/tsplib/kroA100.tsp" --closed --method local_search --time-limit 0 --seed 4 --json | grep -v seconds >"$TMP/r2"
