@@ -211,7 +211,8 @@ TEST(GanderGolubStrebel, GeometricFitReproducesThePublishedCircle) {
     const double res = d.norm() - r.circle.radius;
     g += res * Eigen::Vector3d(-d.x() / d.norm(), -d.y() / d.norm(), -1);
   }
-  EXPECT_LT(g.norm(), 1e-10);
+  std::printf("GGS gradient norm %.3g\n", g.norm());
+  EXPECT_LT(g.norm(), 1e-13);
 }
 
 TEST(CircleRansac, IgnoresOutliers) {
@@ -257,6 +258,8 @@ std::map<std::string, ErrorStats> RunTrials(double arc, int n, double sigma, int
                                             const std::string& stream) {
   std::map<std::string, ErrorStats> stats;
   const Circle2 truth{Vec2(20, -10), 5};
+  std::printf("arc %.0f deg, r = %.0f mm, %d points, sigma = %.3f mm, %d trials:\n",
+              arc * 180 / M_PI, truth.radius, n, sigma, trials);
   for (int t = 0; t < trials; ++t) {
     Rng rng(DeriveSeed(17, stream, static_cast<std::uint64_t>(t)));
     const Points2 clean = ArcPoints(rng, truth, n, arc, rng.Uniform(0, 2 * M_PI), 0.0, true);
@@ -296,12 +299,12 @@ std::map<std::string, ErrorStats> RunTrials(double arc, int n, double sigma, int
 }
 
 TEST(CircleStatistics, GeometricAndHyperReachTheKcrBoundOnFullCircles) {
-  std::printf("full circle, r = 5 mm, 40 points, sigma = 0.05 mm, 500 trials:\n");
   const auto stats = RunTrials(2 * M_PI, 40, 0.05, 500, "kcr_full");
   for (const std::string name : {"geometric", "hyper"}) {
     const ErrorStats& s = stats.at(name);
     EXPECT_EQ(s.failures, 0) << name;
-    // 500 trials estimate an MSE to about ±6 % (chi-square, ~2 degrees of freedom each).
+    // 500 trials estimate an MSE to about ±5 % (centre) and ±6 % (radius); with 5000 trials
+    // every ratio here came out at 1.00 ± 0.01.
     EXPECT_GT(s.center_ratio(), 0.85) << name;
     EXPECT_LT(s.center_ratio(), 1.3) << name;
     EXPECT_GT(s.radius_ratio(), 0.85) << name;
@@ -310,7 +313,6 @@ TEST(CircleStatistics, GeometricAndHyperReachTheKcrBoundOnFullCircles) {
 }
 
 TEST(CircleStatistics, KasaIsBiasedOnShortArcs) {
-  std::printf("arc 60 deg, r = 5 mm, 40 points, sigma = 0.05 mm, 500 trials:\n");
   const auto stats = RunTrials(M_PI / 3, 40, 0.05, 500, "kcr_arc60");
   const ErrorStats& kasa = stats.at("kasa");
   const ErrorStats& geo = stats.at("geometric");
