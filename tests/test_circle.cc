@@ -312,6 +312,23 @@ TEST(CircleStatistics, GeometricAndHyperReachTheKcrBoundOnFullCircles) {
   }
 }
 
+// The radius biases to O(σ²) on a full circle, uniform angles (Al-Sharadqah & Chernov 2009,
+// section 7; Berman 1989 for the geometric fit): geometric σ²/(2r), Kasa and Taubin σ²/r,
+// Pratt 2σ²/r, hyper 0. They tell the algebraic fits apart where their variances agree.
+TEST(CircleStatistics, RadiusBiasesMatchTheSecondOrderTheory) {
+  const double sigma = 0.1, r = 5;
+  const int trials = 10000;
+  const auto stats = RunTrials(2 * M_PI, 40, sigma, trials, "bias_full");
+  const double s2r = sigma * sigma / r;
+  const std::map<std::string, double> theory = {
+      {"geometric", s2r / 2}, {"kasa", s2r}, {"taubin", s2r}, {"pratt", 2 * s2r}, {"hyper", 0}};
+  for (const auto& [name, expected] : theory) {
+    const ErrorStats& s = stats.at(name);
+    const double resolution = std::sqrt(s.radius_mse / trials);  // sd of the mean error
+    EXPECT_NEAR(s.radius_bias, expected, 4 * resolution) << name;
+  }
+}
+
 TEST(CircleStatistics, KasaIsBiasedOnShortArcs) {
   const auto stats = RunTrials(M_PI / 3, 40, 0.05, 500, "kcr_arc60");
   const ErrorStats& kasa = stats.at("kasa");
