@@ -172,6 +172,35 @@ TEST_P(CircleConformance, ExactRecoveryIn3D) {
   }
 }
 
+TEST_P(CircleConformance, NoisyRingIn3DIsInvariantUnderRigidMotion) {
+  Rng rng(DeriveSeed(6, "circle_3d_motion"));
+  Points3 ring;
+  for (int i = 0; i < 80; ++i) {
+    const double phi = rng.Uniform(0, 2 * M_PI);
+    ring.push_back(Vec3(5 * std::cos(phi), 5 * std::sin(phi), 0) +
+                   0.02 * Vec3(rng.Normal(), rng.Normal(), rng.Normal()));
+  }
+  const Result3 a = Fit3D(GetParam(), ring, Options{});
+  ASSERT_TRUE(IsUsable(a.summary.termination)) << a.summary.message;
+  EXPECT_NEAR(std::abs(a.circle.normal.z()), 1.0, 1e-3);
+  EXPECT_NEAR(a.circle.radius, 5.0, 0.02);
+  for (double offset : {0.0, 1e3, 1e5}) {
+    Isometry3 t = Isometry3::Identity();
+    t.linear() = Eigen::AngleAxisd(rng.Uniform(0, 2 * M_PI), RandomUnit(rng)).toRotationMatrix();
+    t.translation() = offset * RandomUnit(rng);
+    Points3 moved;
+    for (const auto& p : ring) moved.push_back(t * p);
+    const Result3 b = Fit3D(GetParam(), moved, Options{});
+    ASSERT_TRUE(IsUsable(b.summary.termination)) << b.summary.message;
+    const double tol = 1e-10 + 1e-13 * offset;
+    SCOPED_TRACE("offset " + std::to_string(offset));
+    EXPECT_LT((b.circle.center - t * a.circle.center).norm(), tol);
+    EXPECT_NEAR(b.circle.radius, a.circle.radius, tol);
+    EXPECT_NEAR(std::abs(b.circle.normal.dot(t.linear() * a.circle.normal)), 1.0, 1e-12);
+    EXPECT_NEAR(b.summary.rms, a.summary.rms, tol);
+  }
+}
+
 TEST_P(CircleConformance, DegenerateInputIn3D) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::pair<std::string, Points3>> cases = {
@@ -213,6 +242,16 @@ TEST(GanderGolubStrebel, GeometricFitReproducesThePublishedCircle) {
   }
   std::printf("GGS gradient norm %.3g\n", g.norm());
   EXPECT_LT(g.norm(), 1e-13);
+}
+
+TEST(GeometricCircle, IterationLimitIsReportedWithTheBestCircle) {
+  const Points2 pts = {Vec2(1, 7), Vec2(2, 6), Vec2(5, 8), Vec2(7, 7), Vec2(9, 5), Vec2(3, 7)};
+  Options o;
+  o.max_iterations = 1;
+  const Result r = Fitters().Get("geometric").Fit(pts, o);
+  EXPECT_EQ(r.summary.termination, Termination::kMaxIterations);
+  EXPECT_TRUE(Finite(r));
+  EXPECT_GT(r.circle.radius, 0);
 }
 
 TEST(CircleRansac, IgnoresOutliers) {
