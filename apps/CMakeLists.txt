@@ -1,4 +1,4 @@
 add_executable(castbench main.cc cli.cc verb_list.cc verb_plan.cc verb_evaluate.cc
-  verb_report.cc)
+  verb_report.cc verb_generate.cc)
 target_link_libraries(castbench PRIVATE castbench_tour castbench_datasets castbench_reports
-  castbench_accuracy CLI11::CLI11 nlohmann_json::nlohmann_json castbench_warnings)
+  castbench_accuracy castbench_cloud_io castbench_generators CLI11::CLI11 nlohmann_json::nlohmann_json castbench_warnings)

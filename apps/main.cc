@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   cli::AddPlanVerb(app);
   cli::AddEvaluateVerb(app);
   cli::AddReportVerb(app);
+  cli::AddGenerateVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -3,6 +3,7 @@
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
+#include "generators/scenes.h"
 
 namespace castbench::cli {
 
@@ -20,7 +21,7 @@ Json FamilyJson(const R& registry) {
 }  // namespace
 
 void AddListVerb(CLI::App& app) {
-  auto* cmd = app.add_subcommand("list", "List the method families, their methods and datasets");
+  auto* cmd = app.add_subcommand("list", "List the method families, their methods, datasets and scenes");
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([json] {
@@ -29,8 +30,17 @@ void AddListVerb(CLI::App& app) {
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});
     }
+    Json scenes = Json::array();
+    for (const auto& s : generators::Scenes()) {
+      Json params = Json::array();
+      for (const auto& p : s.params) {
+        params.push_back({{"key", p.key}, {"default", p.value}, {"min", p.min}, {"max", p.max},
+                          {"integer", p.integer}, {"description", p.help}});
+      }
+      scenes.push_back({{"name", s.name}, {"description", s.description}, {"params", params}});
+    }
     if (*json) {
-      PrintJson({{"families", families}, {"datasets", datasets}});
+      PrintJson({{"families", families}, {"datasets", datasets}, {"scenes", scenes}});
       return;
     }
     for (const auto& f : families) {
@@ -44,6 +54,15 @@ void AddListVerb(CLI::App& app) {
     for (const auto& d : datasets) {
       std::cout << "  " << d["name"].get<std::string>() << " (" << d["family"].get<std::string>()
                 << ") — " << d["description"].get<std::string>() << "\n";
+    }
+    std::cout << "scenes (castbench generate --scene NAME [--param key=value]):\n";
+    for (const auto& s : scenes) {
+      std::cout << "  " << s["name"].get<std::string>() << " — "
+                << s["description"].get<std::string>() << "\n    params:";
+      for (const auto& p : s["params"]) {
+        std::cout << " " << p["key"].get<std::string>() << "=" << p["default"].get<double>();
+      }
+      std::cout << "\n";
     }
   });
 }

@@ -1,0 +1,192 @@
+#include "generators/depth_camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "algorithms/core/rng.h"
+
+namespace castbench::generators {
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// Dropout probability for an incidence angle with cosine c.
+double GrazingDrop(const CameraModel& cam, double c) {
+  const double a = std::acos(std::clamp(c, -1.0, 1.0)) / kDeg;
+  if (a <= cam.grazing_start) return 0;
+  if (a >= cam.grazing_max) return 1;
+  return (a - cam.grazing_start) / (cam.grazing_max - cam.grazing_start);
+}
+
+struct RowContext {
+  const Part* part;
+  const Background* table;
+  const CameraModel* cam;
+  const std::vector<MultipathCluster>* clusters;
+  Isometry3 T;
+  Vec3 projector;
+  std::uint64_t seed;
+  Scan* scan;
+};
+
+void ScanRow(const RowContext& c, int row) {
+  const CameraModel& cam = *c.cam;
+  const Part& part = *c.part;
+  Rng rng(DeriveSeed(c.seed, "row", static_cast<std::uint64_t>(row)));
+  const Vec3 o = c.T.translation();
+  const Eigen::Matrix3d R = c.T.linear();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const double footprint = 1.0 / cam.K.fx;  // point spacing per mm of depth
+  for (int col = 0; col < cam.K.width; ++col) {
+    const std::size_t idx = static_cast<std::size_t>(row) * cam.K.width + col;
+    const Vec3 dir_cam((col + 0.5 - cam.K.cx) / cam.K.fx, (row + 0.5 - cam.K.cy) / cam.K.fy, 1.0);
+    const double dir_len = dir_cam.norm();
+    const Vec3 d = R * (dir_cam / dir_len);
+    // Every pixel draws the same number of variates, so streams never depend on geometry.
+    const double u_drop = rng.Uniform(), u_drop_p = rng.Uniform(), u_out = rng.Uniform();
+    const double u_out_t = rng.Uniform(), u_mp = rng.Uniform(), u_mp_t = rng.Uniform();
+    const double gauss = rng.Normal();
+    const double tmax = cam.z_far * dir_len * 1.5;
+    Hit hit;
+    double t = std::numeric_limits<double>::infinity();
+    bool on_part = part.RayCast(o, d, 0.0, tmax, &hit);
+    if (on_part) t = hit.t;
+    Vec3 n = Vec3::Zero();
+    if (c.table->present) {
+      const double dn = d.dot(c.table->normal);
+      if (dn < 0) {
+        const double tt = (c.table->point - o).dot(c.table->normal) / dn;
+        if (tt > 0 && tt < t) {
+          t = tt;
+          on_part = false;
+          n = c.table->normal;
+        }
+      }
+    }
+    float x = nan, y = nan, z = nan;
+    std::int32_t label = -1;
+    std::uint8_t border = 0;
+    bool valid = std::isfinite(t);
+    double depth = t / dir_len;
+    Vec3 p = o + t * d;
+    if (valid) valid = depth >= cam.z_near && depth <= cam.z_far;
+    if (valid && on_part) n = part.Normal(hit, p);
+    if (valid) valid = u_drop >= GrazingDrop(cam, -d.dot(n));
+    if (valid) {
+      // The projector must light the point: not shadowed, not grazing.
+      const Vec3 q = p - c.projector;
+      const double L = q.norm();
+      const Vec3 dp = q / L;
+      valid = u_drop_p >= GrazingDrop(cam, -dp.dot(n));
+      Hit block;
+      if (valid && part.RayCast(c.projector, dp, 0.0, L - 1e-3, &block)) valid = false;
+    }
+    PointKind kind = PointKind::kInvalid;
+    if (valid) {
+      kind = on_part ? PointKind::kPart : PointKind::kBackground;
+      if (on_part) {
+        label = hit.surface;
+        border = part.BorderDistance(hit, p) <= depth * footprint ? 1 : 0;
+      }
+      double zn = depth + DepthSigma(cam, depth) * gauss;
+      if (u_out < cam.outlier_rate) {
+        zn = depth + (2 * u_out_t - 1) * cam.outlier_range;
+        label = -1;
+        border = 0;
+        kind = PointKind::kOutlier;
+      }
+      const Vec3 pc = dir_cam * zn;
+      x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()), z = static_cast<float>(pc.z());
+    }
+    // Multiple reflections inside bores: the pixel reports a point floating in the void.
+    for (const auto& m : *c.clusters) {
+      const Vec3 oc = m.center - o;
+      const double tc = oc.dot(d);
+      const double miss2 = oc.squaredNorm() - tc * tc;
+      if (tc <= 0 || miss2 >= m.radius * m.radius || tc > t) continue;
+      if (u_mp >= cam.multipath_fill) break;
+      const double half = std::sqrt(m.radius * m.radius - miss2);
+      const double tm = tc + (2 * u_mp_t - 1) * half;
+      const Vec3 pc = dir_cam * (tm / dir_len);
+      x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()), z = static_cast<float>(pc.z());
+      label = -1;
+      border = 0;
+      valid = true;
+      kind = PointKind::kMultipath;
+      break;
+    }
+    Scan& s = *c.scan;
+    s.xyz[idx] = Eigen::Vector3f(x, y, z);
+    s.surface[idx] = label;
+    s.boundary[idx] = border;
+    s.kind[idx] = kind;
+  }
+}
+
+}  // namespace
+
+double DepthSigma(const CameraModel& cam, double z) {
+  const double r = z / cam.working_distance;
+  return cam.noise * r * r;
+}
+
+std::vector<MultipathCluster> DrawMultipathClusters(const Part& part, const CameraModel& cam,
+                                                     std::uint64_t seed) {
+  std::vector<MultipathCluster> out;
+  if (cam.multipath_clusters <= 0) return out;
+  Rng rng(seed);
+  for (const Hole& h : part.holes()) {
+    if (h.depth < h.diameter) continue;
+    const double whole = std::floor(cam.multipath_clusters);
+    const int count = static_cast<int>(whole) + (rng.Uniform() < cam.multipath_clusters - whole);
+    const double r = h.diameter / 2;
+    const Eigen::Matrix3d F = FrameFromZ(h.axis);
+    for (int k = 0; k < count; ++k) {
+      const double along = rng.Uniform(0.25, 0.85) * h.depth;
+      const double rho = 0.5 * r * std::sqrt(rng.Uniform());
+      const double phi = rng.Uniform(0, 2 * 3.14159265358979323846);
+      MultipathCluster m;
+      m.center = h.center - along * h.axis + rho * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
+      m.radius = std::min(cam.multipath_radius, 0.3 * r);
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
+Scan ScanPart(const Part& part, const Background& table, const CameraModel& cam,
+              const Isometry3& T_base_camera, std::uint64_t seed, int threads) {
+  Scan scan;
+  scan.width = cam.K.width;
+  scan.height = cam.K.height;
+  scan.T_base_camera = T_base_camera;
+  const std::size_t n = static_cast<std::size_t>(scan.width) * scan.height;
+  scan.xyz.resize(n);
+  scan.surface.assign(n, -1);
+  scan.boundary.assign(n, 0);
+  scan.kind.assign(n, PointKind::kInvalid);
+  const auto clusters = DrawMultipathClusters(part, cam, DeriveSeed(seed, "multipath"));
+  RowContext ctx{&part, &table, &cam, &clusters, T_base_camera,
+                 T_base_camera * Vec3(cam.baseline, 0, 0), seed, &scan};
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, scan.height);
+  auto work = [&](int k) {
+    for (int row = k; row < scan.height; row += threads) ScanRow(ctx, row);
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (PointKind k : scan.kind) {
+    scan.valid += k != PointKind::kInvalid;
+    scan.on_part += k == PointKind::kPart;
+    scan.background += k == PointKind::kBackground;
+    scan.artefacts += k == PointKind::kOutlier || k == PointKind::kMultipath;
+  }
+  return scan;
+}
+
+}  // namespace castbench::generators

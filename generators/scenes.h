@@ -1,0 +1,80 @@
+// Synthetic castings with exact ground truth, scanned by the structured-light camera model:
+//  paper-specimen   the multi-target specimen of the paper's Figure 16: a plate with 9
+//                   through-holes of 8 mm laid out as Table 1's theoretical centres.
+//  paper-cylinders  the Table 2 theoretical cylinder (axis point, direction, r = 156.734),
+//                   scanned 5 times from the robot: each scan a partial arc.
+//  casting          an irregular porous casting: flange and cylindrical body with deep narrow
+//                   bores close together (inner cylinders), outer cylindrical faces, and holes
+//                   on planar and curved faces.
+// Scenes are parametric (--param key=value) and seeded; the seed only drives the camera's
+// noise and artefacts, the geometry follows the parameters.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "algorithms/core/types.h"
+#include "generators/depth_camera.h"
+#include "generators/part.h"
+#include "generators/robot_poses.h"
+
+namespace castbench::generators {
+
+struct SceneParam {
+  std::string key;
+  double value = 0;  // default
+  double min = 0, max = 0;
+  bool integer = false;
+  std::string help;
+};
+
+struct SceneInfo {
+  std::string name, description;
+  std::vector<SceneParam> params;
+};
+
+const std::vector<SceneInfo>& Scenes();
+const SceneInfo* FindScene(const std::string& name);
+
+using SceneParams = std::map<std::string, double>;
+
+// The scene's defaults with `overrides` (key, value text) applied. Throws
+// std::invalid_argument naming the key for an unknown key, a non-number or a value out of range.
+SceneParams ResolveParams(const SceneInfo& scene,
+                          const std::vector<std::pair<std::string, std::string>>& overrides);
+
+struct SceneSetup {
+  std::string name;
+  SceneParams params;
+  Part part;
+  Background table;
+  CameraModel camera;
+  Isometry3 T_flange_camera = Isometry3::Identity();
+  std::vector<RobotView> views;
+};
+
+// Throws std::invalid_argument for an unknown scene or inconsistent parameters (holes that
+// do not fit, for instance).
+SceneSetup BuildScene(const std::string& name, const SceneParams& params);
+
+struct SceneScans {
+  SceneSetup setup;
+  std::uint64_t seed = 0;
+  std::vector<Scan> scans;  // one per view, camera coordinates
+};
+
+// Scan i draws from DeriveSeed(seed, name, i).
+SceneScans GenerateScene(SceneSetup setup, std::uint64_t seed, int threads = 0);
+
+// The valid points of every scan in base coordinates, with their labels.
+struct Spliced {
+  Points3 points;
+  std::vector<std::int32_t> surface;
+  std::vector<std::uint8_t> boundary;
+};
+Spliced Splice(const SceneScans& s);
+
+}  // namespace castbench::generators
