@@ -204,8 +204,10 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
   }
   if (format.empty()) throw FormatError(path, 0, "no 'format' line");
   const Element* vertex = nullptr;
+  const Element* grid = nullptr;  // organised clouds: one list of 0 or 1 vertex per pixel
   for (const auto& e : elements) {
     if (e.name == "vertex") vertex = &e;
+    if (e.name == "range_grid") grid = &e;
   }
   if (!vertex) throw FormatError(path, 0, "no 'element vertex'");
   for (const char* axis : {"x", "y", "z"}) {
@@ -218,7 +220,7 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
   if (format != "ascii") {
     // Walk the elements: scalar-only ones by stride, list-carrying ones entry by entry.
     const bool big = format == "binary_big_endian";
-    std::size_t pos = 0;
+    std::size_t pos = 0, grid_vertices = 0;
     for (const auto& e : elements) {
       if (!e.list) {
         pos += e.count * e.stride;
@@ -236,6 +238,22 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
           if (big) std::reverse(raw, raw + p.count_size);
           std::uint64_t count = 0;
           std::memcpy(&count, raw, p.count_size);  // little-endian host
+          if (e.name == "range_grid" && pos + p.count_size + count * p.size <= bytes) {
+            // An organised cloud: each pixel lists 0 or 1 vertex, in increasing order.
+            if (count > 1) throw FormatError(path, 0, "range_grid entry " + std::to_string(i) + " lists " + std::to_string(count) + " vertices");
+            if (count == 1) {
+              unsigned char iraw[8] = {0};
+              std::memcpy(iraw, text.data() + data + pos + p.count_size, p.size);
+              if (big) std::reverse(iraw, iraw + p.size);
+              std::uint64_t index = 0;
+              std::memcpy(&index, iraw, p.size);
+              if (index != grid_vertices) {
+                throw FormatError(path, 0, "range_grid entry " + std::to_string(i) + " points to vertex " +
+                                               std::to_string(index) + ", expected " + std::to_string(grid_vertices));
+              }
+              ++grid_vertices;
+            }
+          }
           pos += p.count_size + count * p.size;
         }
         if (pos > bytes) break;
@@ -247,10 +265,14 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
                                      " bytes but the header declares " +
                                      (pos > bytes ? "more (truncated?)" : std::to_string(pos) + " (trailing data)"));
     }
-    return vertex->count;
+    if (grid && grid_vertices != vertex->count) {
+      throw FormatError(path, 0, "range_grid lists " + std::to_string(grid_vertices) + " vertices but the header declares " +
+                                     std::to_string(vertex->count));
+    }
+    return grid ? grid->count : vertex->count;
   }
   // ascii: each element line must carry exactly its properties, as numbers.
-  std::size_t pos = data;
+  std::size_t pos = data, grid_vertices = 0;
   long lno = line_no + 2;
   for (const auto& e : elements) {
     for (std::size_t i = 0; i < e.count; ++i, ++lno) {
@@ -260,7 +282,16 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
       }
       std::size_t eol = text.find('\n', pos);
       if (eol == std::string::npos) eol = text.size();
-      if (!e.list) {
+      if (&e == grid) {
+        std::istringstream ls(text.substr(pos, eol - pos));
+        long long count = -1, index = -1;
+        ls >> count;
+        if (count == 1) ls >> index;
+        if (!ls || count < 0 || count > 1 || (count == 1 && index != static_cast<long long>(grid_vertices))) {
+          throw FormatError(path, lno, "bad range_grid entry");
+        }
+        grid_vertices += static_cast<std::size_t>(count);
+      } else if (!e.list) {
         std::istringstream ls(text.substr(pos, eol - pos));
         std::string tok;
         std::size_t fields = 0;
@@ -283,7 +314,11 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
       throw FormatError(path, lno, "trailing data after the declared elements");
     }
   }
-  return vertex->count;
+  if (grid && grid_vertices != vertex->count) {
+    throw FormatError(path, 0, "range_grid lists " + std::to_string(grid_vertices) +
+                                   " vertices but the header declares " + std::to_string(vertex->count));
+  }
+  return grid ? grid->count : vertex->count;
 }
 
 // Checks a PCD header: POINTS = WIDTH * HEIGHT and the data size; returns POINTS.
@@ -343,7 +378,8 @@ std::size_t CheckPcd(const std::string& text, const std::string& path) {
   for (std::size_t k = 0; k < nfields; ++k) stride += sizes[k] * (k < counts.size() ? counts[k] : 1);
   const std::size_t bytes = pos <= text.size() ? text.size() - pos : 0;
   if (data == "binary") {
-    if (bytes != points * stride) {
+    // PCL pads binary files; only a short file is an error.
+    if (bytes < points * stride) {
       throw FormatError(path, 0, "binary data holds " + std::to_string(bytes) + " bytes but " +
                                      std::to_string(points) + " points need " + std::to_string(points * stride) +
                                      (bytes < points * stride ? " (truncated?)" : ""));
