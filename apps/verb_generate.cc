@@ -1,6 +1,8 @@
 // castbench generate --scene NAME --seed N --out DIR [--param key=value ...]: a synthetic
 // casting scanned by the structured-light camera model; writes DIR/scan_NNN.ply (organised,
 // camera coordinates), DIR/spliced.ply (all scans in base coordinates) and DIR/truth.json.
+#include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,7 +19,7 @@ namespace castbench::cli {
 namespace {
 
 struct GenerateArgs {
-  std::string scene, out, format = "ply";
+  std::string scene, out, format = "ply", seed_text;
   std::uint64_t seed = 0;
   std::vector<std::string> params;
   int threads = 0;
@@ -43,7 +45,20 @@ void Write(const std::string& path, const datasets::CloudFile& c, const std::str
   }
 }
 
-void RunGenerate(const GenerateArgs& a) {
+// A non-negative decimal integer that fits 64 bits (CLI11 would wrap "-1").
+std::uint64_t ParseSeed(const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || *end != '\0' ||
+      errno == ERANGE) {
+    throw UsageError("--seed expects a non-negative integer below 2^64, found '" + text + "'");
+  }
+  return v;
+}
+
+void RunGenerate(GenerateArgs a) {
+  a.seed = ParseSeed(a.seed_text);
   const generators::SceneInfo* info = generators::FindScene(a.scene);
   if (!info) {
     std::string known;
@@ -121,7 +136,8 @@ void AddGenerateVerb(CLI::App& app) {
       "generate", "Scan a synthetic casting with the depth-camera model; write PLY + truth.json");
   auto a = std::make_shared<GenerateArgs>();
   cmd->add_option("--scene", a->scene, "Scene name (see 'castbench list')")->required();
-  cmd->add_option("--seed", a->seed, "Seed of the camera noise and artefacts")->required();
+  cmd->add_option("--seed", a->seed_text, "Seed of the camera noise and artefacts (0..2^64-1)")
+      ->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--param", a->params, "Scene parameter key=value (repeatable)");
   cmd->add_option("--format", a->format, "Cloud files: ply (binary), ply-ascii or pcd")

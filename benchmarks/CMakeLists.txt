@@ -9,8 +9,9 @@ target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbenc
 
 if(CASTBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(castbench_speed speed_main.cc speed_tour.cc)
+  add_executable(castbench_speed speed_main.cc speed_tour.cc speed_generate.cc)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_datasets
+    castbench_generators castbench_cloud_io
     benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

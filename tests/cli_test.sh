@@ -75,5 +75,30 @@ expect 0 'Table 3' -- cat "$TMP/p/paper.md"
 "$BIN" plan --input "$DATA/tsplib/kroA100.tsp" --closed --method local_search --time-limit 0 --seed 4 --json | grep -v seconds >"$TMP/r2"
 expect 0 '' -- cmp "$TMP/r1" "$TMP/r2"
 
+# generate: scenes, parameters, files; the same seed gives the same bytes, another seed others.
+SMALL="--param width=160 --param height=128 --param spacing=1.2"
+expect 0 'paper-specimen' -- "$BIN" list
+expect 0 '"scenes"' -- "$BIN" list --json
+expect 0 'Usage' -- "$BIN" generate --help
+expect 0 '"holes": 9' -- "$BIN" generate --scene paper-specimen --seed 3 --out "$TMP/g1" $SMALL --json
+expect 0 '' -- test -s "$TMP/g1/scan_000.ply" -a -s "$TMP/g1/spliced.ply" -a -s "$TMP/g1/truth.json"
+expect 0 '"diameter": 8' -- cat "$TMP/g1/truth.json"
+"$BIN" generate --scene paper-specimen --seed 3 --out "$TMP/g2" $SMALL --threads 1 >/dev/null
+"$BIN" generate --scene paper-specimen --seed 4 --out "$TMP/g3" $SMALL >/dev/null
+expect 0 '' -- cmp "$TMP/g1/scan_000.ply" "$TMP/g2/scan_000.ply"
+expect 0 '' -- cmp "$TMP/g1/truth.json" "$TMP/g2/truth.json"
+expect 1 'differ' -- cmp "$TMP/g1/scan_000.ply" "$TMP/g3/scan_000.ply"
+expect 0 'scan_004.ply' -- "$BIN" generate --scene paper-cylinders --seed 1 --out "$TMP/g4" $SMALL
+expect 0 'scan_000.pcd' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g5" $SMALL --param views=1 --format pcd
+expect 0 'scan_000.ply' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g6" $SMALL --param views=1 --format ply-ascii
+expect 2 'castbench: error: .*unknown scene .nope.*known: paper-specimen' -- "$BIN" generate --scene nope --seed 1 --out "$TMP/g7"
+expect 2 'castbench: error: .*unknown parameter .colour.' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g7" --param colour=3
+expect 2 'castbench: error: .*noise expects a number' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g7" --param noise=abc
+expect 2 'castbench: error: .*outside' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g7" --param spacing=-1
+expect 2 'castbench: error: .*key=value' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g7" --param spacing
+expect 2 'castbench: error: .*do not fit' -- "$BIN" generate --scene paper-specimen --seed 1 --out "$TMP/g7" --param holes=49 --param hole_diameter=30
+expect 2 'castbench: error' -- "$BIN" generate --scene casting --seed -1 --out "$TMP/g7"
+expect 2 'castbench: error' -- "$BIN" generate --scene casting --out "$TMP/g7"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
