@@ -1,6 +1,7 @@
 #include "generators/scenes.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -31,10 +32,10 @@ std::vector<SceneInfo> MakeScenes() {
   std::vector<SceneInfo> s;
   {
     SceneInfo i{"paper-specimen",
-                "plate with 9 through-holes of 8 mm at Table 1's centres (Figure 16; ~920k points)",
+                "plate with 9 through-holes of 8 mm, 3 x 3 over Table 1's area (Figure 16; ~920k points)",
                 CommonParams(0, 1)};
     i.params.push_back({"hole_diameter", 8, 0.5, 30, false, "through-hole diameter, mm"});
-    i.params.push_back({"holes", 9, 0, 49, true, "number of holes (9: Table 1 layout, else a grid)"});
+    i.params.push_back({"holes", 9, 0, 49, true, "number of holes (in a grid)"});
     i.params.push_back({"thickness", 12, 1, 100, false, "plate thickness, mm"});
     s.push_back(i);
   }
@@ -85,11 +86,17 @@ CameraModel CameraFrom(const SceneParams& p) {
   return cam;
 }
 
-// Table 1's theoretical hole centres (robot base coordinates, mm).
-const double kTable1[9][3] = {
-    {-223.43, -1292.76, 681.04}, {-222.77, -1371.22, 679.28}, {-226.87, -1331.35, 680.37},
-    {-148.65, -1375.94, 681.78}, {-153.80, -1336.65, 682.35}, {-207.55, -1388.83, 682.54},
-    {-233.10, -1331.07, 675.42}, {-159.67, -1340.16, 674.65}, {-161.58, -1300.53, 675.52}};
+// The centroid of Table 1's theoretical hole centres (robot base coordinates, mm). The nine
+// centres themselves are not a usable layout on one plate: holes 3/7 and 5/8 lie 6.2 and
+// 6.8 mm apart (8 mm holes would merge) at heights 5-8 mm apart, so the specimen is a regular
+// 3 x 3 pattern over the same area, centred there.
+const Vec3 kTable1Centroid(-193.047, -1340.946, 680.0);
+
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 std::vector<std::string> BoxFaces(const std::string& n) {
   return {n + "/-x", n + "/+x", n + "/-y", n + "/+y", n + "/bottom", n + "/top"};
@@ -97,11 +104,9 @@ std::vector<std::string> BoxFaces(const std::string& n) {
 
 void BuildSpecimen(SceneSetup& s) {
   const auto& p = s.params;
-  // The plate: 165 x 128 mm, top face at z = 680 under Table 1's centroid.
-  Vec3 c = Vec3::Zero();
-  for (const auto& h : kTable1) c += Vec3(h[0], h[1], 0);
-  c /= 9;
-  const double top = 680.0, th = Get(p, "thickness");
+  // The plate: 165 x 128 x 12 mm, top face at z = 680 under Table 1's centroid.
+  Vec3 c = kTable1Centroid;
+  const double top = c.z(), th = Get(p, "thickness");
   const double hx = 82.5, hy = 64.0;
   c.z() = top - th / 2;
   s.part.AddSolid(Primitive::Box(c, Eigen::Matrix3d::Identity(), Vec3(hx, hy, th / 2)),
@@ -110,22 +115,20 @@ void BuildSpecimen(SceneSetup& s) {
   const int n = static_cast<int>(Get(p, "holes"));
   const double dia = Get(p, "hole_diameter");
   std::vector<Vec3> centers;
-  if (n == 9) {
-    for (const auto& h : kTable1) centers.emplace_back(h[0], h[1], top);
-  } else if (n > 0) {
+  if (n > 0) {
+    // A grid of `n` holes, 12 mm margin to the plate's edges.
     const int cols = static_cast<int>(std::ceil(std::sqrt(n)));
     const int rows = (n + cols - 1) / cols;
     const double px = 2 * (hx - 12) / cols, py = 2 * (hy - 12) / rows;
     if (px < dia + 2 || py < dia + 2) {
-      throw std::invalid_argument("holes=" + std::to_string(n) + " of diameter " +
-                                  std::to_string(dia) + " mm do not fit on the plate");
+      throw std::invalid_argument("holes=" + std::to_string(n) + " of diameter " + Fmt(dia) +
+                                  " mm do not fit on the 165 x 128 mm plate");
     }
     for (int k = 0; k < n; ++k) {
       centers.emplace_back(c.x() - hx + 12 + (k % cols + 0.5) * px,
-                           c.y() - hy + 12 + (k / cols + 0.5) * py, top);
+                           c.y() + hy - 12 - (k / cols + 0.5) * py, top);
     }
   }
-  if (n == 9 && dia > 30) throw std::invalid_argument("hole_diameter too large for the layout");
   for (std::size_t k = 0; k < centers.size(); ++k) {
     s.part.AddHole("hole" + std::to_string(k + 1), centers[k], Vec3::UnitZ(), dia, th, true,
                    top_face);
@@ -180,8 +183,8 @@ void BuildCasting(SceneSetup& s) {
   const double dia = Get(p, "hole_diameter");
   const int holes = static_cast<int>(Get(p, "holes"));
   if (holes > 0 && 2 * kPi * 80 / holes < dia + 3) {
-    throw std::invalid_argument(std::to_string(holes) + " flange holes of diameter " +
-                                std::to_string(dia) + " mm do not fit");
+    throw std::invalid_argument(std::to_string(holes) + " flange holes of diameter " + Fmt(dia) +
+                                " mm do not fit");
   }
   if (dia > 18) throw std::invalid_argument("hole_diameter > 18 mm does not fit the flange");
   for (int k = 0; k < holes; ++k) {
@@ -265,8 +268,7 @@ SceneParams ResolveParams(const SceneInfo& scene,
     }
     if (v < info->min || v > info->max) {
       throw std::invalid_argument("parameter " + key + "=" + text + " is outside [" +
-                                  std::to_string(info->min) + ", " + std::to_string(info->max) +
-                                  "]");
+                                  Fmt(info->min) + ", " + Fmt(info->max) + "]");
     }
     out[key] = v;
   }

@@ -1,6 +1,6 @@
 // Synthetic castings with exact ground truth, scanned by the structured-light camera model:
 //  paper-specimen   the multi-target specimen of the paper's Figure 16: a plate with 9
-//                   through-holes of 8 mm laid out as Table 1's theoretical centres.
+//                   through-holes of 8 mm, 3 x 3 over the area of Table 1's centres.
 //  paper-cylinders  the Table 2 theoretical cylinder (axis point, direction, r = 156.734),
 //                   scanned 5 times from the robot: each scan a partial arc.
 //  casting          an irregular porous casting: flange and cylindrical body with deep narrow

@@ -200,7 +200,7 @@ TEST(Scenes, SpecimenMatchesThePaper) {
     EXPECT_TRUE(h.through);
     EXPECT_NEAR(h.axis.z(), 1, 1e-12);
   }
-  EXPECT_NEAR(holes[0].center.x(), -223.43, 1e-9);  // Table 1, hole 1
+  EXPECT_NEAR(holes[0].center.z(), 680, 1e-9);
 }
 
 TEST(Scenes, CylinderScansArePartialArcs) {
@@ -259,6 +259,21 @@ TEST(Scenes, ParametersAreValidated) {
   EXPECT_THROW(BuildScene("paper-specimen", ResolveParams(*spec, {{"holes", "49"}, {"hole_diameter", "30"}})),
                std::invalid_argument);
   EXPECT_EQ(ResolveParams(*spec, {{"noise", "0.5"}}).at("noise"), 0.5);
+}
+
+TEST(Scenes, HolesDoNotOverlap) {
+  for (const std::string name : {"paper-specimen", "casting"}) {
+    const auto setup = BuildScene(name, ResolveParams(*FindScene(name), {}));
+    const auto& holes = setup.part.holes();
+    for (std::size_t i = 0; i < holes.size(); ++i) {
+      for (std::size_t j = i + 1; j < holes.size(); ++j) {
+        if (holes[i].entry_surface != holes[j].entry_surface) continue;
+        EXPECT_GT((holes[i].center - holes[j].center).norm(),
+                  (holes[i].diameter + holes[j].diameter) / 2 + 1)
+            << name << " " << holes[i].name << " " << holes[j].name;
+      }
+    }
+  }
 }
 
 TEST(Scenes, TruthJsonHasFeaturesAndPoses) {
