@@ -73,6 +73,8 @@ void ScanRow(const RowContext& c, int row) {
     double depth = t / dir_len;
     Vec3 p = o + t * d;
     if (valid) valid = depth >= cam.z_near && depth <= cam.z_far;
+    // A face that is not a surface (a cutter's cap outside the material) is never reported.
+    if (valid && on_part && hit.surface < 0) valid = false;
     if (valid && on_part) n = part.Normal(hit, p);
     if (valid) valid = u_drop >= GrazingDrop(cam, -d.dot(n));
     if (valid) {

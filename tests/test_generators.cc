@@ -100,6 +100,37 @@ TEST(DepthCamera, HandWorkedLabels) {
   EXPECT_EQ(s.valid, s.on_part + s.background);
 }
 
+TEST(DepthCamera, RangeLimits) {
+  HandScene h;
+  h.cam.z_far = 102;  // the table (105 mm) is out of range, the top face (100 mm) is not
+  const Scan s = ScanPart(h.part, h.table, h.cam, h.T, 1, 1);
+  EXPECT_EQ(s.kind[31 * 64 + 56], PointKind::kInvalid);
+  EXPECT_EQ(s.kind[31 * 64 + 40], PointKind::kPart);
+  EXPECT_EQ(s.background, 0u);
+}
+
+// An outer cylinder r = 10 along y through the origin, seen from 100 mm above (projector at
+// x = +20). Pixel 31 meets the top at depth 90.0025; pixel 50 (x = 8.81) is seen at 56 deg by
+// the camera and 55 deg by the projector: valid; pixel 12 (x = -9.42) is lit at 87 deg by
+// the projector: grazing dropout; pixel 56 misses the cylinder.
+TEST(DepthCamera, HandWorkedCylinder) {
+  HandScene h;
+  Part part;
+  part.AddSolid(Primitive::Cylinder(Vec3(0, -20, 0), Vec3::UnitY(), 10, 40), {"side", "end0", "end1"});
+  h.table.present = false;
+  const Scan s = ScanPart(part, h.table, h.cam, h.T, 1, 1);
+  const std::size_t row = 31 * 64;
+  EXPECT_EQ(s.surface[row + 31], 0);
+  EXPECT_NEAR(s.xyz[row + 31].z(), 100 - std::sqrt(100 - 0.225 * 0.225), 1e-4);
+  EXPECT_EQ(s.boundary[row + 31], 0);
+  EXPECT_EQ(s.kind[row + 50], PointKind::kPart);
+  EXPECT_EQ(s.surface[row + 50], 0);
+  EXPECT_EQ(s.kind[row + 12], PointKind::kInvalid);
+  EXPECT_EQ(s.kind[row + 56], PointKind::kInvalid);
+  const Vec3 p = h.T * s.xyz[row + 50].cast<double>();
+  EXPECT_NEAR(std::hypot(p.x(), p.z()), 10, 1e-4);
+}
+
 TEST(DepthCamera, MultipathClustersFloatInsideBores) {
   HandScene h;
   Part deep;
