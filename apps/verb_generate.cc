@@ -77,7 +77,7 @@ void RunGenerate(GenerateArgs a) {
   generators::SceneScans scans;
   try {
     const auto params = generators::ResolveParams(*info, overrides);
-    scans = generators::GenerateScene(generators::BuildScene(a.scene, params), a.seed, a.threads);
+    scans = generators::GenerateScene(generators::BuildScene(a.scene, params, a.seed), a.seed, a.threads);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--param: ") + e.what());
   }

@@ -57,6 +57,8 @@ std::vector<SceneInfo> MakeScenes() {
     i.params.push_back({"bores", 4, 0, 8, true, "number of deep narrow bores in the body's top face"});
     i.params.push_back({"bore_diameter", 12, 2, 30, false, "bore diameter, mm"});
     i.params.push_back({"bore_depth", 100, 5, 125, false, "bore depth, mm"});
+    i.params.push_back({"placement", 5, 0, 20, false, "seeded placement error on the table: up to this many mm and degrees"});
+    i.params.push_back({"jitter", 0.5, 0, 1.5, false, "seeded shift of every hole and bore along its face, mm"});
     s.push_back(i);
   }
   return s;
@@ -168,21 +170,31 @@ void BuildCylinders(SceneSetup& s) {
   }
 }
 
-void BuildCasting(SceneSetup& s) {
+void BuildCasting(SceneSetup& s, std::uint64_t seed) {
   const auto& p = s.params;
-  const Vec3 O(600, -150, 0);  // the casting's origin on the machine table (base coordinates)
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  // The casting lies on the machine table near (600, -150, 0), placed by hand: the seed moves
+  // it by up to `placement` mm and turns it by up to `placement` degrees about the vertical,
+  // and shifts every hole and bore by up to `jitter` mm along its face (as cast, not as drawn).
+  Rng rng(DeriveSeed(seed, "casting/geometry"));
+  const double place = Get(p, "placement"), jitter = Get(p, "jitter");
+  const Vec3 O_nominal(600, -150, 0);
+  const Vec3 O = O_nominal + Vec3(rng.Uniform(-place, place), rng.Uniform(-place, place), 0);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(rng.Uniform(-place, place) * kDeg, Vec3::UnitZ()).toRotationMatrix();
+  auto P = [&](const Vec3& local) { return Vec3(O + R * local); };
+  auto D = [&](const Vec3& local) { return Vec3(R * local); };
+  auto J = [&] { return rng.Uniform(-jitter, jitter); };
   Part& part = s.part;
   // Flange 240 x 180 x 25 on the table; body r 60 up to z 140; boss r 25 along +x at z 90.
-  const int flange = part.AddSolid(Primitive::Box(O + Vec3(0, 0, 12.5), I, Vec3(120, 90, 12.5)),
+  const int flange = part.AddSolid(Primitive::Box(P(Vec3(0, 0, 12.5)), R, Vec3(120, 90, 12.5)),
                                    BoxFaces("flange"));
-  const int body = part.AddSolid(Primitive::Cylinder(O + Vec3(0, 0, 10), Vec3::UnitZ(), 60, 130),
+  const int body = part.AddSolid(Primitive::Cylinder(P(Vec3(0, 0, 10)), D(Vec3::UnitZ()), 60, 130),
                                  {"body/outer", "", "body/top"});
-  const int boss = part.AddSolid(Primitive::Cylinder(O + Vec3(40, 0, 90), Vec3::UnitX(), 25, 70),
+  const int boss = part.AddSolid(Primitive::Cylinder(P(Vec3(40, 0, 90)), D(Vec3::UnitX()), 25, 70),
                                  {"boss/outer", "", "boss/end"});
   const double dia = Get(p, "hole_diameter");
   const int holes = static_cast<int>(Get(p, "holes"));
-  if (holes > 0 && 2 * kPi * 80 / holes < dia + 3) {
+  if (holes > 0 && 2 * kPi * 80 / holes < dia + 3 + 2 * jitter) {
     throw std::invalid_argument(std::to_string(holes) + " flange holes of diameter " + Fmt(dia) +
                                 " mm do not fit");
   }
@@ -190,38 +202,41 @@ void BuildCasting(SceneSetup& s) {
   for (int k = 0; k < holes; ++k) {
     const double a = kPi / 4 + 2 * kPi * k / holes;
     part.AddHole("flange_hole" + std::to_string(k + 1),
-                 O + Vec3(80 * std::cos(a), 80 * std::sin(a), 25), Vec3::UnitZ(), dia, 25, true,
-                 part.SurfaceOf(flange, 5));
+                 P(Vec3(80 * std::cos(a) + J(), 80 * std::sin(a) + J(), 25)), D(Vec3::UnitZ()), dia,
+                 25, true, part.SurfaceOf(flange, 5));
   }
   const int radial = static_cast<int>(Get(p, "radial_holes"));
   for (int k = 0; k < radial; ++k) {
-    const double a = (120.0 + 240.0 * (k + 0.5) / radial - 120.0 / radial) * kDeg;
+    const double a = (120.0 + 240.0 * (k + 0.5) / radial - 120.0 / radial) * kDeg + J() / 60;
     const Vec3 dir(std::cos(a), std::sin(a), 0);
-    part.AddHole("radial_hole" + std::to_string(k + 1), O + Vec3(0, 0, 80) + 60 * dir, dir, dia,
-                 15, false, part.SurfaceOf(body, 0));
+    part.AddHole("radial_hole" + std::to_string(k + 1), P(Vec3(0, 0, 80 + J()) + 60 * dir), D(dir),
+                 dia, 15, false, part.SurfaceOf(body, 0));
   }
-  part.AddHole("boss_hole", O + Vec3(110, 0, 90), Vec3::UnitX(), std::min(dia, 20.0), 30, false,
-               part.SurfaceOf(boss, 2));
+  part.AddHole("boss_hole", P(Vec3(110, J(), 90 + J())), D(Vec3::UnitX()), std::min(dia, 20.0), 30,
+               false, part.SurfaceOf(boss, 2));
   const int bores = static_cast<int>(Get(p, "bores"));
   const double bd = Get(p, "bore_diameter"), depth = Get(p, "bore_depth");
-  const double ring = bores <= 1 ? 0.0 : std::max(bd * 0.9, (bd + 4) / (2 * std::sin(kPi / bores)));
-  if (ring + bd / 2 > 55) throw std::invalid_argument("bores do not fit in the body");
+  const double ring =
+      bores <= 1 ? 0.0 : std::max(bd * 0.9, (bd + 4 + 2 * jitter) / (2 * std::sin(kPi / bores)));
+  if (ring + bd / 2 + jitter > 55) throw std::invalid_argument("bores do not fit in the body");
   for (int k = 0; k < bores; ++k) {
     const double a = kPi / 4 + 2 * kPi * k / bores;
     part.AddHole("bore" + std::to_string(k + 1),
-                 O + Vec3(ring * std::cos(a), ring * std::sin(a), 140), Vec3::UnitZ(), bd, depth,
-                 false, part.SurfaceOf(body, 2));
+                 P(Vec3(ring * std::cos(a) + J(), ring * std::sin(a) + J(), 140)), D(Vec3::UnitZ()),
+                 bd, depth, false, part.SurfaceOf(body, 2));
   }
+  // The robot's poses aim at the drawing's position, not at where the casting really lies.
+  const Vec3& O_views = O_nominal;
   s.table.present = true;
   s.table.point = O;
   s.table.normal = Vec3::UnitZ();
   const double wd = Get(p, "working_distance"), tilt = Get(p, "view_angle") * kDeg;
   const int views = static_cast<int>(Get(p, "views"));
   for (int k = 0; k < views; ++k) {
-    Vec3 target = O + Vec3(0, 0, 140), dir = Vec3::UnitZ();
+    Vec3 target = O_views + Vec3(0, 0, 140), dir = Vec3::UnitZ();
     if (k > 0) {
       const double az = 2 * kPi * (k - 1) / std::max(1, views - 1);
-      target = O + Vec3(0, 0, 90);
+      target = O_views + Vec3(0, 0, 90);
       dir = Vec3(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
     }
     const Vec3 down = std::abs(dir.z()) > 0.99 ? Vec3(-Vec3::UnitY()) : Vec3(-Vec3::UnitZ());
@@ -275,7 +290,7 @@ SceneParams ResolveParams(const SceneInfo& scene,
   return out;
 }
 
-SceneSetup BuildScene(const std::string& name, const SceneParams& params) {
+SceneSetup BuildScene(const std::string& name, const SceneParams& params, std::uint64_t seed) {
   SceneSetup s;
   s.name = name;
   s.params = params;
@@ -286,7 +301,7 @@ SceneSetup BuildScene(const std::string& name, const SceneParams& params) {
   } else if (name == "paper-cylinders") {
     BuildCylinders(s);
   } else if (name == "casting") {
-    BuildCasting(s);
+    BuildCasting(s, seed);
   } else {
     std::string known;
     for (const auto& sc : Scenes()) known += (known.empty() ? "" : ", ") + sc.name;

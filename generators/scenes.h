@@ -6,8 +6,9 @@
 //  casting          an irregular porous casting: flange and cylindrical body with deep narrow
 //                   bores close together (inner cylinders), outer cylindrical faces, and holes
 //                   on planar and curved faces.
-// Scenes are parametric (--param key=value) and seeded; the seed only drives the camera's
-// noise and artefacts, the geometry follows the parameters.
+// Scenes are parametric (--param key=value) and seeded: the seed drives the camera's noise and
+// artefacts and, for `casting`, where the part lies and where its holes were cast; the paper
+// scenes keep the paper's geometry exactly.
 #pragma once
 
 #include <cstdint>
@@ -57,8 +58,8 @@ struct SceneSetup {
 };
 
 // Throws std::invalid_argument for an unknown scene or inconsistent parameters (holes that
-// do not fit, for instance).
-SceneSetup BuildScene(const std::string& name, const SceneParams& params);
+// do not fit, for instance). The geometry of `casting` varies with the seed.
+SceneSetup BuildScene(const std::string& name, const SceneParams& params, std::uint64_t seed = 0);
 
 struct SceneScans {
   SceneSetup setup;

@@ -175,7 +175,7 @@ TEST(Scenes, PointsAgreeWithTruth) {
   for (const auto& sc : SmallScenes()) {
     SCOPED_TRACE(sc.name);
     const auto params = ResolveParams(*FindScene(sc.name), sc.params);
-    const SceneScans s = GenerateScene(BuildScene(sc.name, params), 11, 2);
+    const SceneScans s = GenerateScene(BuildScene(sc.name, params, 11), 11, 2);
     const Part& part = s.setup.part;
     const CameraModel& cam = s.setup.camera;
     std::size_t on_part = 0, checked_holes = 0;
@@ -275,6 +275,13 @@ TEST(Scenes, DeterministicAndThreadIndependent) {
               a.scans[0].xyz[i] != c.scans[0].xyz[i];
   }
   EXPECT_TRUE(differs);
+  // The casting's geometry follows the seed; the paper's does not.
+  const auto g1 = BuildScene("casting", params, 1), g2 = BuildScene("casting", params, 2);
+  EXPECT_NE(g1.part.holes()[0].center, g2.part.holes()[0].center);
+  EXPECT_EQ(BuildScene("casting", params, 1).part.holes()[0].center, g1.part.holes()[0].center);
+  const auto sp = ResolveParams(*FindScene("paper-specimen"), {});
+  EXPECT_EQ(BuildScene("paper-specimen", sp, 1).part.holes()[0].center,
+            BuildScene("paper-specimen", sp, 2).part.holes()[0].center);
 }
 
 TEST(Scenes, ParametersAreValidated) {
@@ -294,7 +301,9 @@ TEST(Scenes, ParametersAreValidated) {
 
 TEST(Scenes, HolesDoNotOverlap) {
   for (const std::string name : {"paper-specimen", "casting"}) {
-    const auto setup = BuildScene(name, ResolveParams(*FindScene(name), {}));
+    std::vector<std::pair<std::string, std::string>> over;
+    if (name == "casting") over = {{"jitter", "1.5"}, {"placement", "20"}};
+    const auto setup = BuildScene(name, ResolveParams(*FindScene(name), over), 9);
     const auto& holes = setup.part.holes();
     for (std::size_t i = 0; i < holes.size(); ++i) {
       for (std::size_t j = i + 1; j < holes.size(); ++j) {
