@@ -40,8 +40,8 @@ void Write(const std::string& path, const datasets::CloudFile& c, const std::str
   if (format == "pcd") {
     datasets::WritePcd(path, c, datasets::Encoding::kBinary);
   } else {
-    datasets::WritePly(path, c,
-                       format == "ply-ascii" ? datasets::Encoding::kAscii : datasets::Encoding::kBinary);
+    datasets::WritePly(
+        path, c, format == "ply-ascii" ? datasets::Encoding::kAscii : datasets::Encoding::kBinary);
   }
 }
 
@@ -77,7 +77,8 @@ void RunGenerate(GenerateArgs a) {
   generators::SceneScans scans;
   try {
     const auto params = generators::ResolveParams(*info, overrides);
-    scans = generators::GenerateScene(generators::BuildScene(a.scene, params, a.seed), a.seed, a.threads);
+    scans = generators::GenerateScene(generators::BuildScene(a.scene, params, a.seed), a.seed,
+                                      a.threads);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--param: ") + e.what());
   }
@@ -85,7 +86,8 @@ void RunGenerate(GenerateArgs a) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(a.out, ec);
-  if (ec || !fs::is_directory(a.out)) throw UsageError("--out: cannot create directory '" + a.out + "'");
+  if (ec || !fs::is_directory(a.out))
+    throw UsageError("--out: cannot create directory '" + a.out + "'");
   const std::string ext = a.format == "pcd" ? ".pcd" : ".ply";
   generators::TruthFiles files;
   Json scan_json = Json::array();
@@ -94,7 +96,8 @@ void RunGenerate(GenerateArgs a) {
     std::snprintf(name, sizeof name, "scan_%03zu", i);
     files.scans.push_back(name + ext);
     Write((fs::path(a.out) / files.scans.back()).string(), ToCloud(scans.scans[i]), a.format);
-    scan_json.push_back({{"file", files.scans.back()}, {"valid_points", scans.scans[i].valid},
+    scan_json.push_back({{"file", files.scans.back()},
+                         {"valid_points", scans.scans[i].valid},
                          {"part_points", scans.scans[i].on_part}});
   }
   const auto spliced = generators::Splice(scans);
@@ -112,17 +115,23 @@ void RunGenerate(GenerateArgs a) {
   if (!truth) throw std::runtime_error("cannot write " + truth_path);
   const double seconds = timer.Seconds();
   if (a.json) {
-    PrintJson({{"scene", a.scene}, {"seed", a.seed}, {"out", a.out}, {"scans", scan_json},
+    PrintJson({{"scene", a.scene},
+               {"seed", a.seed},
+               {"out", a.out},
+               {"scans", scan_json},
                {"spliced", {{"file", files.spliced}, {"points", spliced.points.size()}}},
-               {"truth", "truth.json"}, {"holes", scans.setup.part.holes().size()},
-               {"generate_seconds", gen_seconds}, {"seconds", seconds}});
+               {"truth", "truth.json"},
+               {"holes", scans.setup.part.holes().size()},
+               {"generate_seconds", gen_seconds},
+               {"seconds", seconds}});
     return;
   }
   std::cout << a.scene << " seed " << a.seed << ": " << scans.scans.size() << " scan(s) in "
             << a.out << "\n";
   for (const auto& s : scan_json) {
-    std::cout << "  " << s["file"].get<std::string>() << ": " << s["valid_points"].get<std::size_t>()
-              << " valid points, " << s["part_points"].get<std::size_t>() << " on the part\n";
+    std::cout << "  " << s["file"].get<std::string>() << ": "
+              << s["valid_points"].get<std::size_t>() << " valid points, "
+              << s["part_points"].get<std::size_t>() << " on the part\n";
   }
   std::cout << "  " << files.spliced << ": " << spliced.points.size()
             << " points in base coordinates\n  truth.json: " << scans.setup.part.holes().size()

@@ -24,11 +24,13 @@ void BM_Generate(benchmark::State& state, const std::string& scene, int threads,
     benchmark::DoNotOptimize(s.scans.data());
   }
   double valid = 0, on_part = 0;
-  for (const auto& sc : s.scans) valid += static_cast<double>(sc.valid), on_part += static_cast<double>(sc.on_part);
+  for (const auto& sc : s.scans)
+    valid += static_cast<double>(sc.valid), on_part += static_cast<double>(sc.on_part);
   state.counters["valid_points"] = valid;
   state.counters["part_points"] = on_part;
-  state.counters["pixels_per_s"] = benchmark::Counter(
-      static_cast<double>(s.scans.size() * s.scans[0].xyz.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pixels_per_s"] =
+      benchmark::Counter(static_cast<double>(s.scans.size() * s.scans[0].xyz.size()),
+                         benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_WriteSpecimenPly(benchmark::State& state) {
@@ -51,15 +53,22 @@ void BM_WriteSpecimenPly(benchmark::State& state) {
 
 void RegisterGenerateBenchmarks() {
   benchmark::RegisterBenchmark("generate/paper-specimen", BM_Generate, "paper-specimen", 0, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
-  benchmark::RegisterBenchmark("generate/paper-specimen/threads:1", BM_Generate, "paper-specimen", 1, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
-  benchmark::RegisterBenchmark("generate/paper-cylinders/1view", BM_Generate, "paper-cylinders", 0, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("generate/paper-specimen/threads:1", BM_Generate, "paper-specimen",
+                               1, 1)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("generate/paper-cylinders/1view", BM_Generate, "paper-cylinders", 0,
+                               1)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("generate/casting/1view", BM_Generate, "casting", 0, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("write/paper-specimen/ply_binary", BM_WriteSpecimenPly)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
 }
 
 }  // namespace castbench::bench

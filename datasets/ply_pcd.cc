@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "datasets/point_cloud.h"
+#include "datasets/point_file.h"
 
 namespace castbench::datasets {
 
@@ -60,26 +61,61 @@ pcl::PCLPointCloud2 ToBlob(const CloudFile& c) {
 
 double FieldValue(const std::uint8_t* p, std::uint8_t type) {
   switch (type) {
-    case pcl::PCLPointField::INT8: { std::int8_t v; std::memcpy(&v, p, 1); return v; }
-    case pcl::PCLPointField::UINT8: { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
-    case pcl::PCLPointField::INT16: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-    case pcl::PCLPointField::UINT16: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-    case pcl::PCLPointField::INT32: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::UINT32: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::FLOAT32: { float v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::FLOAT64: { double v; std::memcpy(&v, p, 8); return v; }
-    default: return std::numeric_limits<double>::quiet_NaN();
+    case pcl::PCLPointField::INT8: {
+      std::int8_t v;
+      std::memcpy(&v, p, 1);
+      return v;
+    }
+    case pcl::PCLPointField::UINT8: {
+      std::uint8_t v;
+      std::memcpy(&v, p, 1);
+      return v;
+    }
+    case pcl::PCLPointField::INT16: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    case pcl::PCLPointField::UINT16: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    case pcl::PCLPointField::INT32: {
+      std::int32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case pcl::PCLPointField::UINT32: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case pcl::PCLPointField::FLOAT32: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case pcl::PCLPointField::FLOAT64: {
+      double v;
+      std::memcpy(&v, p, 8);
+      return v;
+    }
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
   }
 }
 
-CloudFile FromBlob(const pcl::PCLPointCloud2& b, const std::string& path, std::size_t expected) {
+CloudData FromBlob(const pcl::PCLPointCloud2& b, const std::string& path, std::size_t expected) {
   const std::size_t n = static_cast<std::size_t>(b.width) * b.height;
   if (n != expected) {
-    throw FormatError(path, 0, "header declares " + std::to_string(expected) +
-                                   " points but " + std::to_string(n) + " were read");
+    throw FormatError(path, 0,
+                      "header declares " + std::to_string(expected) + " points but " +
+                          std::to_string(n) + " were read");
   }
   if (b.data.size() < n * b.point_step) {
-    throw FormatError(path, 0, "data ends before the " + std::to_string(n) + " declared points (truncated?)");
+    throw FormatError(
+        path, 0, "data ends before the " + std::to_string(n) + " declared points (truncated?)");
   }
   const pcl::PCLPointField* f[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
   const char* names[5] = {"x", "y", "z", "surface", "boundary"};
@@ -91,7 +127,7 @@ CloudFile FromBlob(const pcl::PCLPointCloud2& b, const std::string& path, std::s
   for (int k = 0; k < 3; ++k) {
     if (!f[k]) throw FormatError(path, 0, std::string("no '") + names[k] + "' property");
   }
-  CloudFile c;
+  CloudData c;
   c.width = static_cast<int>(b.width);
   c.height = static_cast<int>(b.height);
   c.xyz.resize(n);
@@ -100,7 +136,7 @@ CloudFile FromBlob(const pcl::PCLPointCloud2& b, const std::string& path, std::s
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = b.data.data() + i * b.point_step;
     for (int k = 0; k < 3; ++k) {
-      c.xyz[i][k] = static_cast<float>(FieldValue(p + f[k]->offset, f[k]->datatype));
+      c.xyz[i][k] = FieldValue(p + f[k]->offset, f[k]->datatype);
     }
     if (f[3]) {
       const double v = FieldValue(p + f[3]->offset, f[3]->datatype);
@@ -130,8 +166,8 @@ std::string Slurp(const std::string& path) {
 
 std::size_t TypeSize(const std::string& t) {
   static const std::map<std::string, std::size_t> sizes = {
-      {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2},
-      {"int16", 2}, {"uint16", 2}, {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
+      {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+      {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
       {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   auto it = sizes.find(t);
   return it == sizes.end() ? 0 : it->second;
@@ -150,7 +186,10 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
   std::istringstream hs(text.substr(0, end));
   std::string line, format;
   long line_no = 0;
-  struct Property { bool list = false; std::size_t size = 0, count_size = 0; };
+  struct Property {
+    bool list = false;
+    std::size_t size = 0, count_size = 0;
+  };
   struct Element {
     std::string name;
     std::size_t count = 0, stride = 0;
@@ -192,7 +231,8 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
         elements.back().layout.push_back({true, TypeSize(it), TypeSize(ct)});
       } else {
         ls >> name;
-        if (!TypeSize(type)) throw FormatError(path, line_no, "unknown property type '" + type + "'");
+        if (!TypeSize(type))
+          throw FormatError(path, line_no, "unknown property type '" + type + "'");
         elements.back().stride += TypeSize(type);
         elements.back().layout.push_back({false, TypeSize(type), 0});
       }
@@ -240,7 +280,10 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
           std::memcpy(&count, raw, p.count_size);  // little-endian host
           if (e.name == "range_grid" && pos + p.count_size + count * p.size <= bytes) {
             // An organised cloud: each pixel lists 0 or 1 vertex, in increasing order.
-            if (count > 1) throw FormatError(path, 0, "range_grid entry " + std::to_string(i) + " lists " + std::to_string(count) + " vertices");
+            if (count > 1)
+              throw FormatError(path, 0,
+                                "range_grid entry " + std::to_string(i) + " lists " +
+                                    std::to_string(count) + " vertices");
             if (count == 1) {
               unsigned char iraw[8] = {0};
               std::memcpy(iraw, text.data() + data + pos + p.count_size, p.size);
@@ -248,8 +291,10 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
               std::uint64_t index = 0;
               std::memcpy(&index, iraw, p.size);
               if (index != grid_vertices) {
-                throw FormatError(path, 0, "range_grid entry " + std::to_string(i) + " points to vertex " +
-                                               std::to_string(index) + ", expected " + std::to_string(grid_vertices));
+                throw FormatError(path, 0,
+                                  "range_grid entry " + std::to_string(i) + " points to vertex " +
+                                      std::to_string(index) + ", expected " +
+                                      std::to_string(grid_vertices));
               }
               ++grid_vertices;
             }
@@ -261,13 +306,15 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
       if (pos > bytes) break;
     }
     if (pos != bytes) {
-      throw FormatError(path, 0, "binary data holds " + std::to_string(bytes) +
-                                     " bytes but the header declares " +
-                                     (pos > bytes ? "more (truncated?)" : std::to_string(pos) + " (trailing data)"));
+      throw FormatError(
+          path, 0,
+          "binary data holds " + std::to_string(bytes) + " bytes but the header declares " +
+              (pos > bytes ? "more (truncated?)" : std::to_string(pos) + " (trailing data)"));
     }
     if (grid && grid_vertices != vertex->count) {
-      throw FormatError(path, 0, "range_grid lists " + std::to_string(grid_vertices) + " vertices but the header declares " +
-                                     std::to_string(vertex->count));
+      throw FormatError(path, 0,
+                        "range_grid lists " + std::to_string(grid_vertices) +
+                            " vertices but the header declares " + std::to_string(vertex->count));
     }
     return grid ? grid->count : vertex->count;
   }
@@ -277,8 +324,9 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
   for (const auto& e : elements) {
     for (std::size_t i = 0; i < e.count; ++i, ++lno) {
       if (pos >= text.size()) {
-        throw FormatError(path, lno, "file ends after " + std::to_string(i) + " of " +
-                                         std::to_string(e.count) + " " + e.name + " lines (truncated?)");
+        throw FormatError(path, lno,
+                          "file ends after " + std::to_string(i) + " of " +
+                              std::to_string(e.count) + " " + e.name + " lines (truncated?)");
       }
       std::size_t eol = text.find('\n', pos);
       if (eol == std::string::npos) eol = text.size();
@@ -287,7 +335,8 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
         long long count = -1, index = -1;
         ls >> count;
         if (count == 1) ls >> index;
-        if (!ls || count < 0 || count > 1 || (count == 1 && index != static_cast<long long>(grid_vertices))) {
+        if (!ls || count < 0 || count > 1 ||
+            (count == 1 && index != static_cast<long long>(grid_vertices))) {
           throw FormatError(path, lno, "bad range_grid entry");
         }
         grid_vertices += static_cast<std::size_t>(count);
@@ -302,8 +351,9 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
           ++fields;
         }
         if (fields != e.props.size()) {
-          throw FormatError(path, lno, "expected " + std::to_string(e.props.size()) + " values, found " +
-                                           std::to_string(fields));
+          throw FormatError(path, lno,
+                            "expected " + std::to_string(e.props.size()) + " values, found " +
+                                std::to_string(fields));
         }
       }
       pos = eol + 1;
@@ -315,8 +365,9 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
     }
   }
   if (grid && grid_vertices != vertex->count) {
-    throw FormatError(path, 0, "range_grid lists " + std::to_string(grid_vertices) +
-                                   " vertices but the header declares " + std::to_string(vertex->count));
+    throw FormatError(path, 0,
+                      "range_grid lists " + std::to_string(grid_vertices) +
+                          " vertices but the header declares " + std::to_string(vertex->count));
   }
   return grid ? grid->count : vertex->count;
 }
@@ -367,22 +418,27 @@ std::size_t CheckPcd(const std::string& text, const std::string& path) {
     }
   }
   if (data.empty()) throw FormatError(path, 0, "no DATA line (not a PCD file?)");
-  if (!has_w || !has_h || nfields == 0) throw FormatError(path, 0, "header lacks FIELDS, WIDTH or HEIGHT");
+  if (!has_w || !has_h || nfields == 0)
+    throw FormatError(path, 0, "header lacks FIELDS, WIDTH or HEIGHT");
   if (!has_points) points = width * height;
   if (points != width * height) {
-    throw FormatError(path, 0, "POINTS " + std::to_string(points) + " differs from WIDTH x HEIGHT " +
-                                   std::to_string(width * height));
+    throw FormatError(path, 0,
+                      "POINTS " + std::to_string(points) + " differs from WIDTH x HEIGHT " +
+                          std::to_string(width * height));
   }
   if (points == 0) throw FormatError(path, 0, "no points in file");
   if (sizes.size() != nfields) throw FormatError(path, 0, "SIZE does not list every field");
-  for (std::size_t k = 0; k < nfields; ++k) stride += sizes[k] * (k < counts.size() ? counts[k] : 1);
+  for (std::size_t k = 0; k < nfields; ++k)
+    stride += sizes[k] * (k < counts.size() ? counts[k] : 1);
   const std::size_t bytes = pos <= text.size() ? text.size() - pos : 0;
   if (data == "binary") {
     // PCL pads binary files; only a short file is an error.
     if (bytes < points * stride) {
-      throw FormatError(path, 0, "binary data holds " + std::to_string(bytes) + " bytes but " +
-                                     std::to_string(points) + " points need " + std::to_string(points * stride) +
-                                     (bytes < points * stride ? " (truncated?)" : ""));
+      throw FormatError(path, 0,
+                        "binary data holds " + std::to_string(bytes) + " bytes but " +
+                            std::to_string(points) + " points need " +
+                            std::to_string(points * stride) +
+                            (bytes < points * stride ? " (truncated?)" : ""));
     }
   } else if (data == "ascii") {
     std::size_t lines = 0;
@@ -403,13 +459,16 @@ std::size_t CheckPcd(const std::string& text, const std::string& path) {
       }
       if (fields == 0) continue;
       if (fields != nfields) {
-        throw FormatError(path, lno, "expected " + std::to_string(nfields) + " values, found " + std::to_string(fields));
+        throw FormatError(
+            path, lno,
+            "expected " + std::to_string(nfields) + " values, found " + std::to_string(fields));
       }
       ++lines;
     }
     if (lines != points) {
-      throw FormatError(path, 0, "file holds " + std::to_string(lines) + " of " + std::to_string(points) +
-                                     " declared points" + (lines < points ? " (truncated?)" : ""));
+      throw FormatError(path, 0,
+                        "file holds " + std::to_string(lines) + " of " + std::to_string(points) +
+                            " declared points" + (lines < points ? " (truncated?)" : ""));
     }
   } else if (data != "binary_compressed") {
     throw FormatError(path, 0, "unknown DATA type '" + data + "'");
@@ -440,7 +499,9 @@ void WritePcd(const std::string& path, const CloudFile& cloud, Encoding encoding
   if (rc != 0) throw FormatError(path, 0, "cannot write PCD file");
 }
 
-CloudFile ReadPly(const std::string& path) {
+namespace {
+
+CloudData ReadPlyData(const std::string& path) {
   const std::size_t n = CheckPly(Slurp(path), path);
   pcl::PCLPointCloud2 blob;
   pcl::PLYReader r;
@@ -453,12 +514,36 @@ CloudFile ReadPly(const std::string& path) {
   return FromBlob(blob, path, n);
 }
 
-CloudFile ReadPcd(const std::string& path) {
+CloudData ReadPcdData(const std::string& path) {
   const std::size_t n = CheckPcd(Slurp(path), path);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader r;
   if (r.read(path, blob) != 0) throw FormatError(path, 0, "PCL cannot parse the PCD file");
   return FromBlob(blob, path, n);
+}
+
+CloudFile ToFloat(CloudData d) {
+  CloudFile c;
+  c.width = d.width;
+  c.height = d.height;
+  c.xyz.reserve(d.xyz.size());
+  for (const auto& p : d.xyz) c.xyz.push_back(p.cast<float>());
+  c.surface = std::move(d.surface);
+  c.boundary = std::move(d.boundary);
+  return c;
+}
+
+}  // namespace
+
+CloudFile ReadPly(const std::string& path) { return ToFloat(ReadPlyData(path)); }
+
+CloudFile ReadPcd(const std::string& path) { return ToFloat(ReadPcdData(path)); }
+
+CloudData ReadCloudData(const std::string& path) {
+  const std::string ext = Extension(path);
+  if (ext == ".ply") return ReadPlyData(path);
+  if (ext == ".pcd") return ReadPcdData(path);
+  throw FormatError(path, 0, "expected a .ply or .pcd file, found '" + ext + "'");
 }
 
 }  // namespace castbench::datasets

@@ -30,7 +30,7 @@ PointCloud ReadPointCloud(const std::string& path) {
     out.width = static_cast<int>(out.points.size());
     return out;
   }
-  const CloudFile c = ext == ".ply" ? ReadPly(path) : ReadPcd(path);
+  const CloudData c = ReadCloudData(path);
   out.width = c.width;
   out.height = c.height;
   const bool labels_s = !c.surface.empty(), labels_b = !c.boundary.empty();
@@ -40,8 +40,8 @@ PointCloud ReadPointCloud(const std::string& path) {
     const int nans = std::isnan(p.x()) + std::isnan(p.y()) + std::isnan(p.z());
     if (nans == 3) {
       if (!c.organised()) {
-        throw FormatError(path, 0, "point " + std::to_string(i) +
-                                       " is NaN in an unorganised cloud (height 1)");
+        throw FormatError(
+            path, 0, "point " + std::to_string(i) + " is NaN in an unorganised cloud (height 1)");
       }
       ++out.invalid;
       continue;
@@ -49,7 +49,7 @@ PointCloud ReadPointCloud(const std::string& path) {
     if (nans > 0 || !p.allFinite()) {
       throw FormatError(path, 0, "point " + std::to_string(i) + " has a non-finite coordinate");
     }
-    out.points.push_back(p.cast<double>());
+    out.points.push_back(p);
     if (labels_s) out.surface.push_back(c.surface[i]);
     if (labels_b) out.boundary.push_back(c.boundary[i]);
     if (c.organised()) out.pixel.push_back(i);

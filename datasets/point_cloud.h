@@ -36,6 +36,17 @@ void WriteXyz(const std::string& path, const CloudFile& cloud);  // valid points
 CloudFile ReadPly(const std::string& path);
 CloudFile ReadPcd(const std::string& path);
 
+// As ReadPly / ReadPcd (by extension), with coordinates kept in double precision (files may
+// store float64).
+struct CloudData {
+  int width = 0, height = 1;
+  Points3 xyz;  // NaN where invalid
+  std::vector<std::int32_t> surface;
+  std::vector<std::uint8_t> boundary;
+  bool organised() const { return height > 1; }
+};
+CloudData ReadCloudData(const std::string& path);
+
 // What the feature methods consume: the finite points of any supported file, with labels
 // when the file has them.
 struct PointCloud {

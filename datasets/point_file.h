@@ -1,7 +1,8 @@
 // Plain point files: .xyz / .txt / .csv (x y [z] per line, comma or blank separated, '#'
 // comments) and NIST .ds (first line the number of points, then x y z per line). PLY and PCD
-// are read through PCL in point_cloud.h (ReadPointCloud reads every format). Every reader rejects malformed and truncated files, NaN
-// and infinities with a FormatError naming the file and line.
+// are read through PCL in point_cloud.h, whose ReadPointCloud reads every format. Every reader
+// rejects malformed and truncated files, NaN and infinities with a FormatError naming the file
+// and line.
 #pragma once
 
 #include <string>

@@ -101,7 +101,8 @@ void ScanRow(const RowContext& c, int row) {
         kind = PointKind::kOutlier;
       }
       const Vec3 pc = dir_cam * zn;
-      x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()), z = static_cast<float>(pc.z());
+      x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()),
+      z = static_cast<float>(pc.z());
     }
     // Multiple reflections inside bores: the pixel reports a point floating in the void.
     for (const auto& m : *c.clusters) {
@@ -113,7 +114,8 @@ void ScanRow(const RowContext& c, int row) {
       const double half = std::sqrt(m.radius * m.radius - miss2);
       const double tm = tc + (2 * u_mp_t - 1) * half;
       const Vec3 pc = dir_cam * (tm / dir_len);
-      x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()), z = static_cast<float>(pc.z());
+      x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()),
+      z = static_cast<float>(pc.z());
       label = -1;
       border = 0;
       valid = true;
@@ -136,7 +138,7 @@ double DepthSigma(const CameraModel& cam, double z) {
 }
 
 std::vector<MultipathCluster> DrawMultipathClusters(const Part& part, const CameraModel& cam,
-                                                     std::uint64_t seed) {
+                                                    std::uint64_t seed) {
   std::vector<MultipathCluster> out;
   if (cam.multipath_clusters <= 0) return out;
   Rng rng(seed);
@@ -151,7 +153,8 @@ std::vector<MultipathCluster> DrawMultipathClusters(const Part& part, const Came
       const double rho = 0.5 * r * std::sqrt(rng.Uniform());
       const double phi = rng.Uniform(0, 2 * 3.14159265358979323846);
       MultipathCluster m;
-      m.center = h.center - along * h.axis + rho * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
+      m.center =
+          h.center - along * h.axis + rho * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
       m.radius = std::min(cam.multipath_radius, 0.3 * r);
       out.push_back(m);
     }
@@ -171,8 +174,9 @@ Scan ScanPart(const Part& part, const Background& table, const CameraModel& cam,
   scan.boundary.assign(n, 0);
   scan.kind.assign(n, PointKind::kInvalid);
   const auto clusters = DrawMultipathClusters(part, cam, DeriveSeed(seed, "multipath"));
-  RowContext ctx{&part, &table, &cam, &clusters, T_base_camera,
-                 T_base_camera * Vec3(cam.baseline, 0, 0), seed, &scan};
+  RowContext ctx{&part,     &table,        &cam,
+                 &clusters, T_base_camera, T_base_camera * Vec3(cam.baseline, 0, 0),
+                 seed,      &scan};
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, scan.height);
   auto work = [&](int k) {

@@ -23,16 +23,16 @@ struct Intrinsics {
 
 struct CameraModel {
   Intrinsics K;
-  double working_distance = 400;  // mm, where `noise` applies
-  double z_near = 240, z_far = 640;  // valid depth range, mm
-  double noise = 0.02;            // depth sigma at the working distance, mm
-  double baseline = 80;           // projector offset along camera x, mm
+  double working_distance = 400;                // mm, where `noise` applies
+  double z_near = 240, z_far = 640;             // valid depth range, mm
+  double noise = 0.02;                          // depth sigma at the working distance, mm
+  double baseline = 80;                         // projector offset along camera x, mm
   double grazing_start = 65, grazing_max = 80;  // deg: dropout probability ramps 0 -> 1
-  double outlier_rate = 1e-4;     // fraction of valid pixels replaced by an outlier
-  double outlier_range = 15;      // mm along the ray
-  double multipath_clusters = 2;  // expected clusters per bore per scan
-  double multipath_radius = 1.0;  // mm (at most 0.3 bore radius)
-  double multipath_fill = 0.7;    // fraction of pixels through a cluster that report it
+  double outlier_rate = 1e-4;                   // fraction of valid pixels replaced by an outlier
+  double outlier_range = 15;                    // mm along the ray
+  double multipath_clusters = 2;                // expected clusters per bore per scan
+  double multipath_radius = 1.0;                // mm (at most 0.3 bore radius)
+  double multipath_fill = 0.7;  // fraction of pixels through a cluster that report it
 };
 
 // A machine table under the part, seen through holes and around it.
@@ -47,8 +47,8 @@ enum class PointKind : std::uint8_t { kInvalid, kPart, kBackground, kOutlier, kM
 // One organised scan: width x height pixels, row-major, camera coordinates.
 struct Scan {
   int width = 0, height = 0;
-  std::vector<Eigen::Vector3f> xyz;   // NaN where the pixel is invalid
-  std::vector<std::int32_t> surface;  // part surface id, -1: background, artefact, invalid
+  std::vector<Eigen::Vector3f> xyz;    // NaN where the pixel is invalid
+  std::vector<std::int32_t> surface;   // part surface id, -1: background, artefact, invalid
   std::vector<std::uint8_t> boundary;  // 1 within one point spacing of a face border
   std::vector<PointKind> kind;
   Isometry3 T_base_camera = Isometry3::Identity();
@@ -65,7 +65,7 @@ struct MultipathCluster {
 };
 // Clusters for one scan, drawn from `seed` (inside every hole at least as deep as wide).
 std::vector<MultipathCluster> DrawMultipathClusters(const Part& part, const CameraModel& cam,
-                                                     std::uint64_t seed);
+                                                    std::uint64_t seed);
 
 // Scans the part from T_base_camera. Rows are spread over `threads` threads (0: hardware);
 // row r draws from Rng(DeriveSeed(seed, "row", r)), so the output does not depend on them.

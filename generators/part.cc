@@ -73,8 +73,7 @@ int Part::AddCut(const Primitive& p, const std::vector<std::string>& names) {
 }
 
 int Part::AddHole(const std::string& name, const Vec3& center, const Vec3& axis_out,
-                  double diameter, double depth, bool through, int entry_surface,
-                  double margin) {
+                  double diameter, double depth, bool through, int entry_surface, double margin) {
   const Vec3 a = axis_out.normalized();
   const double length = margin + depth + (through ? margin : 0.0);
   const Vec3 base = center - (depth + (through ? margin : 0.0)) * a;  // the deep end

@@ -17,7 +17,7 @@ struct Surface {
   enum class Type { kPlane, kCylinder };
   int id = -1;
   Type type = Type::kPlane;
-  bool inner = false;        // cylinder: the material is outside (a bore wall)
+  bool inner = false;  // cylinder: the material is outside (a bore wall)
   std::string name;
   int primitive = -1, face = -1;
   Vec3 point = Vec3::Zero();   // plane: face centre; cylinder: a point on the axis (its base)

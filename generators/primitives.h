@@ -34,7 +34,7 @@ class Primitive {
   // this primitive, measured inside the face: the distance to the face's own border.
   double DistanceToFaceBorder(int face, const Vec3& p) const;
 
-  const Vec3& center() const { return center_; }      // box centre; cylinder mid-axis point
+  const Vec3& center() const { return center_; }  // box centre; cylinder mid-axis point
   double bounding_radius() const { return bound_; }
   // Box: local axes (columns) and half extents. Cylinder: axis = axes.col(2), base point.
   const Eigen::Matrix3d& axes() const { return axes_; }

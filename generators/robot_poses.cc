@@ -21,10 +21,10 @@ Isometry3 LookAt(const Vec3& eye, const Vec3& target, const Vec3& down) {
 Isometry3 DefaultHandEye() {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   Isometry3 T = Isometry3::Identity();
-  T.linear() = (Eigen::AngleAxisd(90.0 * kDeg, Vec3::UnitZ()) *
-                Eigen::AngleAxisd(-1.2 * kDeg, Vec3::UnitY()) *
-                Eigen::AngleAxisd(0.8 * kDeg, Vec3::UnitX()))
-                   .toRotationMatrix();
+  T.linear() =
+      (Eigen::AngleAxisd(90.0 * kDeg, Vec3::UnitZ()) *
+       Eigen::AngleAxisd(-1.2 * kDeg, Vec3::UnitY()) * Eigen::AngleAxisd(0.8 * kDeg, Vec3::UnitX()))
+          .toRotationMatrix();
   T.translation() = Vec3(32.5, -71.0, 98.4);
   return T;
 }

@@ -16,7 +16,8 @@ constexpr double kDeg = kPi / 180.0;
 
 std::vector<SceneParam> CommonParams(double view_angle, int views) {
   return {
-      {"spacing", 0.15, 0.01, 5, false, "point spacing at the working distance, mm (sets the focal length)"},
+      {"spacing", 0.15, 0.01, 5, false,
+       "point spacing at the working distance, mm (sets the focal length)"},
       {"noise", 0.02, 0, 5, false, "depth noise sigma at the working distance, mm (grows as z^2)"},
       {"outliers", 1e-4, 0, 0.5, false, "fraction of valid pixels replaced by isolated outliers"},
       {"multipath", 2, 0, 100, false, "expected multiple-reflection clusters per bore per scan"},
@@ -31,9 +32,10 @@ std::vector<SceneParam> CommonParams(double view_angle, int views) {
 std::vector<SceneInfo> MakeScenes() {
   std::vector<SceneInfo> s;
   {
-    SceneInfo i{"paper-specimen",
-                "plate with 9 through-holes of 8 mm, 3 x 3 over Table 1's area (Figure 16; ~920k points)",
-                CommonParams(0, 1)};
+    SceneInfo i{
+        "paper-specimen",
+        "plate with 9 through-holes of 8 mm, 3 x 3 over Table 1's area (Figure 16; ~920k points)",
+        CommonParams(0, 1)};
     i.params.push_back({"hole_diameter", 8, 0.5, 30, false, "through-hole diameter, mm"});
     i.params.push_back({"holes", 9, 0, 49, true, "number of holes (in a grid)"});
     i.params.push_back({"thickness", 12, 1, 100, false, "plate thickness, mm"});
@@ -43,22 +45,29 @@ std::vector<SceneInfo> MakeScenes() {
     SceneInfo i{"paper-cylinders",
                 "Table 2's theoretical cylinder (r 156.734) scanned 5 times: partial arcs",
                 CommonParams(0, 5)};
-    i.params.push_back({"arc_span", 60, 0, 180, false, "angle around the axis spanned by the views, degrees"});
+    i.params.push_back(
+        {"arc_span", 60, 0, 180, false, "angle around the axis spanned by the views, degrees"});
     i.params.push_back({"length", 300, 20, 2000, false, "cylinder length, mm"});
     s.push_back(i);
   }
   {
     SceneInfo i{"casting",
-                "flange and cylindrical body with deep narrow bores, outer cylinders, holes on planar and curved faces",
+                "flange and cylindrical body with deep narrow bores, outer cylinders, holes on "
+                "planar and curved faces",
                 CommonParams(45, 4)};
-    i.params.push_back({"hole_diameter", 10, 1, 30, false, "diameter of the flange and radial holes, mm"});
+    i.params.push_back(
+        {"hole_diameter", 10, 1, 30, false, "diameter of the flange and radial holes, mm"});
     i.params.push_back({"holes", 4, 0, 24, true, "number of through-holes in the flange"});
-    i.params.push_back({"radial_holes", 3, 0, 8, true, "number of blind holes in the body's curved face"});
-    i.params.push_back({"bores", 4, 0, 8, true, "number of deep narrow bores in the body's top face"});
+    i.params.push_back(
+        {"radial_holes", 3, 0, 8, true, "number of blind holes in the body's curved face"});
+    i.params.push_back(
+        {"bores", 4, 0, 8, true, "number of deep narrow bores in the body's top face"});
     i.params.push_back({"bore_diameter", 12, 2, 30, false, "bore diameter, mm"});
     i.params.push_back({"bore_depth", 100, 5, 125, false, "bore depth, mm"});
-    i.params.push_back({"placement", 5, 0, 20, false, "seeded placement error on the table: up to this many mm and degrees"});
-    i.params.push_back({"jitter", 0.5, 0, 1.5, false, "seeded shift of every hole and bore along its face, mm"});
+    i.params.push_back({"placement", 5, 0, 20, false,
+                        "seeded placement error on the table: up to this many mm and degrees"});
+    i.params.push_back(
+        {"jitter", 0.5, 0, 1.5, false, "seeded shift of every hole and bore along its face, mm"});
     s.push_back(i);
   }
   return s;
@@ -144,8 +153,8 @@ void BuildSpecimen(SceneSetup& s) {
   for (int k = 0; k < views; ++k) {
     const double az = 2 * kPi * k / views;
     const Vec3 dir(std::sin(a) * std::cos(az), std::sin(a) * std::sin(az), std::cos(a));
-    s.views.push_back(ViewFromCamera(LookAt(target + wd * dir, target, -Vec3::UnitY()),
-                                     s.T_flange_camera));
+    s.views.push_back(
+        ViewFromCamera(LookAt(target + wd * dir, target, -Vec3::UnitY()), s.T_flange_camera));
   }
 }
 

@@ -30,7 +30,8 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
   Json planes = Json::array(), cylinders = Json::array(), holes = Json::array();
   for (const Surface& f : part.surfaces()) {
     if (f.type == Surface::Type::kPlane) {
-      Json j = {{"surface", f.id}, {"name", f.name}, {"point", V(f.point)}, {"normal", V(f.normal)}};
+      Json j = {
+          {"surface", f.id}, {"name", f.name}, {"point", V(f.point)}, {"normal", V(f.normal)}};
       if (f.half_u > 0) {
         j["u"] = V(f.u);
         j["v"] = V(f.v);
@@ -40,30 +41,45 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
       }
       planes.push_back(j);
     } else {
-      cylinders.push_back({{"surface", f.id}, {"name", f.name}, {"kind", f.inner ? "inner" : "outer"},
-                           {"point", V(f.point)}, {"axis", V(f.axis)}, {"radius", f.radius},
+      cylinders.push_back({{"surface", f.id},
+                           {"name", f.name},
+                           {"kind", f.inner ? "inner" : "outer"},
+                           {"point", V(f.point)},
+                           {"axis", V(f.axis)},
+                           {"radius", f.radius},
                            {"length", f.length}});
     }
   }
   for (const Hole& h : part.holes()) {
-    holes.push_back({{"id", h.id}, {"name", h.name}, {"center", V(h.center)}, {"axis", V(h.axis)},
-                     {"diameter", h.diameter}, {"depth", h.depth}, {"through", h.through},
-                     {"entry_surface", h.entry_surface}, {"wall_surface", h.wall_surface},
+    holes.push_back({{"id", h.id},
+                     {"name", h.name},
+                     {"center", V(h.center)},
+                     {"axis", V(h.axis)},
+                     {"diameter", h.diameter},
+                     {"depth", h.depth},
+                     {"through", h.through},
+                     {"entry_surface", h.entry_surface},
+                     {"wall_surface", h.wall_surface},
                      {"bottom_surface", h.bottom_surface}});
   }
   const CameraModel& cam = st.camera;
-  Json camera = {{"model", "pinhole, no distortion; structured light with projector at +x baseline"},
-                 {"width", cam.K.width}, {"height", cam.K.height},
-                 {"fx", cam.K.fx}, {"fy", cam.K.fy}, {"cx", cam.K.cx}, {"cy", cam.K.cy},
-                 {"working_distance", cam.working_distance},
-                 {"depth_range", Json::array({cam.z_near, cam.z_far})},
-                 {"noise_sigma_at_working_distance", cam.noise},
-                 {"noise_model", "sigma(z) = noise * (z / working_distance)^2 along the ray"},
-                 {"baseline", cam.baseline},
-                 {"grazing_dropout_deg", Json::array({cam.grazing_start, cam.grazing_max})},
-                 {"outlier_rate", cam.outlier_rate},
-                 {"multipath_clusters_per_bore", cam.multipath_clusters},
-                 {"point_spacing_at_working_distance", cam.working_distance / cam.K.fx}};
+  Json camera = {
+      {"model", "pinhole, no distortion; structured light with projector at +x baseline"},
+      {"width", cam.K.width},
+      {"height", cam.K.height},
+      {"fx", cam.K.fx},
+      {"fy", cam.K.fy},
+      {"cx", cam.K.cx},
+      {"cy", cam.K.cy},
+      {"working_distance", cam.working_distance},
+      {"depth_range", Json::array({cam.z_near, cam.z_far})},
+      {"noise_sigma_at_working_distance", cam.noise},
+      {"noise_model", "sigma(z) = noise * (z / working_distance)^2 along the ray"},
+      {"baseline", cam.baseline},
+      {"grazing_dropout_deg", Json::array({cam.grazing_start, cam.grazing_max})},
+      {"outlier_rate", cam.outlier_rate},
+      {"multipath_clusters_per_bore", cam.multipath_clusters},
+      {"point_spacing_at_working_distance", cam.working_distance / cam.K.fx}};
   Json scans = Json::array();
   for (std::size_t i = 0; i < s.scans.size(); ++i) {
     const Scan& sc = s.scans[i];
@@ -71,29 +87,34 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
                      {"frame", "camera"},
                      {"T_base_camera", M(st.views[i].T_base_camera)},
                      {"T_base_flange", M(st.views[i].T_base_flange)},
-                     {"pixels", sc.xyz.size()}, {"valid_points", sc.valid},
-                     {"part_points", sc.on_part}, {"background_points", sc.background},
+                     {"pixels", sc.xyz.size()},
+                     {"valid_points", sc.valid},
+                     {"part_points", sc.on_part},
+                     {"background_points", sc.background},
                      {"artefact_points", sc.artefacts}});
   }
   Json table = nullptr;
   if (st.table.present) {
     table = {{"point", V(st.table.point)}, {"normal", V(st.table.normal)}, {"surface", -1}};
   }
-  Json j = {{"scene", st.name},
-            {"seed", s.seed},
-            {"units", "mm, degrees"},
-            {"frame", "robot base; scans in camera coordinates, T_base_camera = T_base_flange * T_flange_camera"},
-            {"params", params},
-            {"labels", {{"surface", "id of the surface the ray hit; -1 outliers, artefacts, background"},
-                        {"boundary", "1 within one point spacing (depth / fx) of a hole rim or face border"}}},
-            {"holes", holes},
-            {"cylinders", cylinders},
-            {"planes", planes},
-            {"background", table},
-            {"camera", camera},
-            {"T_flange_camera", M(st.T_flange_camera)},
-            {"scans", scans},
-            {"spliced", {{"file", files.spliced}, {"frame", "base"}}}};
+  Json j = {
+      {"scene", st.name},
+      {"seed", s.seed},
+      {"units", "mm, degrees"},
+      {"frame",
+       "robot base; scans in camera coordinates, T_base_camera = T_base_flange * T_flange_camera"},
+      {"params", params},
+      {"labels",
+       {{"surface", "id of the surface the ray hit; -1 outliers, artefacts, background"},
+        {"boundary", "1 within one point spacing (depth / fx) of a hole rim or face border"}}},
+      {"holes", holes},
+      {"cylinders", cylinders},
+      {"planes", planes},
+      {"background", table},
+      {"camera", camera},
+      {"T_flange_camera", M(st.T_flange_camera)},
+      {"scans", scans},
+      {"spliced", {{"file", files.spliced}, {"frame", "base"}}}};
   return j.dump(2) + "\n";
 }
 

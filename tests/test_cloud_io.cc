@@ -99,6 +99,16 @@ TEST(CloudIo, PlyAndPcdRoundTrips) {
   EXPECT_EQ(ReadPointCloud(x).points.size(), 10u);
 }
 
+TEST(CloudIo, DoubleCoordinatesKeepTheirPrecision) {
+  const std::string p = TempPath("double.ply");
+  Spit(p,
+       "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+       "property double z\nend_header\n100000.0001 -2.5 3\n1 2 3\n");
+  const PointCloud pc = ReadPointCloud(p);
+  ASSERT_EQ(pc.points.size(), 2u);
+  EXPECT_NEAR(pc.points[0].x(), 100000.0001, 1e-9);
+}
+
 TEST(CloudIo, SameCloudSameBytes) {
   const std::string a = TempPath("a.ply"), b = TempPath("b.ply");
   WritePly(a, Organised(), Encoding::kBinary);
@@ -142,19 +152,27 @@ TEST(CloudIo, BadFilesAreRejected) {
   Spit(t5, "hello\n");
   ExpectRejected(t5, "not a PLY");
   const std::string t6 = TempPath("noz.ply");
-  Spit(t6, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n");
+  Spit(t6,
+       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 "
+       "2\n");
   ExpectRejected(t6, "'z'");
   const std::string t7 = TempPath("word.ply");
-  Spit(t7, "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
-           "end_header\n1 2 3\n4 five 6\n");
+  Spit(t7,
+       "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "end_header\n1 2 3\n4 five 6\n");
   ExpectRejected(t7, "five");
   const std::string t8 = TempPath("nan.ply");
-  Spit(t8, "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
-           "end_header\n1 2 3\n4 nan 6\n");
+  Spit(t8,
+       "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "end_header\n1 2 3\n4 nan 6\n");
   ExpectRejected(t8, "non-finite");
   const std::string t9 = TempPath("extra.ply");
-  Spit(t9, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
-           "end_header\n1 2 3\n4 5 6\n");
+  Spit(t9,
+       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "end_header\n1 2 3\n4 5 6\n");
   ExpectRejected(t9, "trailing");
   ExpectRejected(TempPath("missing.ply"), "cannot open");
 
@@ -182,8 +200,11 @@ TEST(CloudIo, BadFilesAreRejected) {
   ExpectRejected(p4, "unorganised");
   // An ascii PLY whose range grid disagrees with its vertices.
   const std::string t10 = TempPath("grid.ply");
-  Spit(t10, "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
-            "element range_grid 2\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n1 0\n1 1\n");
+  Spit(t10,
+       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
+       "element range_grid 2\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n1 0\n1 "
+       "1\n");
   ExpectRejected(t10, "range_grid");
 }
 

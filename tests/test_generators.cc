@@ -116,7 +116,8 @@ TEST(DepthCamera, RangeLimits) {
 TEST(DepthCamera, HandWorkedCylinder) {
   HandScene h;
   Part part;
-  part.AddSolid(Primitive::Cylinder(Vec3(0, -20, 0), Vec3::UnitY(), 10, 40), {"side", "end0", "end1"});
+  part.AddSolid(Primitive::Cylinder(Vec3(0, -20, 0), Vec3::UnitY(), 10, 40),
+                {"side", "end0", "end1"});
   h.table.present = false;
   const Scan s = ScanPart(part, h.table, h.cam, h.T, 1, 1);
   const std::size_t row = 31 * 64;
@@ -164,11 +165,20 @@ struct SceneCase {
 
 // Small images (same field of view) so the suite stays fast.
 std::vector<SceneCase> SmallScenes() {
-  return {{"paper-specimen", {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"}, {"outliers", "0.01"}}},
-          {"paper-specimen", {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"}, {"view_angle", "35"},
-                              {"views", "3"}, {"holes", "6"}, {"hole_diameter", "12"}}},
-          {"paper-cylinders", {{"width", "200"}, {"height", "160"}, {"spacing", "1"}, {"noise", "0.05"}}},
-          {"casting", {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"}, {"multipath", "4"}}}};
+  return {
+      {"paper-specimen",
+       {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"}, {"outliers", "0.01"}}},
+      {"paper-specimen",
+       {{"width", "320"},
+        {"height", "256"},
+        {"spacing", "0.6"},
+        {"view_angle", "35"},
+        {"views", "3"},
+        {"holes", "6"},
+        {"hole_diameter", "12"}}},
+      {"paper-cylinders",
+       {{"width", "200"}, {"height", "160"}, {"spacing", "1"}, {"noise", "0.05"}}},
+      {"casting", {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"}, {"multipath", "4"}}}};
 }
 
 TEST(Scenes, PointsAgreeWithTruth) {
@@ -258,10 +268,12 @@ TEST(Scenes, CylinderScansArePartialArcs) {
 }
 
 TEST(Scenes, DeterministicAndThreadIndependent) {
-  const auto params = ResolveParams(*FindScene("casting"),
-                                    {{"width", "160"}, {"height", "128"}, {"spacing", "1.2"}, {"views", "2"}});
+  const auto params =
+      ResolveParams(*FindScene("casting"),
+                    {{"width", "160"}, {"height", "128"}, {"spacing", "1.2"}, {"views", "2"}});
   const SceneSetup setup = BuildScene("casting", params);
-  const auto a = GenerateScene(setup, 7, 1), b = GenerateScene(setup, 7, 2), c = GenerateScene(setup, 8, 2);
+  const auto a = GenerateScene(setup, 7, 1), b = GenerateScene(setup, 7, 2),
+             c = GenerateScene(setup, 8, 2);
   for (std::size_t v = 0; v < a.scans.size(); ++v) {
     for (std::size_t i = 0; i < a.scans[v].xyz.size(); ++i) {
       const auto &p = a.scans[v].xyz[i], &q = b.scans[v].xyz[i];
@@ -294,7 +306,8 @@ TEST(Scenes, ParametersAreValidated) {
   EXPECT_THROW(ResolveParams(*spec, {{"holes", "2.5"}}), std::invalid_argument);
   EXPECT_THROW(ResolveParams(*spec, {{"spacing", "nan"}}), std::invalid_argument);
   EXPECT_THROW(BuildScene("nope", {}), std::invalid_argument);
-  EXPECT_THROW(BuildScene("paper-specimen", ResolveParams(*spec, {{"holes", "49"}, {"hole_diameter", "30"}})),
+  EXPECT_THROW(BuildScene("paper-specimen",
+                          ResolveParams(*spec, {{"holes", "49"}, {"hole_diameter", "30"}})),
                std::invalid_argument);
   EXPECT_EQ(ResolveParams(*spec, {{"noise", "0.5"}}).at("noise"), 0.5);
 }
@@ -317,9 +330,11 @@ TEST(Scenes, HolesDoNotOverlap) {
 }
 
 TEST(Scenes, TruthJsonHasFeaturesAndPoses) {
-  const auto params = ResolveParams(*FindScene("casting"), {{"width", "64"}, {"height", "48"}, {"spacing", "3"}});
+  const auto params =
+      ResolveParams(*FindScene("casting"), {{"width", "64"}, {"height", "48"}, {"spacing", "3"}});
   const SceneScans s = GenerateScene(BuildScene("casting", params), 2);
-  const auto j = nlohmann::json::parse(TruthJson(s, {{"a.ply", "b.ply", "c.ply", "d.ply"}, "s.ply"}));
+  const auto j =
+      nlohmann::json::parse(TruthJson(s, {{"a.ply", "b.ply", "c.ply", "d.ply"}, "s.ply"}));
   EXPECT_EQ(j["scene"], "casting");
   EXPECT_EQ(j["holes"].size(), 4u + 3u + 1u + 4u);  // flange, radial, boss, bores
   int inner = 0, outer = 0;
@@ -330,7 +345,8 @@ TEST(Scenes, TruthJsonHasFeaturesAndPoses) {
   for (std::size_t v = 0; v < s.setup.views.size(); ++v) {
     const auto& view = s.setup.views[v];
     EXPECT_TRUE((view.T_base_flange * s.setup.T_flange_camera).isApprox(view.T_base_camera, 1e-12));
-    EXPECT_NEAR(j["scans"][v]["T_base_camera"][0][3].get<double>(), view.T_base_camera.translation().x(), 1e-9);
+    EXPECT_NEAR(j["scans"][v]["T_base_camera"][0][3].get<double>(),
+                view.T_base_camera.translation().x(), 1e-9);
   }
   for (const auto& h : j["holes"]) {
     const Vec3 a(h["axis"][0], h["axis"][1], h["axis"][2]);
