@@ -113,12 +113,12 @@ void ScanRow(const RowContext& c, int row) {
       if (u_mp >= cam.multipath_fill) break;
       const double half = std::sqrt(m.radius * m.radius - miss2);
       const double tm = tc + (2 * u_mp_t - 1) * half;
+      if (tm / dir_len < cam.z_near || tm / dir_len > cam.z_far) break;
       const Vec3 pc = dir_cam * (tm / dir_len);
       x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()),
       z = static_cast<float>(pc.z());
       label = -1;
       border = 0;
-      valid = true;
       kind = PointKind::kMultipath;
       break;
     }

@@ -11,3 +11,9 @@ gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:castbench> ${PROJECT_SOURCE_DIR}/../shared/data)
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
+
+# The full-size specimen (1280 x 1024 pixels): same bytes with 1 and 2 threads, another seed
+# other bytes, and about the paper's 920,688 points on the part. Slow: ctest -L slow.
+add_test(NAME generate_full_specimen COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_full_test.sh
+  $<TARGET_FILE:castbench>)
+set_tests_properties(generate_full_specimen PROPERTIES LABELS slow TIMEOUT 600)
