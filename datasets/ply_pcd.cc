@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
@@ -171,6 +172,33 @@ std::size_t TypeSize(const std::string& t) {
       {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   auto it = sizes.find(t);
   return it == sizes.end() ? 0 : it->second;
+}
+
+// The number of blank-separated numbers in text[begin, end); throws on anything else.
+std::size_t CountNumbers(const std::string& text, std::size_t begin, std::size_t end,
+                         const std::string& path, long line) {
+  std::size_t fields = 0, i = begin;
+  char buf[64];
+  while (true) {
+    while (i < end && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i >= end) break;
+    std::size_t j = i;
+    while (j < end && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    const std::size_t len = j - i;
+    const std::string_view tok(text.data() + i, len);
+    if (len >= sizeof buf)
+      throw FormatError(path, line, "expected a number, found '" + std::string(tok) + "'");
+    std::memcpy(buf, text.data() + i, len);
+    buf[len] = '\0';
+    char* endp = nullptr;
+    std::strtod(buf, &endp);
+    if (endp != buf + len) {
+      throw FormatError(path, line, "expected a number, found '" + std::string(tok) + "'");
+    }
+    ++fields;
+    i = j;
+  }
+  return fields;
 }
 
 // Checks a PLY header against the data that follows; returns the vertex count.
@@ -341,15 +369,7 @@ std::size_t CheckPly(const std::string& text, const std::string& path) {
         }
         grid_vertices += static_cast<std::size_t>(count);
       } else if (!e.list) {
-        std::istringstream ls(text.substr(pos, eol - pos));
-        std::string tok;
-        std::size_t fields = 0;
-        while (ls >> tok) {
-          char* endp = nullptr;
-          std::strtod(tok.c_str(), &endp);
-          if (*endp != '\0') throw FormatError(path, lno, "expected a number, found '" + tok + "'");
-          ++fields;
-        }
+        const std::size_t fields = CountNumbers(text, pos, eol, path, lno);
         if (fields != e.props.size()) {
           throw FormatError(path, lno,
                             "expected " + std::to_string(e.props.size()) + " values, found " +
@@ -447,16 +467,8 @@ std::size_t CheckPcd(const std::string& text, const std::string& path) {
       std::size_t eol = text.find('\n', pos);
       if (eol == std::string::npos) eol = text.size();
       ++lno;
-      std::istringstream ls(text.substr(pos, eol - pos));
+      const std::size_t fields = CountNumbers(text, pos, eol, path, lno);
       pos = eol + 1;
-      std::string tok;
-      std::size_t fields = 0;
-      while (ls >> tok) {
-        char* endp = nullptr;
-        std::strtod(tok.c_str(), &endp);
-        if (*endp != '\0') throw FormatError(path, lno, "expected a number, found '" + tok + "'");
-        ++fields;
-      }
       if (fields == 0) continue;
       if (fields != nfields) {
         throw FormatError(
