@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "datasets/point_cloud.h"
+#include "generators/scenes.h"
 
 namespace castbench::datasets {
 namespace {
@@ -107,6 +108,48 @@ TEST(CloudIo, DoubleCoordinatesKeepTheirPrecision) {
   const PointCloud pc = ReadPointCloud(p);
   ASSERT_EQ(pc.points.size(), 2u);
   EXPECT_NEAR(pc.points[0].x(), 100000.0001, 1e-9);
+}
+
+// A generated scan survives the trip through PLY and PCD: every valid pixel, its label and its
+// grid position; the same seed writes the same bytes and another seed other bytes.
+TEST(CloudIo, GeneratedScanRoundTrip) {
+  using namespace generators;
+  const auto params = ResolveParams(
+      *FindScene("casting"), {{"width", "96"}, {"height", "80"}, {"spacing", "2"}, {"views", "2"}});
+  auto to_file = [](const Scan& s) {
+    CloudFile c;
+    c.width = s.width;
+    c.height = s.height;
+    c.xyz = s.xyz;
+    c.surface = s.surface;
+    c.boundary = s.boundary;
+    return c;
+  };
+  const SceneSetup setup = BuildScene("casting", params, 3);
+  const auto a = GenerateScene(setup, 3), b = GenerateScene(setup, 3), c = GenerateScene(setup, 4);
+  const Scan& scan = a.scans[1];
+  for (const std::string ext : {".ply", ".pcd"}) {
+    const std::string p = TempPath("scan" + ext);
+    if (ext == ".ply")
+      WritePly(p, to_file(scan), Encoding::kBinary);
+    else
+      WritePcd(p, to_file(scan), Encoding::kBinary);
+    const PointCloud pc = ReadPointCloud(p);
+    ASSERT_EQ(pc.points.size(), scan.valid) << ext;
+    ASSERT_EQ(pc.invalid, scan.xyz.size() - scan.valid);
+    for (std::size_t k = 0; k < pc.points.size(); ++k) {
+      const std::size_t i = pc.pixel[k];
+      ASSERT_EQ(pc.points[k], scan.xyz[i].cast<double>());
+      ASSERT_EQ(pc.surface[k], scan.surface[i]);
+      ASSERT_EQ(pc.boundary[k], scan.boundary[i]);
+    }
+  }
+  const std::string pa = TempPath("sa.ply"), pb = TempPath("sb.ply"), pc = TempPath("sc.ply");
+  WritePly(pa, to_file(a.scans[1]), Encoding::kBinary);
+  WritePly(pb, to_file(b.scans[1]), Encoding::kBinary);
+  WritePly(pc, to_file(c.scans[1]), Encoding::kBinary);
+  EXPECT_EQ(Slurp(pa), Slurp(pb));
+  EXPECT_NE(Slurp(pa), Slurp(pc));
 }
 
 TEST(CloudIo, SameCloudSameBytes) {
