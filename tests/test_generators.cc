@@ -312,6 +312,34 @@ TEST(Scenes, ParametersAreValidated) {
   EXPECT_EQ(ResolveParams(*spec, {{"noise", "0.5"}}).at("noise"), 0.5);
 }
 
+// Boundary labels on the specimen's top face, recomputed from the plate's drawing: within one
+// point spacing (depth / fx) of a hole rim or of the plate's edge.
+TEST(Scenes, SpecimenBoundaryLabelsMatchTheDrawing) {
+  const auto params = ResolveParams(*FindScene("paper-specimen"),
+                                    {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"},
+                                     {"noise", "0"}, {"outliers", "0"}, {"view_angle", "20"}});
+  const SceneScans s = GenerateScene(BuildScene("paper-specimen", params), 4);
+  const Surface& top = s.setup.part.surfaces()[5];
+  ASSERT_EQ(top.name, "plate/top");
+  std::size_t border = 0, interior = 0;
+  const Scan& scan = s.scans[0];
+  for (std::size_t i = 0; i < scan.xyz.size(); ++i) {
+    if (scan.kind[i] != PointKind::kPart || scan.surface[i] != top.id) continue;
+    const Vec3 p = scan.T_base_camera * scan.xyz[i].cast<double>();
+    const Vec3 v = p - top.point;
+    double d = std::min(top.half_u - std::abs(v.x()), top.half_v - std::abs(v.y()));
+    for (const Hole& h : s.setup.part.holes()) {
+      d = std::min(d, (p - h.center).head<2>().norm() - h.diameter / 2);
+    }
+    const double spacing = scan.xyz[i].z() / s.setup.camera.K.fx;
+    if (std::abs(d - spacing) < 1e-4) continue;  // float rounding at the threshold
+    EXPECT_EQ(scan.boundary[i], d <= spacing ? 1 : 0) << "d " << d << " spacing " << spacing;
+    (d <= spacing ? border : interior)++;
+  }
+  EXPECT_GT(border, 300u);
+  EXPECT_GT(interior, 10 * border);
+}
+
 TEST(Scenes, HolesDoNotOverlap) {
   for (const std::string name : {"paper-specimen", "casting"}) {
     std::vector<std::pair<std::string, std::string>> over;
