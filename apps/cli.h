@@ -37,5 +37,6 @@ void AddEvaluateVerb(CLI::App& app);
 void AddReportVerb(CLI::App& app);
 void AddFitCircleVerb(CLI::App& app);
 void AddFitPlaneVerb(CLI::App& app);
+void AddGenerateVerb(CLI::App& app);
 
 }  // namespace castbench::cli

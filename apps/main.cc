@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::AddReportVerb(app);
   cli::AddFitCircleVerb(app);
   cli::AddFitPlaneVerb(app);
+  cli::AddGenerateVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -4,11 +4,13 @@
 namespace castbench::bench {
 void RegisterTourBenchmarks();
 void RegisterFitBenchmarks();
+void RegisterGenerateBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
   castbench::bench::RegisterTourBenchmarks();
   castbench::bench::RegisterFitBenchmarks();
+  castbench::bench::RegisterGenerateBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
