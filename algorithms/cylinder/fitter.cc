@@ -1,0 +1,146 @@
+#include "algorithms/cylinder/fitter.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+namespace castbench::cylinder {
+
+bool Options::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) return fail("tolerance must be > 0");
+  if (normals_k < 3) return fail("normals_k must be >= 3");
+  if (!(inlier_threshold > 0) || !std::isfinite(inlier_threshold))
+    return fail("inlier_threshold must be > 0 (mm)");
+  if (!(min_radius >= 0) || !(max_radius > min_radius) || !std::isfinite(max_radius))
+    return fail("need 0 <= min_radius < max_radius (mm)");
+  if (ransac_iterations < 1) return fail("ransac_iterations must be >= 1");
+  if (!(loss_scale > 0) || !std::isfinite(loss_scale)) return fail("loss_scale must be > 0");
+  if (!(mad_cutoff > 0) || !std::isfinite(mad_cutoff)) return fail("mad_cutoff must be > 0");
+  return true;
+}
+
+double Residual(const Cylinder& c, const Vec3& x) {
+  return (x - c.point).cross(c.axis).norm() - c.radius;
+}
+
+double Rms(const Cylinder& c, const Points3& P) {
+  if (P.empty()) return 0;
+  double s = 0;
+  for (const auto& x : P) {
+    const double r = Residual(c, x);
+    s += r * r;
+  }
+  return std::sqrt(s / static_cast<double>(P.size()));
+}
+
+Cylinder Canonical(Cylinder c, const Vec3& reference) {
+  c.axis.normalize();
+  c.point += c.axis * c.axis.dot(reference - c.point);
+  return c;
+}
+
+Vec3 Centroid(const Points3& P) {
+  Vec3 c = Vec3::Zero();
+  for (const auto& x : P) c += x;
+  return P.empty() ? c : Vec3(c / static_cast<double>(P.size()));
+}
+
+double AxisAngle(const Vec3& a, const Vec3& b) {
+  const Vec3 u = a.normalized(), v = b.normalized();
+  // atan2 of |u x v| and |u . v|: accurate for tiny angles, where acos loses digits.
+  return std::atan2(u.cross(v).norm(), std::fabs(u.dot(v)));
+}
+
+double DistanceToAxis(const Cylinder& c, const Vec3& x) {
+  return (x - c.point).cross(c.axis.normalized()).norm();
+}
+
+bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int min_points,
+                Result* failed) {
+  failed->cylinder = Cylinder{};
+  std::string why;
+  if (!options.IsValid(&why)) {
+    failed->summary.termination = Termination::kInvalidInput;
+    failed->summary.message = why;
+    return false;
+  }
+  if (!AllFinite(P)) {
+    failed->summary.termination = Termination::kInvalidInput;
+    failed->summary.message = "non-finite point coordinates";
+    return false;
+  }
+  if (N != nullptr) {
+    if (N->size() != P.size()) {
+      failed->summary.termination = Termination::kInvalidInput;
+      failed->summary.message = "normals: " + std::to_string(N->size()) + " for " +
+                                std::to_string(P.size()) + " points";
+      return false;
+    }
+    if (!AllFinite(*N)) {
+      failed->summary.termination = Termination::kInvalidInput;
+      failed->summary.message = "non-finite normals";
+      return false;
+    }
+  }
+  if (static_cast<int>(P.size()) < min_points) {
+    failed->summary.termination = Termination::kDegenerate;
+    failed->summary.message = "too few points: " + std::to_string(P.size()) + " (need " +
+                              std::to_string(min_points) + ")";
+    return false;
+  }
+  // Spread: eigenvalues of the scatter matrix. A line has one non-zero eigenvalue, a plane
+  // two; a cylinder patch has a third of the order of its sagitta squared.
+  const Vec3 c = Centroid(P);
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (const auto& x : P) S += (x - c) * (x - c).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+  const Vec3 ev = es.eigenvalues().cwiseMax(0.0);  // ascending
+  if (!(ev(2) > 0)) {
+    failed->summary.termination = Termination::kDegenerate;
+    failed->summary.message = "all points coincide";
+    return false;
+  }
+  if (ev(1) <= 1e-20 * ev(2)) {
+    failed->summary.termination = Termination::kDegenerate;
+    failed->summary.message = "points are collinear";
+    return false;
+  }
+  if (ev(0) <= 1e-20 * ev(2)) {
+    failed->summary.termination = Termination::kDegenerate;
+    failed->summary.message = "points are coplanar (a plane has no cylinder axis)";
+    return false;
+  }
+  return true;
+}
+
+void Finish(const Points3& P, const Points3& used, const Options& options, Result* r) {
+  if (!IsUsable(r->summary.termination)) {
+    r->cylinder = Cylinder{};
+    return;
+  }
+  Cylinder& c = r->cylinder;
+  const bool finite = c.point.allFinite() && c.axis.allFinite() && std::isfinite(c.radius) &&
+                      c.axis.norm() > 0;
+  if (!finite || !(c.radius > 0)) {
+    r->summary.termination = Termination::kFailed;
+    r->summary.message = "the fit produced a non-finite or non-positive cylinder";
+    r->cylinder = Cylinder{};
+    return;
+  }
+  c = Canonical(c, Centroid(P));
+  if (c.radius > options.max_radius) {
+    r->summary.termination = Termination::kDegenerate;
+    r->summary.message = "fitted radius " + std::to_string(c.radius) + " mm exceeds max_radius " +
+                         std::to_string(options.max_radius) + " mm (no measurable curvature)";
+    r->cylinder = Cylinder{};
+    return;
+  }
+  r->summary.rms = Rms(c, used);
+  r->summary.inliers = static_cast<long long>(used.size());
+}
+
+}  // namespace castbench::cylinder

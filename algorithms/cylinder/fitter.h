@@ -1,0 +1,102 @@
+// The cylinder family's method interface (DESIGN.md, "One method family"): fit a cylinder to
+// scanned points of one cylindrical surface (the paper's section 2.1, formulas 5-8, Table 2).
+//
+// Conventions shared by every method:
+// - A Cylinder is an infinite axis line (point, unit axis) and a radius, in millimetres. The
+//   axis sign is arbitrary; `point` is canonicalised to the axis point closest to the
+//   centroid of the input points, so two fits of the same data are directly comparable.
+// - Summary::rms is the root-mean-square orthogonal distance | |(x - p) x a| - r | over the
+//   points the method used (all points for the least-squares methods, the inliers for the
+//   RANSAC and robust methods); Summary::inliers counts those points.
+// - Degenerate input (too few points, a plane, a line, all points on the axis) is reported as
+//   Termination::kDegenerate, non-finite input or bad options as kInvalidInput; the cylinder
+//   is then all zeros, never NaN.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "algorithms/core/registry.h"
+#include "algorithms/core/termination.h"
+#include "algorithms/core/types.h"
+
+namespace castbench::cylinder {
+
+struct Cylinder {
+  Vec3 point = Vec3::Zero();  // a point on the axis
+  Vec3 axis = Vec3::Zero();   // unit direction (sign arbitrary)
+  double radius = 0;
+};
+
+enum class Loss { kNone, kHuber, kCauchy };
+
+struct Options {
+  int max_iterations = 100;       // iterations of the iterative refinements
+  double tolerance = 1e-12;       // relative step / cost tolerance of the refinements
+  std::uint64_t seed = 0;         // randomised steps (subsamples, RANSAC) derive from this
+  int normals_k = 16;             // neighbours of the PCA normal estimate (when N is null)
+  // RANSAC (pcl_ransac, cgal_ransac): inlier band half-width in mm, and the radius range.
+  double inlier_threshold = 0.25;
+  double min_radius = 0.5, max_radius = 5000;
+  int ransac_iterations = 2000;
+  // ceres_lm: an optional robust loss with its scale (mm); kNone = plain least squares.
+  Loss loss = Loss::kNone;
+  double loss_scale = 0.1;
+  // robust_least_squares: points with |residual| > mad_cutoff * 1.4826 * MAD are outliers.
+  double mad_cutoff = 3.5;
+  bool IsValid(std::string* why) const;
+};
+
+struct Summary {
+  Termination termination = Termination::kNotRun;
+  std::string message;
+  int iterations = -1;
+  double rms = -1;
+  long long inliers = -1;
+  double seconds = 0;
+};
+
+struct Result {
+  Cylinder cylinder;  // valid iff IsUsable(summary.termination)
+  Summary summary;
+};
+
+class Fitter {
+ public:
+  virtual ~Fitter() = default;
+  // const and thread-safe. N (unit normals, one per point) may be null; methods that need
+  // normals then estimate them (algorithms/normals).
+  [[nodiscard]] virtual Result Fit(const Points3& P, const Normals3* N,
+                                   const Options& options) const = 0;
+};
+
+const Registry<Fitter>& Fitters();
+
+// The method the CLI and the reports use when none is named.
+inline constexpr const char* kDefaultMethod = "robust_least_squares";
+
+// --- helpers shared by the methods and the evaluation -------------------------------------
+
+// Orthogonal distance residual |(x - p) x a| - r (a unit).
+double Residual(const Cylinder& c, const Vec3& x);
+// Root-mean-square residual over P.
+double Rms(const Cylinder& c, const Points3& P);
+// Moves c.point to the axis point closest to `reference`, normalises the axis.
+Cylinder Canonical(Cylinder c, const Vec3& reference);
+Vec3 Centroid(const Points3& P);
+// Angle between two axis directions in radians, sign-free: in [0, pi/2].
+double AxisAngle(const Vec3& a, const Vec3& b);
+// Distance from x to the axis line of c.
+double DistanceToAxis(const Cylinder& c, const Vec3& x);
+
+// Validates points, normals and options; classifies degenerate point sets (fewer than
+// `min_points`, all (nearly) collinear or coplanar). On failure fills *failed and returns false.
+bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int min_points,
+                Result* failed);
+
+// Fills the summary of a finished fit: canonical point, rms and inliers over `used`, and a
+// final sanity check (a non-finite or non-positive radius becomes kFailed, a radius beyond
+// options.max_radius kDegenerate: the points show no measurable curvature).
+void Finish(const Points3& P, const Points3& used, const Options& options, Result* r);
+
+}  // namespace castbench::cylinder
