@@ -1,4 +1,5 @@
 add_executable(castbench main.cc cli.cc verb_list.cc verb_plan.cc verb_evaluate.cc
-  verb_report.cc)
-target_link_libraries(castbench PRIVATE castbench_tour castbench_datasets castbench_reports
+  verb_report.cc
+  verb_fit_cylinder.cc)
+target_link_libraries(castbench PRIVATE castbench_tour castbench_cylinder castbench_datasets castbench_reports
   castbench_accuracy CLI11::CLI11 nlohmann_json::nlohmann_json castbench_warnings)

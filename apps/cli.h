@@ -35,5 +35,6 @@ void AddListVerb(CLI::App& app);
 void AddPlanVerb(CLI::App& app);
 void AddEvaluateVerb(CLI::App& app);
 void AddReportVerb(CLI::App& app);
+void AddFitCylinderVerb(CLI::App& app);
 
 }  // namespace castbench::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every verb");
   cli::AddListVerb(app);
   cli::AddPlanVerb(app);
+  cli::AddFitCylinderVerb(app);
   cli::AddEvaluateVerb(app);
   cli::AddReportVerb(app);
   try {

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "algorithms/cylinder/fitter.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
@@ -24,7 +25,7 @@ void AddListVerb(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([json] {
-    Json families = Json::array({FamilyJson(tour::Solvers())});
+    Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(cylinder::Fitters())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

@@ -70,6 +70,18 @@ expect 0 'wrote' -- "$BIN" report tour --records "$TMP/e/tour_comparison.jsonl" 
 expect 0 'held_karp' -- cat "$TMP/e/tour_comparison.md"
 expect 0 'wrote' -- "$BIN" report paper --out "$TMP/p"
 expect 0 'Table 3' -- cat "$TMP/p/paper.md"
+# fit-cylinder: NIST cyl1 (diameter 57.2892295 in cyl1.fit), degenerate and bad input.
+printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 0 0\n0 2 0\n2 2 0\n' >"$TMP/plane.xyz"
+expect 0 '"radius": 28.644614' -- "$BIN" fit-cylinder --input "$DATA/nist/cylinder/cyl1.ds" --json
+expect 0 '"termination": "converged"' -- "$BIN" fit-cylinder --input "$DATA/nist/cylinder/cyl1.ds" --method ceres_lm --json
+expect 0 '"seconds"' -- "$BIN" fit-cylinder --input "$DATA/nist/cylinder/cyl1.ds" --method nlopt_minimum_zone --json
+expect 0 'radius:' -- "$BIN" fit-cylinder --input "$DATA/nist/cylinder/cyl1.ds"
+expect 2 '"termination": "degenerate"' -- "$BIN" fit-cylinder --input "$TMP/plane.xyz" --json
+expect 2 'castbench: error: .*coplanar' -- "$BIN" fit-cylinder --input "$TMP/plane.xyz"
+expect 2 'castbench: error: .*not finite' -- "$BIN" fit-cylinder --input "$TMP/nan.xyz"
+expect 2 'castbench: error: .*unknown cylinder method' -- "$BIN" fit-cylinder --input "$TMP/abc.xyz" --method nope
+expect 0 'robust_least_squares' -- "$BIN" list
+expect 0 '"cylinder"' -- "$BIN" list --json
 # Determinism: the same seed gives the same bytes.
 "$BIN" plan --input "$DATA/tsplib/kroA100.tsp" --closed --method local_search --time-limit 0 --seed 4 --json | grep -v seconds >"$TMP/r1"
 "$BIN" plan --input "$DATA/tsplib/kroA100.tsp" --closed --method local_search --time-limit 0 --seed 4 --json | grep -v seconds >"$TMP/r2"
