@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "apps/cli.h"
+#include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
 namespace castbench::cli {
@@ -13,12 +14,14 @@ struct EvalArgs {
   std::uint64_t seed = 1;
   double time_limit = 2.0;
   int instances = 2;
+  int points = 5000;
+  std::vector<double> arcs, sigmas, outliers;
   std::vector<int> sizes;
   std::vector<std::string> methods, datasets, tsplib;
   bool quiet = false;
 };
 
-const char* kSuites = "tour_comparison, tsplib";
+const char* kSuites = "tour_comparison, tsplib, cylinder_arcs";
 
 void RunEvaluate(const EvalArgs& a) {
   std::filesystem::create_directories(a.out);
@@ -42,6 +45,23 @@ void RunEvaluate(const EvalArgs& a) {
     o.methods = a.methods;
     o.time_limit = a.time_limit;
     recs = bench::RunTsplibSuite(o, progress);
+  } else if (a.suite == "cylinder_arcs") {
+    bench::CylinderSuiteOptions o;
+    if (!a.arcs.empty()) o.arcs = a.arcs;
+    if (!a.sigmas.empty()) o.sigmas = a.sigmas;
+    if (!a.outliers.empty()) o.outliers = a.outliers;
+    for (double v : o.arcs)
+      if (!(v > 0 && v <= 360)) throw UsageError("--arcs must be in (0, 360] degrees");
+    for (double v : o.sigmas)
+      if (!(v > 0)) throw UsageError("--sigmas must be positive (mm)");
+    for (double v : o.outliers)
+      if (!(v >= 0 && v < 0.5)) throw UsageError("--outliers must be fractions in [0, 0.5)");
+    if (a.points < 20) throw UsageError("--points must be >= 20");
+    o.methods = a.methods;
+    o.instances = a.instances;
+    o.points = a.points;
+    o.seed = a.seed;
+    recs = bench::RunCylinderArcs(o, progress);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }
@@ -67,6 +87,11 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--methods", a->methods, "Methods (default: all)")->delimiter(',');
   cmd->add_option("--datasets", a->datasets, "Catalogue datasets")->delimiter(',');
   cmd->add_option("--tsplib", a->tsplib, "TSPLIB instance names (tsplib)")->delimiter(',');
+  cmd->add_option("--arcs", a->arcs, "Arc angles in degrees (cylinder_arcs)")->delimiter(',');
+  cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
+  cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")
+      ->delimiter(',');
+  cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] { RunEvaluate(*a); });
 }

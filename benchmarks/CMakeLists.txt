@@ -3,14 +3,15 @@ target_include_directories(castbench_bench_records PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(castbench_bench_records PUBLIC nlohmann_json::nlohmann_json
   PRIVATE castbench_warnings)
 
-add_library(castbench_accuracy tour_accuracy.cc)
+add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc)
 target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbench_tour
-  castbench_datasets PRIVATE castbench_warnings)
+  castbench_cylinder castbench_datasets PRIVATE castbench_warnings)
 
 if(CASTBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(castbench_speed speed_main.cc speed_tour.cc)
+  add_executable(castbench_speed speed_main.cc speed_tour.cc speed_cylinder.cc)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_datasets
+    castbench_cylinder castbench_accuracy
     benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

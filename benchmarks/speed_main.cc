@@ -3,10 +3,12 @@
 
 namespace castbench::bench {
 void RegisterTourBenchmarks();
+void RegisterCylinderBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
   castbench::bench::RegisterTourBenchmarks();
+  castbench::bench::RegisterCylinderBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

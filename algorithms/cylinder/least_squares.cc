@@ -30,11 +30,12 @@ double Median(std::vector<double>& v) {
 // Kasa fit, residuals, refit without points beyond 3 median residuals. Returns the median
 // geometric residual of the refit (infinity if degenerate).
 double TrimmedCircle(const std::vector<Vec2>& q, Vec2* center, double* radius,
-                     std::vector<double>* scratch) {
+                     std::vector<double>* scratch, bool trim) {
   if (!FitCircleKasa(q, center, radius)) return std::numeric_limits<double>::infinity();
   auto& res = *scratch;
   res.resize(q.size());
   for (std::size_t j = 0; j < q.size(); ++j) res[j] = std::fabs((q[j] - *center).norm() - *radius);
+  if (!trim) return Median(res);
   std::vector<double> tmp = res;
   const double med = Median(tmp);
   std::vector<Vec2> kept;
@@ -55,16 +56,18 @@ double TrimmedCircle(const std::vector<Vec2>& q, Vec2* center, double* radius,
 
 struct Projector {
   const Points3& Q;  // centred subsample
+  std::size_t use;   // score on the first `use` points of Q
+  bool trim;
   std::vector<Vec2> q;
   std::vector<double> scratch;
   double Score(const Vec3& d, Vec2* center = nullptr, double* radius = nullptr) {
     Vec3 e1, e2;
     Basis(d, &e1, &e2);
-    q.resize(Q.size());
-    for (std::size_t j = 0; j < Q.size(); ++j) q[j] = Vec2(Q[j].dot(e1), Q[j].dot(e2));
+    q.resize(use);
+    for (std::size_t j = 0; j < use; ++j) q[j] = Vec2(Q[j].dot(e1), Q[j].dot(e2));
     Vec2 c;
     double r;
-    const double s = TrimmedCircle(q, &c, &r, &scratch);
+    const double s = TrimmedCircle(q, &c, &r, &scratch, trim);
     if (center) *center = c;
     if (radius) *radius = r;
     return s;
@@ -136,8 +139,9 @@ bool RobustStart(const Points3& P, std::uint64_t seed, Cylinder* out) {
       Q.push_back(P[idx[k]] - c0);
     }
   }
-  Projector proj{Q, {}, {}};
-  // Coarse: a Fibonacci grid over the upper hemisphere (about 6.4 degrees apart).
+  // Coarse: a Fibonacci grid over the upper hemisphere (about 6.4 degrees apart), scored on
+  // the first 256 points of the (random) subsample with one circle fit each.
+  Projector coarse{Q, std::min<std::size_t>(Q.size(), 256), false, {}, {}};
   constexpr int kGrid = 500;
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   std::vector<std::pair<double, Vec3>> scored;
@@ -147,19 +151,22 @@ bool RobustStart(const Points3& P, std::uint64_t seed, Cylinder* out) {
     const double rr = std::sqrt(std::max(0.0, 1 - z * z));
     const double phi = golden * i;
     const Vec3 d(rr * std::cos(phi), rr * std::sin(phi), z);
-    scored.emplace_back(proj.Score(d), d);
+    scored.emplace_back(coarse.Score(d), d);
   }
-  const std::size_t keep = std::min<std::size_t>(4, scored.size());
+  // Fine: the best three, each refined by a pattern search on the whole subsample with the
+  // trimmed circle fit, down to 0.05 degrees (the least-squares refinement does the rest).
+  Projector proj{Q, Q.size(), true, {}, {}};
+  const std::size_t keep = std::min<std::size_t>(3, scored.size());
   std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(keep),
                     scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   double best = std::numeric_limits<double>::infinity();
   Vec3 best_d = Vec3::UnitZ();
   for (std::size_t k = 0; k < keep; ++k) {
-    double s = scored[k].first;
     Vec3 d = scored[k].second;
+    double s = proj.Score(d);
     if (!std::isfinite(s)) continue;
     // Shrinking pattern search over tilts about two perpendicular directions.
-    for (double step = 0.06; step > 2e-5;) {
+    for (double step = 0.06; step > 1e-3;) {
       Vec3 e1, e2;
       Basis(d, &e1, &e2);
       bool moved = false;

@@ -3,11 +3,11 @@
 //
 // The start (no normals needed, reliable on 30-90 degree arcs where the principal components
 // of the normals pick the wrong axis): on a seeded subsample, every direction of a Fibonacci
-// grid over the hemisphere is scored by projecting the points onto the perpendicular plane,
-// fitting a circle algebraically (Kasa 1976, once refitted without the points beyond three
-// median residuals) and taking the median geometric residual; the best few directions are
-// refined by a shrinking pattern search on the same score. The winner's circle gives point
-// and radius.
+// grid over the hemisphere (500 directions, ~6.4 degrees apart) is scored on 256 points by
+// projecting them onto the perpendicular plane, fitting a circle algebraically (Kasa 1976)
+// and taking the median geometric residual; the best three directions are refined by a
+// shrinking pattern search (to 0.05 degrees) on 1024 points with the circle refitted without
+// the points beyond three median residuals. The winner's circle gives point and radius.
 //
 // The refinement: Levenberg-Marquardt (More 1978) on the residuals |(x - p) x a| - r with the
 // minimal 5-parameter line-plus-radius update (the point moves in the plane perpendicular to
