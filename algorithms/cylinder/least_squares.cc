@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -27,17 +28,70 @@ double Median(std::vector<double>& v) {
   return *mid;
 }
 
+void RefineCircle(const std::vector<Vec2>& q, const std::vector<char>& keep, Vec2* center,
+                  double* radius, int max_iterations = 30);
+
 // Kasa fit, residuals, refit without points beyond 3 median residuals. Returns the median
 // geometric residual of the refit (infinity if degenerate).
+// Circle through three points; false if (nearly) collinear.
+bool Circumcircle(const Vec2& a, const Vec2& b, const Vec2& c, Vec2* center, double* radius) {
+  const Vec2 u = b - a, v = c - a;
+  const double d = 2 * (u.x() * v.y() - u.y() * v.x());
+  const double scale = u.squaredNorm() * v.squaredNorm();
+  if (!(d * d > 1e-20 * scale) || !(scale > 0)) return false;
+  const Vec2 o((v.y() * u.squaredNorm() - u.y() * v.squaredNorm()) / d,
+               (u.x() * v.squaredNorm() - v.x() * u.squaredNorm()) / d);
+  *center = a + o;
+  *radius = o.norm();
+  return std::isfinite(*radius);
+}
+
+// Least median of squares over fixed random triples of the first kLmedsPoints points: the
+// initial circle of the trimmed fit, so that outliers cannot poison the algebraic fit.
+constexpr int kLmedsPoints = 64, kTriples = 16;
+bool LmedsCircle(const std::vector<Vec2>& q, Vec2* center, double* radius) {
+  static const std::vector<std::array<int, 3>> triples = [] {
+    std::vector<std::array<int, 3>> t;
+    Rng rng(0x5eed);
+    while (static_cast<int>(t.size()) < kTriples) {
+      const int i = static_cast<int>(rng.Below(kLmedsPoints));
+      const int j = static_cast<int>(rng.Below(kLmedsPoints));
+      const int k = static_cast<int>(rng.Below(kLmedsPoints));
+      if (i != j && j != k && i != k) t.push_back({i, j, k});
+    }
+    return t;
+  }();
+  const int m = static_cast<int>(std::min<std::size_t>(q.size(), kLmedsPoints));
+  if (m < kLmedsPoints) return FitCircleKasa(q, center, radius);
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> res(static_cast<std::size_t>(m));
+  for (const auto& t : triples) {
+    Vec2 c;
+    double r;
+    if (!Circumcircle(q[t[0]], q[t[1]], q[t[2]], &c, &r)) continue;
+    for (int j = 0; j < m; ++j) res[j] = std::fabs((q[j] - c).norm() - r);
+    const double med = Median(res);
+    if (med < best) {
+      best = med;
+      *center = c;
+      *radius = r;
+    }
+  }
+  return std::isfinite(best) || FitCircleKasa(q, center, radius);
+}
+
 double TrimmedCircle(const std::vector<Vec2>& q, Vec2* center, double* radius,
-                     std::vector<double>* scratch, bool trim) {
-  if (!FitCircleKasa(q, center, radius)) return std::numeric_limits<double>::infinity();
+                     std::vector<double>* scratch, bool geometric) {
+  if (!LmedsCircle(q, center, radius)) return std::numeric_limits<double>::infinity();
   auto& res = *scratch;
   res.resize(q.size());
-  for (std::size_t j = 0; j < q.size(); ++j) res[j] = std::fabs((q[j] - *center).norm() - *radius);
-  if (!trim) return Median(res);
+  auto residuals = [&] {
+    for (std::size_t j = 0; j < q.size(); ++j)
+      res[j] = std::fabs((q[j] - *center).norm() - *radius);
+  };
+  residuals();
   std::vector<double> tmp = res;
-  const double med = Median(tmp);
+  double med = Median(tmp);
   std::vector<Vec2> kept;
   kept.reserve(q.size());
   for (std::size_t j = 0; j < q.size(); ++j)
@@ -50,7 +104,17 @@ double TrimmedCircle(const std::vector<Vec2>& q, Vec2* center, double* radius,
       *radius = r2;
     }
   }
-  for (std::size_t j = 0; j < q.size(); ++j) res[j] = std::fabs((q[j] - *center).norm() - *radius);
+  residuals();
+  if (geometric) {
+    // The algebraic fit's pull toward far points and small radii, removed by a few
+    // geometric iterations on the points within 3 median residuals.
+    tmp = res;
+    med = Median(tmp);
+    std::vector<char> keep(q.size());
+    for (std::size_t j = 0; j < q.size(); ++j) keep[j] = res[j] <= 3 * med;
+    RefineCircle(q, keep, center, radius, 4);
+    residuals();
+  }
   return Median(res);
 }
 
@@ -73,6 +137,47 @@ struct Projector {
     return s;
   }
 };
+
+// Geometric circle fit (Gauss-Newton on |q - c| - r) of the points with `keep` set, from
+// (*center, *radius). The Kasa fit is biased toward small radii on short noisy arcs; this
+// removes the bias before the 3-D refinement starts.
+void RefineCircle(const std::vector<Vec2>& q, const std::vector<char>& keep, Vec2* center,
+                  double* radius, int max_iterations) {
+  Eigen::Vector3d x(center->x(), center->y(), *radius);
+  auto cost = [&](const Eigen::Vector3d& y) {
+    double s = 0;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (!keep[j]) continue;
+      const double r = (q[j] - y.head<2>()).norm() - y(2);
+      s += r * r;
+    }
+    return s;
+  };
+  double c0 = cost(x);
+  for (int it = 0; it < max_iterations; ++it) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (!keep[j]) continue;
+      const Vec2 d = q[j] - x.head<2>();
+      const double rho = d.norm();
+      if (!(rho > 0)) continue;
+      const Eigen::Vector3d J(-d.x() / rho, -d.y() / rho, -1.0);
+      A += J * J.transpose();
+      b -= J * (rho - x(2));
+    }
+    const Eigen::Vector3d step = A.ldlt().solve(b);
+    if (!step.allFinite()) break;
+    const Eigen::Vector3d y = x + step;
+    const double c1 = cost(y);
+    if (!(c1 < c0) || !(y(2) > 0)) break;
+    x = y;
+    c0 = c1;
+    if (step.norm() <= 1e-10 * (1 + x(2))) break;
+  }
+  *center = x.head<2>();
+  *radius = x(2);
+}
 
 }  // namespace
 
@@ -122,10 +227,14 @@ bool CircleAlongAxis(const Points3& P, const Vec3& axis, Cylinder* out) {
   return true;
 }
 
-bool RobustStart(const Points3& P, std::uint64_t seed, Cylinder* out) {
+namespace {
+
+// The centred seeded subsample of the start.
+Points3 StartSample(const Points3& P, std::uint64_t seed, Vec3* centroid) {
   const std::size_t n = P.size();
   constexpr std::size_t kSample = 1024;
   const Vec3 c0 = Centroid(P);
+  *centroid = c0;
   Points3 Q;
   if (n <= kSample) {
     for (const auto& x : P) Q.push_back(x - c0);
@@ -139,10 +248,25 @@ bool RobustStart(const Points3& P, std::uint64_t seed, Cylinder* out) {
       Q.push_back(P[idx[k]] - c0);
     }
   }
-  // Coarse: a Fibonacci grid over the upper hemisphere (about 6.4 degrees apart), scored on
-  // the first 256 points of the (random) subsample with one circle fit each.
-  Projector coarse{Q, std::min<std::size_t>(Q.size(), 256), false, {}, {}};
-  constexpr int kGrid = 500;
+  return Q;
+}
+
+}  // namespace
+
+double StartScore(const Points3& P, const Vec3& axis, std::uint64_t seed, bool coarse) {
+  Vec3 c0;
+  const Points3 Q = StartSample(P, seed, &c0);
+  Projector proj{Q, coarse ? std::min<std::size_t>(Q.size(), 192) : Q.size(), !coarse, {}, {}};
+  return proj.Score(axis.normalized());
+}
+
+bool RobustStart(const Points3& P, std::uint64_t seed, Cylinder* out) {
+  Vec3 c0;
+  const Points3 Q = StartSample(P, seed, &c0);
+  // Coarse: a Fibonacci grid over the upper hemisphere (about 8 degrees apart), scored on
+  // the first 192 points of the (random) subsample with one circle fit each.
+  Projector coarse{Q, std::min<std::size_t>(Q.size(), 192), false, {}, {}};
+  constexpr int kGrid = 300;
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   std::vector<std::pair<double, Vec3>> scored;
   scored.reserve(kGrid);
@@ -153,49 +277,53 @@ bool RobustStart(const Points3& P, std::uint64_t seed, Cylinder* out) {
     const Vec3 d(rr * std::cos(phi), rr * std::sin(phi), z);
     scored.emplace_back(coarse.Score(d), d);
   }
-  // Fine: the best three, each refined by a pattern search on the whole subsample with the
-  // trimmed circle fit, down to 0.05 degrees (the least-squares refinement does the rest).
+  // Fine: the best five, each turned into a cylinder (the circle refined geometrically) and
+  // refined by least squares on the subsample points within three median residuals, twice;
+  // the winner has the smallest median residual over the subsample.
   Projector proj{Q, Q.size(), true, {}, {}};
-  const std::size_t keep = std::min<std::size_t>(3, scored.size());
+  const std::size_t keep = std::min<std::size_t>(5, scored.size());
   std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(keep),
                     scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Options lm;
+  lm.max_iterations = 25;
+  lm.tolerance = 1e-9;
   double best = std::numeric_limits<double>::infinity();
-  Vec3 best_d = Vec3::UnitZ();
+  Cylinder best_c;
+  std::vector<double> res(Q.size());
+  std::vector<int> idx;
   for (std::size_t k = 0; k < keep; ++k) {
-    Vec3 d = scored[k].second;
-    double s = proj.Score(d);
-    if (!std::isfinite(s)) continue;
-    // Shrinking pattern search over tilts about two perpendicular directions.
-    for (double step = 0.06; step > 1e-3;) {
-      Vec3 e1, e2;
-      Basis(d, &e1, &e2);
-      bool moved = false;
-      for (const Vec3& e : {e1, Vec3(-e1), e2, Vec3(-e2)}) {
-        const Vec3 cand = (d + step * e).normalized();
-        const double sc = proj.Score(cand);
-        if (sc < s) {
-          s = sc;
-          d = cand;
-          moved = true;
-          break;
-        }
-      }
-      if (!moved) step *= 0.5;
+    if (!std::isfinite(scored[k].first)) continue;
+    const Vec3 d = scored[k].second;
+    Vec2 c;
+    double r;
+    if (!std::isfinite(proj.Score(d, &c, &r))) continue;
+    Vec3 e1, e2;
+    Basis(d, &e1, &e2);
+    Cylinder cyl{c.x() * e1 + c.y() * e2, d, r};
+    double med = 0;
+    for (int round = 0; round < 3; ++round) {
+      for (std::size_t j = 0; j < Q.size(); ++j) res[j] = std::fabs(Residual(cyl, Q[j]));
+      std::vector<double> tmp = res;
+      med = Median(tmp);
+      if (round == 2) break;
+      idx.clear();
+      for (std::size_t j = 0; j < Q.size(); ++j)
+        if (res[j] <= 3 * med) idx.push_back(static_cast<int>(j));
+      if (idx.size() < 6) break;
+      Cylinder trial = cyl;
+      RefineLeastSquares(Q, &idx, lm, &trial);
+      if (!(trial.radius > 0) || !trial.point.allFinite() || !trial.axis.allFinite()) break;
+      cyl = trial;
     }
-    if (s < best) {
-      best = s;
-      best_d = d;
+    if (med < best) {
+      best = med;
+      best_c = cyl;
     }
   }
   if (!std::isfinite(best)) return false;
-  Vec2 c;
-  double r;
-  proj.Score(best_d, &c, &r);
-  Vec3 e1, e2;
-  Basis(best_d, &e1, &e2);
-  out->point = c0 + c.x() * e1 + c.y() * e2;
-  out->axis = best_d;
-  out->radius = r;
+  out->point = best_c.point + c0;
+  out->axis = best_c.axis.normalized();
+  out->radius = best_c.radius;
   return true;
 }
 
