@@ -4,6 +4,7 @@
 
 #include "apps/cli.h"
 #include "benchmarks/records.h"
+#include "reports/cylinder_tables.h"
 #include "reports/paper.h"
 #include "reports/tour_tables.h"
 
@@ -42,7 +43,23 @@ void RunReport(const ReportArgs& a) {
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
-  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour)");
+  if (a.kind == "cylinder") {
+    if (a.records.empty()) throw UsageError("report cylinder needs --records FILE.jsonl");
+    std::vector<bench::Record> recs;
+    for (const auto& f : a.records) {
+      if (!std::filesystem::exists(f)) throw UsageError(f + ": no such records file");
+      auto r = bench::ReadRecords(f);
+      recs.insert(recs.end(), r.begin(), r.end());
+    }
+    std::filesystem::create_directories(a.out);
+    const std::string path = a.out + "/cylinder_arcs.md";
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    out << "# Cylinder methods compared\n\n" << reports::CylinderArcsSection(recs);
+    std::cerr << "castbench: wrote " << path << "\n";
+    return;
+  }
+  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour, cylinder)");
 }
 
 }  // namespace
@@ -51,7 +68,7 @@ void AddReportVerb(CLI::App& app) {
   auto a = std::make_shared<ReportArgs>();
   auto* cmd = app.add_subcommand("report", "Turn records into Markdown tables; 'paper' "
                                            "regenerates the paper's tables");
-  cmd->add_option("kind", a->kind, "paper | tour")->required();
+  cmd->add_option("kind", a->kind, "paper | tour | cylinder")->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");
   cmd->callback([a] { RunReport(*a); });

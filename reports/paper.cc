@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "reports/cylinder_tables.h"
 #include "reports/tour_tables.h"
 
 namespace castbench::reports {
@@ -16,6 +17,7 @@ std::string WritePaperReport(const std::string& dir) {
         "irregular porous castings (see shared/seed). Published values are printed beside "
         "the recomputed ones; disagreements are flagged.\n\n";
   // Each family adds its section here, in the paper's order.
+  md += PaperTable2Section();
   md += PaperTable3Section();
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot write");

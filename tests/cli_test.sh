@@ -70,6 +70,10 @@ expect 0 'wrote' -- "$BIN" report tour --records "$TMP/e/tour_comparison.jsonl" 
 expect 0 'held_karp' -- cat "$TMP/e/tour_comparison.md"
 expect 0 'wrote' -- "$BIN" report paper --out "$TMP/p"
 expect 0 'Table 3' -- cat "$TMP/p/paper.md"
+expect 0 'Table 2' -- cat "$TMP/p/paper.md"
+expect 0 'wrote' -- "$BIN" evaluate --suite cylinder_arcs --arcs 60 --sigmas 0.03 --outliers 0.02 --instances 1 --points 500 --methods robust_least_squares,ceres_lm --out "$TMP/c" --quiet
+expect 0 'wrote' -- "$BIN" report cylinder --records "$TMP/c/cylinder_arcs.jsonl" --out "$TMP/c"
+expect 0 'robust_least_squares' -- cat "$TMP/c/cylinder_arcs.md"
 # fit-cylinder: NIST cyl1 (diameter 57.2892295 in cyl1.fit), degenerate and bad input.
 printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 0 0\n0 2 0\n2 2 0\n' >"$TMP/plane.xyz"
 expect 0 '"radius": 28.644614' -- "$BIN" fit-cylinder --input "$DATA/nist/cylinder/cyl1.ds" --json

@@ -1,0 +1,214 @@
+#include "reports/cylinder_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "algorithms/core/rng.h"
+#include "algorithms/cylinder/fitter.h"
+#include "benchmarks/cylinder_accuracy.h"
+#include "reports/markdown.h"
+
+namespace castbench::reports {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+// The paper's Table 2: the five "calibration" fits and the theoretical model.
+struct PublishedFit {
+  Vec3 point, direction;
+  double radius;
+};
+const PublishedFit kPublished[5] = {
+    {{-47.5874, 28.4006, 434.9910}, {59.4505, -158.6750, -985.5390}, 156.735},
+    {{-47.9466, 28.7008, 434.4420}, {59.4614, -158.6250, -985.5480}, 156.733},
+    {{-47.6714, 28.6181, 434.3143}, {59.4898, -158.8620, -985.1580}, 156.692},
+    {{-47.2678, 28.9466, 434.2687}, {59.3765, -158.4440, -985.1930}, 156.716},
+    {{-47.3197, 28.7073, 434.0594}, {59.8625, -158.3250, -985.4530}, 156.697}};
+const PublishedFit kTheoretical = {
+    {-47.6108, 28.2363, 434.6591}, {59.6430, -158.7892, -985.2741}, 156.734};
+
+cylinder::Cylinder TheoreticalCylinder() {
+  return {kTheoretical.point, kTheoretical.direction.normalized(), kTheoretical.radius};
+}
+
+struct Row {
+  Vec3 point, direction;  // point: foot of the theoretical point; direction: |d| = 1000
+  double radius, angle_deg, radius_err, distance;
+};
+
+// A fit expressed as the paper prints it: the axis point nearest the theoretical axis point,
+// the direction scaled to length 1000 with the theoretical sign; angle to the theoretical
+// axis, radius error, and the distance of the theoretical axis point from the fitted axis.
+Row MakeRow(const Vec3& point, const Vec3& direction, double radius) {
+  const cylinder::Cylinder t = TheoreticalCylinder();
+  Vec3 d = direction.normalized();
+  if (d.dot(t.axis) < 0) d = -d;
+  const cylinder::Cylinder fit = cylinder::Canonical({point, d, radius}, t.point);
+  Row r;
+  r.point = fit.point;
+  r.direction = 1000 * d;
+  r.radius = radius;
+  r.angle_deg = cylinder::AxisAngle(d, t.axis) / kDeg;
+  r.radius_err = radius - t.radius;
+  r.distance = cylinder::DistanceToAxis(fit, t.point);
+  return r;
+}
+
+std::string V3(const Vec3& v, int digits) {
+  return Fmt(v.x(), digits) + ", " + Fmt(v.y(), digits) + ", " + Fmt(v.z(), digits);
+}
+
+}  // namespace
+
+std::string PaperTable2Section(const Table2Options& o) {
+  std::ostringstream md;
+  md << "## Table 2 — cylinder fitting (section 4.1, Figure 8)\n\n"
+     << "The paper scanned five \"theoretical cylindrical models\" with an RVC X mini depth "
+        "camera and printed each fit beside the theoretical model (axis point (−47.6108, "
+        "28.2363, 434.6591), direction (59.6430, −158.7892, −985.2741), radius 156.734 mm). "
+        "Its scans are not published. **Stand-in until the scanner-model scene "
+        "`paper-cylinders` lands:** five synthetic partial-arc scans of that model, each a "
+     << Fmt(o.arc_deg, 0) << "° arc seen from a different side (azimuths 0°, 72°, …, 288° "
+        "around the axis), " << Fmt(o.length, 0) << " mm along the axis centred on the "
+        "theoretical point, " << o.points << " points, isotropic Gaussian noise σ = "
+     << Fmt(o.sigma, 3) << " mm and " << Fmt(100 * o.outliers, 1) << " % outliers in the "
+        "bounding box (benchmarks/cylinder_accuracy.h `SampleCylinderScan`, seed " << o.seed
+     << "). Each method gets points only (methods that need normals estimate them).\n\n"
+     << "Columns as in the paper: the fitted axis point (here the one nearest the theoretical "
+        "point), the direction scaled to length 1000, the radius; then the angle to the "
+        "theoretical axis, the radius error and the distance of the theoretical axis point from "
+        "the fitted axis. The published rows are the paper's five fits with the same three "
+        "figures computed from its printed numbers.\n\n";
+  const cylinder::Cylinder truth = TheoreticalCylinder();
+  Table t({"scan", "method", "x, y, z (mm)", "dx, dy, dz", "r (mm)", "angle (°)", "Δr (mm)",
+           "axis distance (mm)"});
+  struct Acc {
+    double angle = 0, dr = 0, dist = 0, worst_angle = 0;
+    int ok = 0, failed = 0;
+  };
+  std::map<std::string, Acc> acc;
+  std::vector<std::string> order;
+  for (int scan = 0; scan < 5; ++scan) {
+    bench::CylinderScanSpec spec;
+    spec.truth = truth;
+    spec.arc_deg = o.arc_deg;
+    spec.length = o.length;
+    spec.phi0_deg = 72.0 * scan;
+    spec.points = o.points;
+    spec.sigma = o.sigma;
+    spec.outlier_fraction = o.outliers;
+    const bench::CylinderScan s =
+        bench::SampleCylinderScan(spec, DeriveSeed(o.seed, "paper_table2", scan));
+    const std::string label = std::to_string(scan + 1);
+    const Row pub = MakeRow(kPublished[scan].point, kPublished[scan].direction,
+                            kPublished[scan].radius);
+    t.Row({label, "*published*", V3(kPublished[scan].point, 4),
+           V3(kPublished[scan].direction, 4), Fmt(pub.radius, 3), Fmt(pub.angle_deg, 4),
+           Fmt(pub.radius_err, 3), Fmt(pub.distance, 4)});
+    {
+      Acc& a = acc["*published*"];
+      if (scan == 0) order.push_back("*published*");
+      a.angle += pub.angle_deg;
+      a.dr += std::fabs(pub.radius_err);
+      a.dist += pub.distance;
+      a.worst_angle = std::max(a.worst_angle, pub.angle_deg);
+      ++a.ok;
+    }
+    for (const auto& name : cylinder::Fitters().Names()) {
+      if (scan == 0) order.push_back(name);
+      cylinder::Options opt;
+      opt.seed = o.seed;
+      const cylinder::Result r = cylinder::Fitters().Get(name).Fit(s.points, nullptr, opt);
+      Acc& a = acc[name];
+      if (!IsUsable(r.summary.termination)) {
+        t.Row({label, name, std::string(ToString(r.summary.termination)), r.summary.message,
+               "", "", "", ""});
+        ++a.failed;
+        continue;
+      }
+      const Row row = MakeRow(r.cylinder.point, r.cylinder.axis, r.cylinder.radius);
+      t.Row({label, name, V3(row.point, 4), V3(row.direction, 4), Fmt(row.radius, 3),
+             Fmt(row.angle_deg, 4), Fmt(row.radius_err, 3), Fmt(row.distance, 4)});
+      a.angle += row.angle_deg;
+      a.dr += std::fabs(row.radius_err);
+      a.dist += row.distance;
+      a.worst_angle = std::max(a.worst_angle, row.angle_deg);
+      ++a.ok;
+    }
+  }
+  md << t.Markdown() << "\n";
+  Table s({"method", "fits", "mean angle (°)", "worst angle (°)", "mean |Δr| (mm)",
+           "mean axis distance (mm)"});
+  for (const auto& name : order) {
+    const Acc& a = acc[name];
+    const double k = std::max(a.ok, 1);
+    s.Row({name, std::to_string(a.ok) + "/" + std::to_string(a.ok + a.failed),
+           Fmt(a.angle / k, 4), Fmt(a.worst_angle, 4), Fmt(a.dr / k, 4), Fmt(a.dist / k, 4)});
+  }
+  md << "Summary over the five scans (the paper's claim: radius error below 0.04 mm, angle "
+        "between the axes below 0.4°):\n\n"
+     << s.Markdown() << "\n"
+     << "The published fits are within " << Fmt(acc["*published*"].worst_angle, 3)
+     << "° of the theoretical axis, their axis points " << Fmt(acc["*published*"].dist / 5, 2)
+     << " mm from it on average. The stand-in scans are synthetic, so the recomputed rows show "
+        "what each method does on data of known truth, not a re-measurement of the paper's "
+        "scans. least_squares, ceres_lm and paper_gauss_newton have no outlier rejection and "
+        "nlopt_minimum_zone must by definition hold every point in its band, so the 1 % "
+        "outliers spoil them; on clean data they reach the noise limit too (suite "
+        "cylinder_arcs).\n\n";
+  return md.str();
+}
+
+std::string CylinderArcsSection(const std::vector<bench::Record>& records) {
+  std::vector<std::string> methods;
+  std::set<double> arcs;
+  for (const auto& r : records) {
+    if (r.family != "cylinder") continue;
+    if (std::find(methods.begin(), methods.end(), r.method) == methods.end())
+      methods.push_back(r.method);
+    arcs.insert(r.Metric("arc_deg"));
+  }
+  if (methods.empty()) return "";
+  auto table = [&](bool clean) {
+    std::map<std::pair<std::string, double>, std::vector<const bench::Record*>> groups;
+    for (const auto& r : records)
+      if (r.family == "cylinder" && (r.Metric("outliers") == 0) == clean)
+        groups[{r.method, r.Metric("arc_deg")}].push_back(&r);
+    std::vector<std::string> header = {"method"};
+    for (double a : arcs) header.push_back(Fmt(a, 0) + "° angle / radius");
+    Table t(header);
+    for (const auto& m : methods) {
+      std::vector<std::string> row = {m};
+      for (double a : arcs) {
+        double sa = 0, sr = 0;
+        int ok = 0, n = 0;
+        for (const auto* r : groups[{m, a}]) {
+          ++n;
+          const double ra = r->Metric("ratio_angle", std::nan("")),
+                       rr = r->Metric("ratio_radius", std::nan(""));
+          if (!std::isfinite(ra) || !std::isfinite(rr)) continue;
+          sa += ra * ra;
+          sr += rr * rr;
+          ++ok;
+        }
+        std::string cell = ok ? Fmt(std::sqrt(sa / ok), 1) + " / " + Fmt(std::sqrt(sr / ok), 1)
+                              : std::string("—");
+        if (ok < n) cell += " (" + std::to_string(n - ok) + " failed)";
+        row.push_back(cell);
+      }
+      t.Row(row);
+    }
+    return t.Markdown();
+  };
+  return "## Cylinder fits against the Cramér–Rao bound (suite cylinder_arcs)\n\n"
+         "RMS over instances (all noise levels) of |error| / CRB standard deviation, for the "
+         "axis angle and the radius; 1 is the bound.\n\n### Without outliers\n\n" +
+         table(true) + "\n### With outliers (2 % and 5 %)\n\n" + table(false) + "\n";
+}
+
+}  // namespace castbench::reports
