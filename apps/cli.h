@@ -38,5 +38,6 @@ void AddReportVerb(CLI::App& app);
 void AddFitCircleVerb(CLI::App& app);
 void AddFitPlaneVerb(CLI::App& app);
 void AddGenerateVerb(CLI::App& app);
+void AddFitCylinderVerb(CLI::App& app);
 
 }  // namespace castbench::cli

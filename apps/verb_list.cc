@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "algorithms/circle/fitter.h"
+#include "algorithms/cylinder/fitter.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
@@ -28,7 +29,7 @@ void AddListVerb(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([json] {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
-                                  FamilyJson(plane::Fitters())});
+                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

@@ -5,12 +5,14 @@ namespace castbench::bench {
 void RegisterTourBenchmarks();
 void RegisterFitBenchmarks();
 void RegisterGenerateBenchmarks();
+void RegisterCylinderBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
   castbench::bench::RegisterTourBenchmarks();
   castbench::bench::RegisterFitBenchmarks();
   castbench::bench::RegisterGenerateBenchmarks();
+  castbench::bench::RegisterCylinderBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
