@@ -19,3 +19,8 @@ set_tests_properties(cli PROPERTIES TIMEOUT 300)
 add_test(NAME generate_full_specimen COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_full_test.sh
   $<TARGET_FILE:castbench>)
 set_tests_properties(generate_full_specimen PROPERTIES LABELS slow TIMEOUT 600)
+
+if(CASTBENCH_BUILD_BENCHMARKS)
+  add_test(NAME guard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guard_test.sh
+    $<TARGET_FILE:castbench_guard>)
+endif()
