@@ -6,11 +6,43 @@
 #include <cstdio>
 #include <cstdint>
 #include <limits>
+#include <cstdlib>
 #include <memory>
+#include <new>
+
+#include <sys/mman.h>
 
 #include "algorithms/core/timer.h"
 
 namespace castbench::tour {
+
+namespace {
+
+// The DP table: uninitialised doubles, on 2 MB-aligned memory advised for transparent huge
+// pages where Linux offers them, so the first touch of a 168 MB table costs a few hundred
+// page faults instead of 40,000.
+class Table {
+ public:
+  explicit Table(std::size_t count) {
+    constexpr std::size_t kAlign = std::size_t{2} << 20;
+    const std::size_t bytes = (count * sizeof(double) + kAlign - 1) / kAlign * kAlign;
+    data_ = static_cast<double*>(std::aligned_alloc(kAlign, bytes));
+    if (data_ == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(data_, bytes, MADV_HUGEPAGE);  // advice only: failure changes nothing
+#endif
+  }
+  ~Table() { std::free(data_); }
+  Table(const Table&) = delete;
+  Table& operator=(const Table&) = delete;
+  double& operator[](std::size_t i) { return data_[i]; }
+  const double& operator[](std::size_t i) const { return data_[i]; }
+
+ private:
+  double* data_ = nullptr;
+};
+
+}  // namespace
 
 double HeldKarpTableBytes(int n) {
   const int m = std::max(0, n - 1);
@@ -48,7 +80,7 @@ Result HeldKarp::Solve(const Problem& problem, const Options& options) const {
     // Uninitialised on purpose: the pull loop writes dp[mask][k] for every k in mask before
     // any read, and reads only entries with j in mask; skipping the fill saves a pass over
     // the whole table (168 MB at m = 20).
-    std::unique_ptr<double[]> dp(new double[(full + 1) * m]);
+    Table dp((full + 1) * m);
     std::vector<double> d(static_cast<std::size_t>(m) * m);
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b) d[a * m + b] = problem.d(node[a], node[b]);
