@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <numbers>
 #include <set>
 
@@ -150,6 +151,7 @@ class CylinderNist : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CylinderNist, AgreesWithEveryReferenceFit) {
   const std::string dir = testing::DataDir() + "/nist/cylinder/";
+  double worst_angle = 0, worst_dist = 0, worst_diam = 0;
   for (int k = 1; k <= 20; ++k) {
     const std::string stem = dir + "cyl" + std::to_string(k);
     const auto pts = datasets::ReadPlainPointFile(stem + ".ds").points;
@@ -162,7 +164,13 @@ TEST_P(CylinderNist, AgreesWithEveryReferenceFit) {
     EXPECT_LE(DistanceToAxis(r.cylinder, Canonical(ref.c, at).point), 1e-6)
         << GetParam() << " cyl" << k;
     EXPECT_NEAR(2 * r.cylinder.radius, 2 * ref.c.radius, 1e-6) << GetParam() << " cyl" << k;
+    worst_angle = std::max(worst_angle, AxisAngle(ref.c.axis, r.cylinder.axis));
+    worst_dist = std::max(worst_dist, DistanceToAxis(r.cylinder, Canonical(ref.c, at).point));
+    worst_diam = std::max(worst_diam, std::fabs(2 * r.cylinder.radius - 2 * ref.c.radius));
   }
+  std::cout << "NIST cylinders, " << GetParam() << ": worst angle " << worst_angle
+            << " rad, axis distance " << worst_dist << " mm, diameter " << worst_diam
+            << " mm\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(LeastSquaresFitters, CylinderNist,

@@ -71,7 +71,10 @@ Result PaperGaussNewton::Fit(const Points3& P, const Normals3* N,
       const double f0 = (w.squaredNorm() - s * s - rad * rad) / (2 * rad);
       Vec7 row;
       row.head<3>() = (-w + s * a) / rad;  // df/d(x1, y1, z1)
-      row.segment<3>(3) = -s * w / rad;     // df/d(a, b, c)
+      // df/d(a, b, c), restricted to changes that keep (a, b, c) a unit vector: f is a distance
+      // only for |(a, b, c)| = 1, and a free scale would let the solution shrink the axis.
+      const Vec3 g = -s * w / rad;
+      row.segment<3>(3) = g - a * a.dot(g);
       row(6) = -1 - f0 / rad;               // df/dr
       AtA.selfadjointView<Eigen::Lower>().rankUpdate(row);
       AtY -= row * f0;

@@ -17,15 +17,21 @@
 //    homogeneous system is not a parameter update (it has unit norm whatever the data), so the
 //    update is the least-squares solution of A X = -f0 (Gauss-Newton).
 //  - Seven parameters for a five-dimensional family: sliding (x1, y1, z1) along the axis
-//    changes nothing, so A^T A is singular; the minimum-norm solution is taken (pseudo-inverse).
-//    (a, b, c) must be a unit vector for f to be a distance; it is renormalised after every
-//    update, and the point is moved to the axis point closest to the centroid.
+//    changes nothing, and (a, b, c) must stay a unit vector for f to be a distance (with a free
+//    scale the least-squares step keeps shrinking the axis, and renormalising it afterwards
+//    leaves a step that never becomes small: the iteration never meets its tolerance). So
+//    the derivatives in (a, b, c) are projected onto the plane perpendicular to (a, b, c), A^T A
+//    then has a two-dimensional null space, and the minimum-norm solution is taken
+//    (pseudo-inverse); (a, b, c) is renormalised after every update and the point moved to the
+//    axis point closest to the centroid.
 //  - The circle fit of step (1) is not named; the algebraic (Kasa) fit is used.
 //  - "Small enough" is options.tolerance on the update (mm scaled by 1 + r, and radians).
 //  - Coordinates are centred on the centroid before solving (numerics only).
-// Known weakness, kept on purpose: on short arcs (60-90 degrees) the mean-centred normals
-// spread least across the arc's mean normal rather than along the axis, so step (1) can pick
-// a wrong axis and the iteration then converges to a wrong cylinder or not at all.
+// Known weakness, kept on purpose: on short arcs the mean-centred normals spread least across
+// the arc's mean normal rather than along the axis, so step (1) can pick a wrong axis (measured:
+// 90 degrees off on a 30 degree arc of 100,000 points with 0.03 mm noise, where the normals'
+// noise exceeds their spread across the arc); the iteration then converges to a wrong cylinder,
+// diverges, or, from far off, sometimes recovers. No outlier handling either.
 #pragma once
 
 #include "algorithms/cylinder/fitter.h"
