@@ -9,7 +9,9 @@
 #include <set>
 
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/core/rng.h"
 #include "algorithms/normals/normals.h"
+#include "benchmarks/cylinder_accuracy.h"
 #include "datasets/point_file.h"
 #include "tests/cylinder_sampler.h"
 #include "tests/test_util.h"
@@ -205,6 +207,39 @@ TEST(CylinderTarget, DefaultMeetsTheAccuracyTarget) {
     ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
     EXPECT_LE(AxisAngle(truth.axis, r.cylinder.axis) / kDeg, 0.005);
     EXPECT_NEAR(r.cylinder.radius, truth.radius, 0.005);
+  }
+}
+
+// The Cramer-Rao bound as an oracle: least squares is asymptotically efficient for Gaussian
+// noise, so over many instances its RMS error / CRB ratio is about 1 (not far below: the bound
+// holds; not far above: the fit is efficient). 40 instances: the ratio's sampling spread is
+// ~ 1/sqrt(2 * 40 * dof) ~ 10 %.
+TEST(CylinderCramerRao, LeastSquaresReachesTheBound) {
+  double sa = 0, sd = 0, sr = 0;
+  const int kInstances = 40;
+  for (int i = 0; i < kInstances; ++i) {
+    bench::CylinderScanSpec spec;
+    spec.truth = {Vec3(100, -200, 300), Vec3(0.3, 0.5, -1).normalized(), 80};
+    spec.arc_deg = 90;
+    spec.length = 60;
+    spec.points = 2000;
+    spec.sigma = 0.05;
+    const auto scan = bench::SampleCylinderScan(spec, DeriveSeed(9, "crb_oracle", i));
+    const auto crb = bench::CylinderCramerRao(scan.truth, scan.surface, spec.sigma);
+    const Result r = Fitters().Get("least_squares").Fit(scan.points, nullptr, Options{});
+    ASSERT_TRUE(IsUsable(r.summary.termination));
+    const auto e = bench::CompareCylinders(scan.truth, r.cylinder, scan.surface);
+    sa += std::pow(e.angle_deg / crb.angle_deg, 2);
+    sd += std::pow(e.axis_dist_mm / crb.axis_dist_mm, 2);
+    sr += std::pow(e.radius_err_mm / crb.radius_mm, 2);
+  }
+  std::cout << "least_squares RMS error / CRB over " << kInstances << " instances: angle "
+            << std::sqrt(sa / kInstances) << ", axis distance " << std::sqrt(sd / kInstances)
+            << ", radius " << std::sqrt(sr / kInstances) << "\n";
+  for (double s : {sa, sd, sr}) {
+    const double ratio = std::sqrt(s / kInstances);
+    EXPECT_GT(ratio, 0.7);
+    EXPECT_LT(ratio, 1.3);
   }
 }
 
