@@ -11,7 +11,7 @@ if(CASTBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(castbench_speed speed_main.cc speed_tour.cc speed_cylinder.cc)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_datasets
-    castbench_cylinder castbench_accuracy
+    castbench_cylinder castbench_normals castbench_accuracy
     benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

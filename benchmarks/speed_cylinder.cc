@@ -13,6 +13,7 @@
 #include <string>
 
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/normals/normals.h"
 #include "benchmarks/cylinder_accuracy.h"
 
 namespace castbench::bench {
@@ -39,6 +40,17 @@ const CylinderScan& TargetScan(int points) {
 }  // namespace
 
 void RegisterCylinderBenchmarks() {
+  // The shared normal estimator (PCA over 16 neighbours, MST orientation) on the target scan.
+  for (int n : {10000, 100000}) {
+    const std::string bm = "normals/pca_k16/arc60_" + std::to_string(n);
+    benchmark::RegisterBenchmark(bm.c_str(), [n](benchmark::State& state) {
+      const CylinderScan& scan = TargetScan(n);
+      for (auto _ : state) {
+        auto est = normals::EstimateNormals(scan.points);
+        benchmark::DoNotOptimize(est.normals.data());
+      }
+    })->Unit(benchmark::kMillisecond);
+  }
   for (const auto& name : cylinder::Fitters().Names()) {
     for (int n : {10000, 100000}) {
       const std::string bm = "cylinder/" + name + "/arc60_" + std::to_string(n);

@@ -30,22 +30,31 @@ Estimate EstimateNormals(const Points3& P, const Options& options) {
     (*cloud)[i] = pcl::PointXYZ(static_cast<float>(q.x()), static_cast<float>(q.y()),
                                 static_cast<float>(q.z()));
   }
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);  // unsorted results: faster, order unused
   tree.setInputCloud(cloud);
   const int k = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(options.k), n));
-  std::vector<std::vector<int>> nbrs(n);
+  // Neighbour lists, flattened: nbr[i * k + j], count[i] valid entries.
+  std::vector<int> nbr(n * static_cast<std::size_t>(k), -1);
+  std::vector<int> count(n, 0);
   std::vector<int> idx(k);
   std::vector<float> d2(k);
   for (std::size_t i = 0; i < n; ++i) {
-    const int found = tree.nearestKSearch((*cloud)[i], k, idx, d2);
-    nbrs[i].assign(idx.begin(), idx.begin() + std::max(found, 0));
+    const int found = std::max(tree.nearestKSearch((*cloud)[i], k, idx, d2), 0);
+    count[i] = found;
+    std::copy(idx.begin(), idx.begin() + found, nbr.begin() + static_cast<std::ptrdiff_t>(i * k));
+    const int* nb = nbr.data() + i * k;
     Vec3 m = Vec3::Zero();
-    for (int j : nbrs[i]) m += P[j];
+    for (int j = 0; j < found; ++j) m += P[nb[j]];
     m /= static_cast<double>(std::max(found, 1));
     Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-    for (int j : nbrs[i]) C += (P[j] - m) * (P[j] - m).transpose();
+    for (int j = 0; j < found; ++j) {
+      const Vec3 q = P[nb[j]] - m;
+      C.selfadjointView<Eigen::Lower>().rankUpdate(q);
+    }
+    C = C.selfadjointView<Eigen::Lower>();
     if (found < 3 || !(C.trace() > 0)) continue;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(C);
     const Vec3 ev = es.eigenvalues();
     if (!(ev(1) > 1e-14 * ev(2))) continue;  // collinear neighbourhood: no normal
     out.normals[i] = es.eigenvectors().col(0).normalized();
@@ -59,7 +68,13 @@ Estimate EstimateNormals(const Points3& P, const Options& options) {
   // Prim's minimum spanning tree over the (symmetrised by use) k-neighbour graph, each
   // component from its lowest-curvature point; a child takes the sign agreeing with its parent.
   std::vector<char> done(n, 0);
-  using Item = std::pair<double, std::pair<int, int>>;  // weight, (node, parent)
+  struct Item {
+    float weight;
+    int node, parent;
+    bool operator>(const Item& o) const {
+      return weight > o.weight || (weight == o.weight && node > o.node);
+    }
+  };
   std::vector<int> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(),
@@ -68,19 +83,21 @@ Estimate EstimateNormals(const Points3& P, const Options& options) {
     if (done[root] || out.normals[root].squaredNorm() == 0) continue;
     std::vector<int> component;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-    pq.push({0.0, {root, -1}});
+    pq.push({0.0f, root, -1});
     while (!pq.empty()) {
-      const auto [w, e] = pq.top();
+      const Item top = pq.top();
       pq.pop();
-      const auto [v, parent] = e;
+      const int v = top.node, parent = top.parent;
       if (done[v]) continue;
       done[v] = 1;
       component.push_back(v);
       if (parent >= 0 && out.normals[v].dot(out.normals[parent]) < 0)
         out.normals[v] = -out.normals[v];
-      for (int u : nbrs[v]) {
+      const int* nb = nbr.data() + static_cast<std::size_t>(v) * k;
+      for (int j = 0; j < count[v]; ++j) {
+        const int u = nb[j];
         if (done[u] || out.normals[u].squaredNorm() == 0) continue;
-        pq.push({1.0 - std::fabs(out.normals[u].dot(out.normals[v])), {u, v}});
+        pq.push({static_cast<float>(1.0 - std::fabs(out.normals[u].dot(out.normals[v]))), u, v});
       }
     }
     // Each connected component: most normals away from the cloud's centroid.
