@@ -12,4 +12,6 @@ mkdir -p "$OUT"
 "$BIN" evaluate --suite tour_comparison --out "$OUT" --quiet
 "$BIN" evaluate --suite tsplib --out "$OUT" --quiet
 "$BIN" report tour --records "$OUT/tour_comparison.jsonl" "$OUT/tsplib.jsonl" --out "$OUT"
-echo "castbench: wrote $OUT/paper.md and $OUT/tour_comparison.md"
+"$BIN" evaluate --suite cylinder_arcs --out "$OUT" --quiet
+"$BIN" report cylinder --records "$OUT/cylinder_arcs.jsonl" --out "$OUT"
+echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md and $OUT/cylinder_arcs.md"
