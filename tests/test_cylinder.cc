@@ -9,6 +9,7 @@
 #include <set>
 
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/cylinder/nlopt_minimum_zone.h"
 #include "algorithms/core/rng.h"
 #include "algorithms/normals/normals.h"
 #include "benchmarks/cylinder_accuracy.h"
@@ -241,6 +242,35 @@ TEST(CylinderCramerRao, LeastSquaresReachesTheBound) {
     EXPECT_GT(ratio, 0.7);
     EXPECT_LT(ratio, 1.3);
   }
+}
+
+// Minimum zone against a known answer: points between two coaxial cylinders r - t and r + t,
+// with some exactly on both walls, have the zone width 2t about the true axis; and on noisy
+// data the zone is never wider than the least-squares cylinder's.
+TEST(CylinderMinimumZone, RecoversAKnownZoneAndBeatsLeastSquares) {
+  const Cylinder truth{Vec3(10, 20, 30), Vec3(1, -2, 0.5).normalized(), 70};
+  const double t = 0.05;
+  Rng rng(77);
+  Points3 P;
+  const Vec3 a = truth.axis;
+  const Vec3 e1 = a.cross(Vec3::UnitX()).normalized(), e2 = a.cross(e1);
+  for (int i = 0; i < 3000; ++i) {
+    const double phi = rng.Uniform(0, 2 * std::numbers::pi), z = rng.Uniform(-40, 40);
+    const double off = i % 10 == 0 ? (i % 20 == 0 ? t : -t) : rng.Uniform(-t, t);
+    P.push_back(truth.point + z * a + (truth.radius + off) *
+                                          (std::cos(phi) * e1 + std::sin(phi) * e2));
+  }
+  const Result mz = Fitters().Get("nlopt_minimum_zone").Fit(P, nullptr, Options{});
+  ASSERT_EQ(mz.summary.termination, Termination::kConverged) << mz.summary.message;
+  EXPECT_NEAR(ZoneWidth(mz.cylinder, P), 2 * t, 1e-9);
+  EXPECT_LE(AxisAngle(mz.cylinder.axis, truth.axis), 1e-8);
+  EXPECT_LE(DistanceToAxis(mz.cylinder, truth.point), 1e-7);
+  EXPECT_NEAR(mz.cylinder.radius, truth.radius, 1e-9);
+  const auto s = SampleCylinder(truth, 120, 60, 3000, 0.02, 0, 8);
+  const Result ls = Fitters().Get("least_squares").Fit(s.points, nullptr, Options{});
+  const Result mz2 = Fitters().Get("nlopt_minimum_zone").Fit(s.points, nullptr, Options{});
+  ASSERT_TRUE(IsUsable(mz2.summary.termination));
+  EXPECT_LT(ZoneWidth(mz2.cylinder, s.points), ZoneWidth(ls.cylinder, s.points));
 }
 
 TEST(Normals, PcaNormalsAreAccurateAndOutward) {
