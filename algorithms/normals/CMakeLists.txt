@@ -1,5 +1,4 @@
-# PCL's headers stay inside normals.cc; only this library links PCL.
+# Exact k-nearest neighbours on an own uniform grid (faster than a k-d tree on scanned
+# surfaces); no third-party dependency beyond Eigen.
 add_library(castbench_normals normals.cc)
-target_include_directories(castbench_normals SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(castbench_normals PUBLIC castbench_core PRIVATE ${PCL_LIBRARIES}
-  castbench_warnings)
+target_link_libraries(castbench_normals PUBLIC castbench_core PRIVATE castbench_warnings)

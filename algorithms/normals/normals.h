@@ -4,7 +4,8 @@
 // (a scanner sees the surface from its side); otherwise propagated along a minimum spanning
 // tree of the k-neighbour graph with weights 1 - |n_i . n_j| (Hoppe's propagation), then the
 // whole set flipped so that most normals point away from the centroid (outward on a convex
-// part such as the outer face of a cylinder). Shared by the cylinder and hole families.
+// part such as the outer face of a cylinder). Neighbours: exact k nearest on a uniform grid
+// sized to the point density. Shared by the cylinder and hole families.
 #pragma once
 
 #include <optional>
