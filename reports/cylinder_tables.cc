@@ -37,21 +37,22 @@ cylinder::Cylinder TheoreticalCylinder() {
 }
 
 struct Row {
-  Vec3 point, direction;  // point: foot of the theoretical point; direction: |d| = 1000
+  Vec3 point, direction;  // point: foot of the theoretical point; direction: |d| as printed
   double radius, angle_deg, radius_err, distance;
 };
 
 // A fit expressed as the paper prints it: the axis point nearest the theoretical axis point,
-// the direction scaled to length 1000 with the theoretical sign; angle to the theoretical
+// the direction at the theoretical direction's length and sign; angle to the theoretical
 // axis, radius error, and the distance of the theoretical axis point from the fitted axis.
 Row MakeRow(const Vec3& point, const Vec3& direction, double radius) {
+  // (The published directions are not unit vectors: about 1000 long.)
   const cylinder::Cylinder t = TheoreticalCylinder();
   Vec3 d = direction.normalized();
   if (d.dot(t.axis) < 0) d = -d;
   const cylinder::Cylinder fit = cylinder::Canonical({point, d, radius}, t.point);
   Row r;
   r.point = fit.point;
-  r.direction = 1000 * d;
+  r.direction = kTheoretical.direction.norm() * d;  // printed at the theoretical's length
   r.radius = radius;
   r.angle_deg = cylinder::AxisAngle(d, t.axis) / kDeg;
   r.radius_err = radius - t.radius;
@@ -76,91 +77,100 @@ std::string PaperTable2Section(const Table2Options& o) {
      << Fmt(o.arc_deg, 0) << "° arc seen from a different side (azimuths 0°, 72°, …, 288° "
         "around the axis), " << Fmt(o.length, 0) << " mm along the axis centred on the "
         "theoretical point, " << o.points << " points, isotropic Gaussian noise σ = "
-     << Fmt(o.sigma, 3) << " mm and " << Fmt(100 * o.outliers, 1) << " % outliers in the "
-        "bounding box (benchmarks/cylinder_accuracy.h `SampleCylinderScan`, seed " << o.seed
+     << Fmt(o.sigma, 3) << " mm, " << Fmt(100 * o.outliers, 1) << " % outliers (uniform in "
+        "the bounding box) (benchmarks/cylinder_accuracy.h `SampleCylinderScan`, seed " << o.seed
      << "). Each method gets points only (methods that need normals estimate them).\n\n"
      << "Columns as in the paper: the fitted axis point (here the one nearest the theoretical "
-        "point), the direction scaled to length 1000, the radius; then the angle to the "
+        "point), the direction scaled to the theoretical direction's length (999.77), the radius; then the angle to the "
         "theoretical axis, the radius error and the distance of the theoretical axis point from "
         "the fitted axis. The published rows are the paper's five fits with the same three "
         "figures computed from its printed numbers.\n\n";
   const cylinder::Cylinder truth = TheoreticalCylinder();
-  Table t({"scan", "method", "x, y, z (mm)", "dx, dy, dz", "r (mm)", "angle (°)", "Δr (mm)",
-           "axis distance (mm)"});
   struct Acc {
     double angle = 0, dr = 0, dist = 0, worst_angle = 0;
     int ok = 0, failed = 0;
   };
-  std::map<std::string, Acc> acc;
-  std::vector<std::string> order;
-  for (int scan = 0; scan < 5; ++scan) {
-    bench::CylinderScanSpec spec;
-    spec.truth = truth;
-    spec.arc_deg = o.arc_deg;
-    spec.length = o.length;
-    spec.phi0_deg = 72.0 * scan;
-    spec.points = o.points;
-    spec.sigma = o.sigma;
-    spec.outlier_fraction = o.outliers;
-    const bench::CylinderScan s =
-        bench::SampleCylinderScan(spec, DeriveSeed(o.seed, "paper_table2", scan));
-    const std::string label = std::to_string(scan + 1);
-    const Row pub = MakeRow(kPublished[scan].point, kPublished[scan].direction,
-                            kPublished[scan].radius);
-    t.Row({label, "*published*", V3(kPublished[scan].point, 4),
-           V3(kPublished[scan].direction, 4), Fmt(pub.radius, 3), Fmt(pub.angle_deg, 4),
-           Fmt(pub.radius_err, 3), Fmt(pub.distance, 4)});
-    {
-      Acc& a = acc["*published*"];
-      if (scan == 0) order.push_back("*published*");
-      a.angle += pub.angle_deg;
-      a.dr += std::fabs(pub.radius_err);
-      a.dist += pub.distance;
-      a.worst_angle = std::max(a.worst_angle, pub.angle_deg);
-      ++a.ok;
-    }
-    for (const auto& name : cylinder::Fitters().Names()) {
-      if (scan == 0) order.push_back(name);
-      cylinder::Options opt;
-      opt.seed = o.seed;
-      const cylinder::Result r = cylinder::Fitters().Get(name).Fit(s.points, nullptr, opt);
+  // Runs the five scans with `outliers`; fills the detail table if given, returns the summary.
+  auto run = [&](double outliers, Table* t) {
+    std::map<std::string, Acc> acc;
+    std::vector<std::string> order;
+    auto add = [&](const std::string& name, const Row& row) {
       Acc& a = acc[name];
-      if (!IsUsable(r.summary.termination)) {
-        t.Row({label, name, std::string(ToString(r.summary.termination)), r.summary.message,
-               "", "", "", ""});
-        ++a.failed;
-        continue;
-      }
-      const Row row = MakeRow(r.cylinder.point, r.cylinder.axis, r.cylinder.radius);
-      t.Row({label, name, V3(row.point, 4), V3(row.direction, 4), Fmt(row.radius, 3),
-             Fmt(row.angle_deg, 4), Fmt(row.radius_err, 3), Fmt(row.distance, 4)});
       a.angle += row.angle_deg;
       a.dr += std::fabs(row.radius_err);
       a.dist += row.distance;
       a.worst_angle = std::max(a.worst_angle, row.angle_deg);
       ++a.ok;
+    };
+    order.push_back("*published*");
+    for (const auto& name : cylinder::Fitters().Names()) order.push_back(name);
+    for (int scan = 0; scan < 5; ++scan) {
+      bench::CylinderScanSpec spec;
+      spec.truth = truth;
+      spec.arc_deg = o.arc_deg;
+      spec.length = o.length;
+      spec.phi0_deg = 72.0 * scan;
+      spec.points = o.points;
+      spec.sigma = o.sigma;
+      spec.outlier_fraction = outliers;
+      const bench::CylinderScan s =
+          bench::SampleCylinderScan(spec, DeriveSeed(o.seed, "paper_table2", scan));
+      const std::string label = std::to_string(scan + 1);
+      const Row pub = MakeRow(kPublished[scan].point, kPublished[scan].direction,
+                              kPublished[scan].radius);
+      if (t)
+        t->Row({label, "*published*", V3(kPublished[scan].point, 4),
+                V3(kPublished[scan].direction, 4), Fmt(pub.radius, 3), Fmt(pub.angle_deg, 4),
+                Fmt(pub.radius_err, 3), Fmt(pub.distance, 4)});
+      add("*published*", pub);
+      for (const auto& name : cylinder::Fitters().Names()) {
+        cylinder::Options opt;
+        opt.seed = o.seed;
+        const cylinder::Result r = cylinder::Fitters().Get(name).Fit(s.points, nullptr, opt);
+        if (!IsUsable(r.summary.termination)) {
+          if (t)
+            t->Row({label, name, std::string(ToString(r.summary.termination)),
+                    r.summary.message, "", "", "", ""});
+          ++acc[name].failed;
+          continue;
+        }
+        const Row row = MakeRow(r.cylinder.point, r.cylinder.axis, r.cylinder.radius);
+        if (t)
+          t->Row({label, name, V3(row.point, 4), V3(row.direction, 4), Fmt(row.radius, 3),
+                  Fmt(row.angle_deg, 4), Fmt(row.radius_err, 3), Fmt(row.distance, 4)});
+        add(name, row);
+      }
     }
-  }
-  md << t.Markdown() << "\n";
-  Table s({"method", "fits", "mean angle (°)", "worst angle (°)", "mean |Δr| (mm)",
-           "mean axis distance (mm)"});
-  for (const auto& name : order) {
-    const Acc& a = acc[name];
-    const double k = std::max(a.ok, 1);
-    s.Row({name, std::to_string(a.ok) + "/" + std::to_string(a.ok + a.failed),
-           Fmt(a.angle / k, 4), Fmt(a.worst_angle, 4), Fmt(a.dr / k, 4), Fmt(a.dist / k, 4)});
-  }
-  md << "Summary over the five scans (the paper's claim: radius error below 0.04 mm, angle "
+    Table sum({"method", "fits", "mean angle (°)", "worst angle (°)", "mean |Δr| (mm)",
+               "mean axis distance (mm)"});
+    for (const auto& name : order) {
+      const Acc& a = acc[name];
+      const double k = std::max(a.ok, 1);
+      sum.Row({name, std::to_string(a.ok) + "/" + std::to_string(a.ok + a.failed),
+               Fmt(a.angle / k, 4), Fmt(a.worst_angle, 4), Fmt(a.dr / k, 4),
+               Fmt(a.dist / k, 4)});
+    }
+    return std::make_pair(sum.Markdown(), acc["*published*"]);
+  };
+  Table t({"scan", "method", "x, y, z (mm)", "dx, dy, dz", "r (mm)", "angle (°)", "Δr (mm)",
+           "axis distance (mm)"});
+  const auto [summary, published] = run(o.outliers, &t);
+  md << t.Markdown() << "\n"
+     << "Summary over the five scans (the paper's claim: radius error below 0.04 mm, angle "
         "between the axes below 0.4°):\n\n"
-     << s.Markdown() << "\n"
-     << "The published fits are within " << Fmt(acc["*published*"].worst_angle, 3)
-     << "° of the theoretical axis, their axis points " << Fmt(acc["*published*"].dist / 5, 2)
+     << summary << "\n"
+     << "The published fits are within " << Fmt(published.worst_angle, 3)
+     << "° of the theoretical axis, their axis points " << Fmt(published.dist / 5, 2)
      << " mm from it on average. The stand-in scans are synthetic, so the recomputed rows show "
         "what each method does on data of known truth, not a re-measurement of the paper's "
-        "scans. least_squares, ceres_lm and paper_gauss_newton have no outlier rejection and "
-        "nlopt_minimum_zone must by definition hold every point in its band, so the 1 % "
-        "outliers spoil them; on clean data they reach the noise limit too (suite "
-        "cylinder_arcs).\n\n";
+        "scans.\n\n";
+  if (o.robustness_outliers > 0) {
+    md << "The same five scans with " << Fmt(100 * o.robustness_outliers, 1)
+       << " % outliers left in (the paper removes them first, section 2.1 formula 1): "
+          "least_squares, ceres_lm and paper_gauss_newton have no outlier rejection, and "
+          "nlopt_minimum_zone must by definition hold every point in its band.\n\n"
+       << run(o.robustness_outliers, nullptr).first << "\n";
+  }
   return md.str();
 }
 

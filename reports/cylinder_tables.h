@@ -13,7 +13,8 @@ namespace castbench::reports {
 struct Table2Options {
   int points = 20000;         // per scan
   double sigma = 0.05;        // mm, isotropic
-  double outliers = 0.01;     // fraction
+  double outliers = 0;        // fraction, the main table: the paper removed outliers first
+  double robustness_outliers = 0.01;  // a second summary with this fraction; <= 0: none
   double arc_deg = 100;       // the arc one view sees
   double length = 80;         // mm along the axis, centred on the theoretical axis point
   std::uint64_t seed = 2022;

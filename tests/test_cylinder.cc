@@ -7,6 +7,7 @@
 #include <iostream>
 #include <numbers>
 #include <set>
+#include <thread>
 
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/cylinder/nlopt_minimum_zone.h"
@@ -127,6 +128,22 @@ TEST_P(CylinderConformance, Deterministic) {
   EXPECT_EQ(a.cylinder.axis, b.cylinder.axis);
   EXPECT_EQ(a.cylinder.radius, b.cylinder.radius);
   EXPECT_EQ(a.summary.rms, b.summary.rms);
+}
+
+TEST_P(CylinderConformance, ThreadSafe) {
+  const Cylinder truth{Vec3(-3, 8, 1), Vec3(0.4, 1, 0.2).normalized(), 33};
+  const auto s = SampleCylinder(truth, 150, 50, 2000, 0.02, 0.01, 31);
+  const Result serial = fitter().Fit(s.points, nullptr, Options{});
+  Result results[2];
+  std::thread a([&] { results[0] = fitter().Fit(s.points, nullptr, Options{}); });
+  std::thread b([&] { results[1] = fitter().Fit(s.points, nullptr, Options{}); });
+  a.join();
+  b.join();
+  for (const Result& r : results) {
+    EXPECT_EQ(r.summary.termination, serial.summary.termination);
+    EXPECT_EQ(r.cylinder.axis, serial.cylinder.axis);
+    EXPECT_EQ(r.cylinder.radius, serial.cylinder.radius);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFitters, CylinderConformance,
