@@ -98,10 +98,19 @@ TEST_P(CylinderConformance, DegenerateInputIsReported) {
     for (int j = 0; j < 20; ++j) plane.emplace_back(i, j, 5);
   for (int i = 0; i < 100; ++i) line.emplace_back(i, 2 * i, -i);
   with_nan = SampleCylinder({Vec3::Zero(), Vec3::UnitZ(), 10}, 180, 20, 200, 0, 0, 3).points;
+  Points3 noisy_plane, noisy_line;
+  Rng rng(12);
+  for (int i = 0; i < 3000; ++i) {
+    noisy_plane.emplace_back(rng.Uniform(0, 100), rng.Uniform(0, 100), rng.Normal(0, 0.01));
+    const double t = rng.Uniform(0, 100);
+    if (i < 500)
+      noisy_line.push_back(Vec3(t, 2 * t, 0) +
+                           Vec3(rng.Normal(0, 0.01), rng.Normal(0, 0.01), rng.Normal(0, 0.01)));
+  }
   with_nan[17].y() = std::nan("");
   const std::pair<const char*, const Points3*> cases[] = {
       {"plane", &plane}, {"line", &line}, {"three points", &few}, {"nan", &with_nan},
-      {"empty", nullptr}};
+      {"empty", nullptr}, {"noisy plane", &noisy_plane}, {"noisy line", &noisy_line}};
   for (const auto& [name, pts] : cases) {
     const Points3 empty;
     const Result r = fitter().Fit(pts ? *pts : empty, nullptr, Options{});

@@ -1,7 +1,9 @@
 #include "algorithms/cylinder/fitter.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace castbench::cylinder {
 
@@ -132,6 +134,51 @@ void Finish(const Points3& P, const Points3& used, const Options& options, Resul
     return;
   }
   c = Canonical(c, Centroid(P));
+  // Noisy planes and lines pass the exact checks of CheckInput; a fit to them is not a
+  // cylinder. Medians over all points, so that a few outliers do not decide: a plane that
+  // explains the points about as well as the cylinder means no measurable curvature; a
+  // radius within a few residuals of zero means a tube of noise around a line. On every
+  // stride-th point (at most ~20,000): medians need no more.
+  {
+    const std::size_t stride = std::max<std::size_t>(1, P.size() / 20000);
+    Vec3 m = Vec3::Zero();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < P.size(); i += stride, ++count) m += P[i];
+    m /= static_cast<double>(count);
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (std::size_t i = 0; i < P.size(); i += stride) S += (P[i] - m) * (P[i] - m).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(S);
+    const Vec3 nrm = es.eigenvectors().col(0);
+    std::vector<double> plane, cyl;
+    plane.reserve(count);
+    cyl.reserve(count);
+    for (std::size_t i = 0; i < P.size(); i += stride) {
+      plane.push_back(std::fabs(nrm.dot(P[i] - m)));
+      cyl.push_back(std::fabs(Residual(c, P[i])));
+    }
+    auto median = [](std::vector<double>& v) {
+      auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+      std::nth_element(v.begin(), mid, v.end());
+      return *mid;
+    };
+    const double med_plane = median(plane), med_cyl = median(cyl);
+    if (med_plane <= 1.2 * med_cyl) {
+      r->summary.termination = Termination::kDegenerate;
+      r->summary.message = "the cylinder fits the points no better than a plane (median plane residual " +
+                           std::to_string(med_plane) + " mm, cylinder " +
+                           std::to_string(med_cyl) + " mm)";
+      r->cylinder = Cylinder{};
+      return;
+    }
+    if (c.radius <= 5 * med_cyl) {
+      r->summary.termination = Termination::kDegenerate;
+      r->summary.message = "the points are a line within their noise (radius " +
+                           std::to_string(c.radius) + " mm, median residual " +
+                           std::to_string(med_cyl) + " mm)";
+      r->cylinder = Cylinder{};
+      return;
+    }
+  }
   if (c.radius > options.max_radius) {
     r->summary.termination = Termination::kDegenerate;
     r->summary.message = "fitted radius " + std::to_string(c.radius) + " mm exceeds max_radius " +

@@ -95,8 +95,10 @@ bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int
                 Result* failed);
 
 // Fills the summary of a finished fit: canonical point, rms and inliers over `used`, and a
-// final sanity check (a non-finite or non-positive radius becomes kFailed, a radius beyond
-// options.max_radius kDegenerate: the points show no measurable curvature).
+// final sanity check: a non-finite or non-positive radius becomes kFailed; kDegenerate when
+// the points are a plane within their noise (the median absolute residual of the best plane
+// through all points is at most 1.2 times the cylinder's), a line within their noise (radius
+// at most 5 median residuals), or the radius exceeds options.max_radius.
 void Finish(const Points3& P, const Points3& used, const Options& options, Result* r);
 
 }  // namespace castbench::cylinder
