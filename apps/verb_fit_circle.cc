@@ -5,6 +5,7 @@
 #include "algorithms/circle/fitter.h"
 #include "algorithms/core/timer.h"
 #include "apps/cli.h"
+#include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
 
 namespace castbench::cli {
@@ -21,7 +22,7 @@ struct FitCircleArgs {
 
 void RunFitCircle(const FitCircleArgs& a) {
   const circle::Fitter& fitter = circle::Fitters().Get(a.method);  // unknown name: exit 2
-  const auto pf = datasets::ReadPlainPointFile(a.input);
+  const auto pf = datasets::ReadPointCloud(a.input);
   circle::Options opt;
   opt.seed = a.seed;
   opt.ransac_threshold = a.threshold;

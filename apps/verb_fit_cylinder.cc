@@ -4,6 +4,7 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/cylinder/fitter.h"
 #include "apps/cli.h"
+#include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
 
 namespace castbench::cli {
@@ -20,7 +21,7 @@ struct FitCylinderArgs {
 
 void RunFitCylinder(const FitCylinderArgs& a) {
   const auto& fitter = cylinder::Fitters().Get(a.method);  // UnknownNameError -> exit 2
-  const auto pf = datasets::ReadPlainPointFile(a.input);
+  const auto pf = datasets::ReadPointCloud(a.input);
   cylinder::Options opt;
   opt.seed = a.seed;
   opt.inlier_threshold = a.threshold;

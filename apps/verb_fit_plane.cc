@@ -4,6 +4,7 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/plane/fitter.h"
 #include "apps/cli.h"
+#include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
 
 namespace castbench::cli {
@@ -19,7 +20,7 @@ struct FitPlaneArgs {
 
 void RunFitPlane(const FitPlaneArgs& a) {
   const plane::Fitter& fitter = plane::Fitters().Get(a.method);  // unknown name: exit 2
-  const auto pf = datasets::ReadPlainPointFile(a.input);
+  const auto pf = datasets::ReadPointCloud(a.input);
   plane::Options opt;
   opt.seed = a.seed;
   opt.ransac_threshold = a.threshold;

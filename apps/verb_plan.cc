@@ -4,6 +4,7 @@
 
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
+#include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
 #include "datasets/tsplib.h"
 
@@ -46,7 +47,7 @@ void RunPlan(const PlanArgs& a) {
   if (ext == ".tsp") {
     inst = std::make_shared<tour::Instance>(datasets::ReadTsplib(a.input).instance);
   } else {
-    const auto pf = datasets::ReadPlainPointFile(a.input);
+    const auto pf = datasets::ReadPointCloud(a.input);
     RejectDuplicates(pf.points, a.input);
     inst = std::make_shared<tour::Instance>(
         tour::Instance::FromPoints(pf.points, tour::Metric::kEuclidean, a.input));

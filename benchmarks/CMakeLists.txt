@@ -13,7 +13,7 @@ if(CASTBENCH_BUILD_BENCHMARKS)
     speed_cylinder.cc)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_circle castbench_plane
     castbench_datasets castbench_generators castbench_cloud_io castbench_cylinder
-    castbench_accuracy
+    castbench_normals castbench_accuracy
     benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

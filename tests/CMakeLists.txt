@@ -7,7 +7,7 @@ target_compile_definitions(castbench_tests PRIVATE
 target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane castbench_circle
   castbench_cylinder castbench_normals castbench_datasets castbench_cloud_io castbench_generators
   nlohmann_json::nlohmann_json castbench_accuracy castbench_reports GTest::gtest_main
-  castbench_warnings)
+  Threads::Threads castbench_warnings)
 gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh

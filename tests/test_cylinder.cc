@@ -4,11 +4,16 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <numbers>
 #include <set>
+#include <thread>
 
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/cylinder/nlopt_minimum_zone.h"
+#include "algorithms/core/rng.h"
 #include "algorithms/normals/normals.h"
+#include "benchmarks/cylinder_accuracy.h"
 #include "datasets/point_file.h"
 #include "tests/cylinder_sampler.h"
 #include "tests/test_util.h"
@@ -93,10 +98,19 @@ TEST_P(CylinderConformance, DegenerateInputIsReported) {
     for (int j = 0; j < 20; ++j) plane.emplace_back(i, j, 5);
   for (int i = 0; i < 100; ++i) line.emplace_back(i, 2 * i, -i);
   with_nan = SampleCylinder({Vec3::Zero(), Vec3::UnitZ(), 10}, 180, 20, 200, 0, 0, 3).points;
+  Points3 noisy_plane, noisy_line;
+  Rng rng(12);
+  for (int i = 0; i < 3000; ++i) {
+    noisy_plane.emplace_back(rng.Uniform(0, 100), rng.Uniform(0, 100), rng.Normal(0, 0.01));
+    const double t = rng.Uniform(0, 100);
+    if (i < 500)
+      noisy_line.push_back(Vec3(t, 2 * t, 0) +
+                           Vec3(rng.Normal(0, 0.01), rng.Normal(0, 0.01), rng.Normal(0, 0.01)));
+  }
   with_nan[17].y() = std::nan("");
   const std::pair<const char*, const Points3*> cases[] = {
       {"plane", &plane}, {"line", &line}, {"three points", &few}, {"nan", &with_nan},
-      {"empty", nullptr}};
+      {"empty", nullptr}, {"noisy plane", &noisy_plane}, {"noisy line", &noisy_line}};
   for (const auto& [name, pts] : cases) {
     const Points3 empty;
     const Result r = fitter().Fit(pts ? *pts : empty, nullptr, Options{});
@@ -125,6 +139,22 @@ TEST_P(CylinderConformance, Deterministic) {
   EXPECT_EQ(a.summary.rms, b.summary.rms);
 }
 
+TEST_P(CylinderConformance, ThreadSafe) {
+  const Cylinder truth{Vec3(-3, 8, 1), Vec3(0.4, 1, 0.2).normalized(), 33};
+  const auto s = SampleCylinder(truth, 150, 50, 2000, 0.02, 0.01, 31);
+  const Result serial = fitter().Fit(s.points, nullptr, Options{});
+  Result results[2];
+  std::thread a([&] { results[0] = fitter().Fit(s.points, nullptr, Options{}); });
+  std::thread b([&] { results[1] = fitter().Fit(s.points, nullptr, Options{}); });
+  a.join();
+  b.join();
+  for (const Result& r : results) {
+    EXPECT_EQ(r.summary.termination, serial.summary.termination);
+    EXPECT_EQ(r.cylinder.axis, serial.cylinder.axis);
+    EXPECT_EQ(r.cylinder.radius, serial.cylinder.radius);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllFitters, CylinderConformance,
                          ::testing::ValuesIn(Fitters().Names()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
@@ -150,6 +180,7 @@ class CylinderNist : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CylinderNist, AgreesWithEveryReferenceFit) {
   const std::string dir = testing::DataDir() + "/nist/cylinder/";
+  double worst_angle = 0, worst_dist = 0, worst_diam = 0;
   for (int k = 1; k <= 20; ++k) {
     const std::string stem = dir + "cyl" + std::to_string(k);
     const auto pts = datasets::ReadPlainPointFile(stem + ".ds").points;
@@ -162,7 +193,13 @@ TEST_P(CylinderNist, AgreesWithEveryReferenceFit) {
     EXPECT_LE(DistanceToAxis(r.cylinder, Canonical(ref.c, at).point), 1e-6)
         << GetParam() << " cyl" << k;
     EXPECT_NEAR(2 * r.cylinder.radius, 2 * ref.c.radius, 1e-6) << GetParam() << " cyl" << k;
+    worst_angle = std::max(worst_angle, AxisAngle(ref.c.axis, r.cylinder.axis));
+    worst_dist = std::max(worst_dist, DistanceToAxis(r.cylinder, Canonical(ref.c, at).point));
+    worst_diam = std::max(worst_diam, std::fabs(2 * r.cylinder.radius - 2 * ref.c.radius));
   }
+  std::cout << "NIST cylinders, " << GetParam() << ": worst angle " << worst_angle
+            << " rad, axis distance " << worst_dist << " mm, diameter " << worst_diam
+            << " mm\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(LeastSquaresFitters, CylinderNist,
@@ -198,6 +235,68 @@ TEST(CylinderTarget, DefaultMeetsTheAccuracyTarget) {
     EXPECT_LE(AxisAngle(truth.axis, r.cylinder.axis) / kDeg, 0.005);
     EXPECT_NEAR(r.cylinder.radius, truth.radius, 0.005);
   }
+}
+
+// The Cramer-Rao bound as an oracle: least squares is asymptotically efficient for Gaussian
+// noise, so over many instances its RMS error / CRB ratio is about 1 (not far below: the bound
+// holds; not far above: the fit is efficient). 40 instances: the ratio's sampling spread is
+// ~ 1/sqrt(2 * 40 * dof) ~ 10 %.
+TEST(CylinderCramerRao, LeastSquaresReachesTheBound) {
+  double sa = 0, sd = 0, sr = 0;
+  const int kInstances = 40;
+  for (int i = 0; i < kInstances; ++i) {
+    bench::CylinderScanSpec spec;
+    spec.truth = {Vec3(100, -200, 300), Vec3(0.3, 0.5, -1).normalized(), 80};
+    spec.arc_deg = 90;
+    spec.length = 60;
+    spec.points = 2000;
+    spec.sigma = 0.05;
+    const auto scan = bench::SampleCylinderScan(spec, DeriveSeed(9, "crb_oracle", i));
+    const auto crb = bench::CylinderCramerRao(scan.truth, scan.surface, spec.sigma);
+    const Result r = Fitters().Get("least_squares").Fit(scan.points, nullptr, Options{});
+    ASSERT_TRUE(IsUsable(r.summary.termination));
+    const auto e = bench::CompareCylinders(scan.truth, r.cylinder, scan.surface);
+    sa += std::pow(e.angle_deg / crb.angle_deg, 2);
+    sd += std::pow(e.axis_dist_mm / crb.axis_dist_mm, 2);
+    sr += std::pow(e.radius_err_mm / crb.radius_mm, 2);
+  }
+  std::cout << "least_squares RMS error / CRB over " << kInstances << " instances: angle "
+            << std::sqrt(sa / kInstances) << ", axis distance " << std::sqrt(sd / kInstances)
+            << ", radius " << std::sqrt(sr / kInstances) << "\n";
+  for (double s : {sa, sd, sr}) {
+    const double ratio = std::sqrt(s / kInstances);
+    EXPECT_GT(ratio, 0.7);
+    EXPECT_LT(ratio, 1.3);
+  }
+}
+
+// Minimum zone against a known answer: points between two coaxial cylinders r - t and r + t,
+// with some exactly on both walls, have the zone width 2t about the true axis; and on noisy
+// data the zone is never wider than the least-squares cylinder's.
+TEST(CylinderMinimumZone, RecoversAKnownZoneAndBeatsLeastSquares) {
+  const Cylinder truth{Vec3(10, 20, 30), Vec3(1, -2, 0.5).normalized(), 70};
+  const double t = 0.05;
+  Rng rng(77);
+  Points3 P;
+  const Vec3 a = truth.axis;
+  const Vec3 e1 = a.cross(Vec3::UnitX()).normalized(), e2 = a.cross(e1);
+  for (int i = 0; i < 3000; ++i) {
+    const double phi = rng.Uniform(0, 2 * std::numbers::pi), z = rng.Uniform(-40, 40);
+    const double off = i % 10 == 0 ? (i % 20 == 0 ? t : -t) : rng.Uniform(-t, t);
+    P.push_back(truth.point + z * a + (truth.radius + off) *
+                                          (std::cos(phi) * e1 + std::sin(phi) * e2));
+  }
+  const Result mz = Fitters().Get("nlopt_minimum_zone").Fit(P, nullptr, Options{});
+  ASSERT_EQ(mz.summary.termination, Termination::kConverged) << mz.summary.message;
+  EXPECT_NEAR(ZoneWidth(mz.cylinder, P), 2 * t, 1e-9);
+  EXPECT_LE(AxisAngle(mz.cylinder.axis, truth.axis), 1e-8);
+  EXPECT_LE(DistanceToAxis(mz.cylinder, truth.point), 1e-7);
+  EXPECT_NEAR(mz.cylinder.radius, truth.radius, 1e-9);
+  const auto s = SampleCylinder(truth, 120, 60, 3000, 0.02, 0, 8);
+  const Result ls = Fitters().Get("least_squares").Fit(s.points, nullptr, Options{});
+  const Result mz2 = Fitters().Get("nlopt_minimum_zone").Fit(s.points, nullptr, Options{});
+  ASSERT_TRUE(IsUsable(mz2.summary.termination));
+  EXPECT_LT(ZoneWidth(mz2.cylinder, s.points), ZoneWidth(ls.cylinder, s.points));
 }
 
 TEST(Normals, PcaNormalsAreAccurateAndOutward) {
