@@ -10,6 +10,7 @@
 #include "algorithms/core/rng.h"
 #include "algorithms/cylinder/fitter.h"
 #include "benchmarks/cylinder_accuracy.h"
+#include "generators/scenes.h"
 #include "reports/markdown.h"
 
 namespace castbench::reports {
@@ -64,6 +65,39 @@ std::string V3(const Vec3& v, int digits) {
   return Fmt(v.x(), digits) + ", " + Fmt(v.y(), digits) + ", " + Fmt(v.z(), digits);
 }
 
+// The five scans of the scanner-model scene `paper-cylinders` (the theoretical cylinder in
+// base coordinates, as the camera on the robot sees it), each as base-coordinate points: the
+// points the camera put on the cylinder (segmented by the truth labels, as the paper
+// segmented its scans before fitting) plus, with `keep_outliers`, the isolated outliers the
+// camera model adds; background points are dropped. Every `stride`-th point is kept so each
+// scan has about `points` points.
+std::vector<Points3> PaperCylinderScans(std::uint64_t seed, int points, double outlier_rate,
+                                        bool keep_outliers) {
+  const auto* info = generators::FindScene("paper-cylinders");
+  std::vector<std::pair<std::string, std::string>> overrides;
+  if (outlier_rate >= 0) overrides.push_back({"outliers", std::to_string(outlier_rate)});
+  const auto params = generators::ResolveParams(*info, overrides);
+  const auto scans =
+      generators::GenerateScene(generators::BuildScene("paper-cylinders", params, seed), seed);
+  std::vector<Points3> out;
+  for (const auto& sc : scans.scans) {
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < sc.xyz.size(); ++i) {
+      const auto k = sc.kind[i];
+      if (k == generators::PointKind::kPart ||
+          (keep_outliers && k == generators::PointKind::kOutlier))
+        idx.push_back(i);
+    }
+    const std::size_t stride = std::max<std::size_t>(1, idx.size() / std::max(1, points));
+    Points3 pts;
+    for (std::size_t k = 0; k < idx.size(); k += stride) {
+      pts.push_back(sc.T_base_camera * sc.xyz[idx[k]].cast<double>());
+    }
+    out.push_back(std::move(pts));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string PaperTable2Section(const Table2Options& o) {
@@ -72,20 +106,18 @@ std::string PaperTable2Section(const Table2Options& o) {
      << "The paper scanned five \"theoretical cylindrical models\" with an RVC X mini depth "
         "camera and printed each fit beside the theoretical model (axis point (−47.6108, "
         "28.2363, 434.6591), direction (59.6430, −158.7892, −985.2741), radius 156.734 mm). "
-        "Its scans are not published. **Stand-in until the scanner-model scene "
-        "`paper-cylinders` lands:** five synthetic partial-arc scans of that model, each a "
-     << Fmt(o.arc_deg, 0) << "° arc seen from a different side (azimuths 0°, 72°, …, 288° "
-        "around the axis), " << Fmt(o.length, 0) << " mm along the axis centred on the "
-        "theoretical point, " << o.points << " points, isotropic Gaussian noise σ = "
-     << Fmt(o.sigma, 3) << " mm, " << Fmt(100 * o.outliers, 1) << " % outliers (uniform in "
-        "the bounding box) (benchmarks/cylinder_accuracy.h `SampleCylinderScan`, seed " << o.seed
-     << "). Each method gets points only (methods that need normals estimate them).\n\n"
+        "Its scans are not published. Here: the five scans of the scanner-model scene "
+        "`paper-cylinders` (castbench generate --scene paper-cylinders, seed " << o.seed
+     << "; the camera on the robot sees a partial arc from five poses, depth noise growing "
+        "with range, grazing dropout; generators/README.md), each reduced to about "
+     << o.points << " points of the cylinder by a fixed stride (segmented by the truth "
+        "labels, as the paper segmented its scans before fitting). Each method gets points "
+        "only (methods that need normals estimate them).\n\n"
      << "Columns as in the paper: the fitted axis point (here the one nearest the theoretical "
         "point), the direction scaled to the theoretical direction's length (999.77), the radius; then the angle to the "
         "theoretical axis, the radius error and the distance of the theoretical axis point from "
         "the fitted axis. The published rows are the paper's five fits with the same three "
         "figures computed from its printed numbers.\n\n";
-  const cylinder::Cylinder truth = TheoreticalCylinder();
   struct Acc {
     double angle = 0, dr = 0, dist = 0, worst_angle = 0;
     int ok = 0, failed = 0;
@@ -104,17 +136,12 @@ std::string PaperTable2Section(const Table2Options& o) {
     };
     order.push_back("*published*");
     for (const auto& name : cylinder::Fitters().Names()) order.push_back(name);
-    for (int scan = 0; scan < 5; ++scan) {
-      bench::CylinderScanSpec spec;
-      spec.truth = truth;
-      spec.arc_deg = o.arc_deg;
-      spec.length = o.length;
-      spec.phi0_deg = 72.0 * scan;
-      spec.points = o.points;
-      spec.sigma = o.sigma;
-      spec.outlier_fraction = outliers;
-      const bench::CylinderScan s =
-          bench::SampleCylinderScan(spec, DeriveSeed(o.seed, "paper_table2", scan));
+    const std::vector<Points3> scans = PaperCylinderScans(
+        o.seed, o.points, outliers > 0 ? outliers : -1, outliers > 0);
+    for (int scan = 0; scan < static_cast<int>(scans.size()) && scan < 5; ++scan) {
+      struct {
+        const Points3& points;
+      } s{scans[scan]};
       const std::string label = std::to_string(scan + 1);
       const Row pub = MakeRow(kPublished[scan].point, kPublished[scan].direction,
                               kPublished[scan].radius);
@@ -161,12 +188,12 @@ std::string PaperTable2Section(const Table2Options& o) {
      << summary << "\n"
      << "The published fits are within " << Fmt(published.worst_angle, 3)
      << "° of the theoretical axis, their axis points " << Fmt(published.dist / 5, 2)
-     << " mm from it on average. The stand-in scans are synthetic, so the recomputed rows show "
+     << " mm from it on average. The scans are synthetic, so the recomputed rows show "
         "what each method does on data of known truth, not a re-measurement of the paper's "
         "scans.\n\n";
   if (o.robustness_outliers > 0) {
-    md << "The same five scans with " << Fmt(100 * o.robustness_outliers, 1)
-       << " % outliers left in (the paper removes them first, section 2.1 formula 1): "
+    md << "The same five scans with the camera's outlier rate at "
+       << Fmt(100 * o.robustness_outliers, 1) << " % and its outliers left in (the paper removes them first, section 2.1 formula 1): "
           "least_squares, ceres_lm and paper_gauss_newton have no outlier rejection, and "
           "nlopt_minimum_zone must by definition hold every point in its band.\n\n"
        << run(o.robustness_outliers, nullptr).first << "\n";

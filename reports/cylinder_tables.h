@@ -11,16 +11,14 @@
 namespace castbench::reports {
 
 struct Table2Options {
-  int points = 20000;         // per scan
-  double sigma = 0.05;        // mm, isotropic
-  double outliers = 0;        // fraction, the main table: the paper removed outliers first
-  double robustness_outliers = 0.01;  // a second summary with this fraction; <= 0: none
-  double arc_deg = 100;       // the arc one view sees
-  double length = 80;         // mm along the axis, centred on the theoretical axis point
-  std::uint64_t seed = 2022;
+  int points = 20000;         // per scan, by a fixed stride over the camera's points
+  double outliers = 0;        // the main table: the paper removed outliers first
+  double robustness_outliers = 0.01;  // a second summary: the camera's outlier rate, outliers
+                                      // kept; <= 0: none
+  std::uint64_t seed = 2022;  // the scene's seed (noise and artefacts)
 };
 
-// Markdown section: five synthetic scans of the paper's theoretical cylinder, every
+// Markdown section: the five scans of the scanner-model scene paper-cylinders, every
 // registered method's fit, the paper's published fits beside.
 std::string PaperTable2Section(const Table2Options& options = {});
 
