@@ -12,6 +12,8 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -20,9 +22,15 @@ namespace {
 std::map<std::string, double> Load(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
+  // Google Benchmark writes NaN/inf for undefined counter statistics (the stddev of a
+  // counter over one-point groups), which is not JSON: read them as null.
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = std::regex_replace(
+      ss.str(), std::regex(R"((:\s*)-?(nan|NaN|inf|Inf|infinity|Infinity)\b)"), "$1null");
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(text);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not Google Benchmark JSON (" + e.what() + ")");
   }
@@ -35,6 +43,7 @@ std::map<std::string, double> Load(const std::string& path) {
     const std::string run = b.value("run_name", b.value("name", std::string()));
     const double scale = unit.count(b.value("time_unit", "ns")) ? unit.at(b.value("time_unit", "ns")) : 1.0;
     const double t = b.value("cpu_time", 0.0) * scale;
+    if (b.value("error_occurred", false) || !(t > 0)) continue;  // skipped with an error
     if (b.value("run_type", "iteration") == "aggregate") {
       if (b.value("aggregate_name", "") == "median") median[run] = t;
     } else if (!iter.count(run)) {

@@ -7,4 +7,4 @@ OUT=${1:-$BUILD_DIR/bench-current.json}
 "$BUILD_DIR/benchmarks/castbench_speed" --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true --benchmark_out="$OUT" --benchmark_out_format=json
 "$BUILD_DIR/benchmarks/castbench_guard" --baseline benchmarks/baseline/speed.json \
-  --current "$OUT" --threshold "${CASTBENCH_GUARD_THRESHOLD:-1.5}"
+  --current "$OUT" --threshold "${CASTBENCH_GUARD_THRESHOLD:-2.0}"

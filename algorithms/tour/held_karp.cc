@@ -25,12 +25,17 @@ class Table {
  public:
   explicit Table(std::size_t count) {
     constexpr std::size_t kAlign = std::size_t{2} << 20;
-    const std::size_t bytes = (count * sizeof(double) + kAlign - 1) / kAlign * kAlign;
-    data_ = static_cast<double*>(std::aligned_alloc(kAlign, bytes));
-    if (data_ == nullptr) throw std::bad_alloc();
+    constexpr std::size_t kHugeFrom = std::size_t{64} << 20;  // small tables: plain new
+    const std::size_t bytes = count * sizeof(double);
+    if (bytes < kHugeFrom) {
+      data_ = static_cast<double*>(std::malloc(std::max<std::size_t>(bytes, 1)));
+    } else {
+      data_ = static_cast<double*>(std::aligned_alloc(kAlign, (bytes + kAlign - 1) / kAlign * kAlign));
 #ifdef MADV_HUGEPAGE
-    madvise(data_, bytes, MADV_HUGEPAGE);  // advice only: failure changes nothing
+      if (data_ != nullptr) madvise(data_, bytes, MADV_HUGEPAGE);  // advice only
 #endif
+    }
+    if (data_ == nullptr) throw std::bad_alloc();
   }
   ~Table() { std::free(data_); }
   Table(const Table&) = delete;
