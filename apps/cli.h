@@ -39,5 +39,6 @@ void AddFitCircleVerb(CLI::App& app);
 void AddFitPlaneVerb(CLI::App& app);
 void AddGenerateVerb(CLI::App& app);
 void AddFitCylinderVerb(CLI::App& app);
+void AddDetectHolesVerb(CLI::App& app);
 
 }  // namespace castbench::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::AddFitCircleVerb(app);
   cli::AddFitPlaneVerb(app);
   cli::AddGenerateVerb(app);
+  cli::AddDetectHolesVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,7 +2,9 @@
 #include <iostream>
 
 #include "apps/cli.h"
+#include "algorithms/boundary/boundary.h"
 #include "benchmarks/cylinder_accuracy.h"
+#include "benchmarks/holes_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
 namespace castbench::cli {
@@ -15,13 +17,14 @@ struct EvalArgs {
   double time_limit = 2.0;
   int instances = 2;
   int points = 5000;
-  std::vector<double> arcs, sigmas, outliers;
+  std::vector<double> arcs, sigmas, outliers, spacings;
+  bool no_specimen = false, instances_set = false;
   std::vector<int> sizes;
   std::vector<std::string> methods, datasets, tsplib;
   bool quiet = false;
 };
 
-const char* kSuites = "tour_comparison, tsplib, cylinder_arcs";
+const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes";
 
 void RunEvaluate(const EvalArgs& a) {
   std::filesystem::create_directories(a.out);
@@ -62,6 +65,22 @@ void RunEvaluate(const EvalArgs& a) {
     o.points = a.points;
     o.seed = a.seed;
     recs = bench::RunCylinderArcs(o, progress);
+  } else if (a.suite == "holes") {
+    bench::HolesSuiteOptions o;
+    if (!a.spacings.empty()) o.spacings = a.spacings;
+    if (!a.sigmas.empty()) o.noises = a.sigmas;
+    if (!a.outliers.empty()) o.outliers = a.outliers[0];
+    for (double v : o.spacings)
+      if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
+    for (double v : o.noises)
+      if (!(v >= 0 && v <= 1)) throw UsageError("--sigmas must be in [0, 1] mm");
+    if (!(o.outliers >= 0 && o.outliers < 0.5)) throw UsageError("--outliers must be in [0, 0.5)");
+    for (const auto& m : a.methods) boundary::Detectors().Get(m);
+    o.methods = a.methods;
+    o.specimen = !a.no_specimen;
+    o.instances = a.instances_set ? a.instances : 1;
+    o.seed = a.seed;
+    recs = bench::RunHolesSuite(o, progress);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }
@@ -92,8 +111,13 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")
       ->delimiter(',');
   cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
+  cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes)")->delimiter(',');
+  cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
-  cmd->callback([a] { RunEvaluate(*a); });
+  cmd->callback([a, cmd] {
+    a->instances_set = cmd->count("--instances") > 0;
+    RunEvaluate(*a);
+  });
 }
 
 }  // namespace castbench::cli

@@ -4,6 +4,8 @@
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/tour/solver.h"
+#include "algorithms/boundary/boundary.h"
+#include "algorithms/filter/filter.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
 #include "generators/scenes.h"
@@ -29,7 +31,8 @@ void AddListVerb(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([json] {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
-                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters())});
+                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
+                                  FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

@@ -6,6 +6,7 @@ void RegisterTourBenchmarks();
 void RegisterFitBenchmarks();
 void RegisterGenerateBenchmarks();
 void RegisterCylinderBenchmarks();
+void RegisterHolesBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   castbench::bench::RegisterFitBenchmarks();
   castbench::bench::RegisterGenerateBenchmarks();
   castbench::bench::RegisterCylinderBenchmarks();
+  castbench::bench::RegisterHolesBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,0 +1,76 @@
+// The boundary family (paper section 2.1, formulas 3-4; DESIGN.md "One method family"): which
+// points of a surface sampling lie on its border (hole rims, face borders). Every method
+// takes unit normals (zero for a point without a tangent plane, which is never a boundary
+// point) and works on tangent-plane projections. Methods:
+//   paper_rolling_circle  the paper's test as written, O(k^2) per point (see its header)
+//   sweep_rolling_circle  ours: the same answer, by an exact octant prefilter and an angular
+//                         sweep of blocked circle-centre intervals, O(k log k), threads
+//   pcl_angle             pcl::BoundaryEstimation (largest angular gap > threshold)
+//   cgal_alpha_shape      CGAL Alpha_shape_2 (alpha = squared radius) per 10 mm tile
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algorithms/core/registry.h"
+#include "algorithms/core/termination.h"
+#include "algorithms/core/types.h"
+
+namespace castbench::boundary {
+
+struct Options {
+  double alpha = 1.0;                     // rolling-circle radius, mm (paper: 1 mm)
+  int threads = 0;                        // 0: hardware concurrency; results do not depend on it
+  double pcl_angle_threshold = 1.5707963267948966;  // rad; PCL's default pi/2
+  int pcl_k = 30;                         // pcl_angle: neighbours
+  double tile = 10;                       // cgal_alpha_shape: tile edge, mm
+  double tile_normal_deg = 30;            // cgal_alpha_shape: normal cone of one projection
+  bool IsValid(std::string* why) const;
+};
+
+struct Summary {
+  Termination termination = Termination::kNotRun;
+  std::string message;
+  std::size_t boundary = 0;  // points marked
+  std::size_t tested = 0;    // sweep: points that needed the full test (prefilter failed)
+};
+
+struct Result {
+  std::vector<std::uint8_t> boundary;  // one per point; valid iff IsUsable(termination)
+  Summary summary;
+};
+
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  // const and thread-safe; never throws, reports failure in the summary. `normals` has one
+  // entry per point.
+  [[nodiscard]] virtual Result Detect(const Points3& points, const Normals3& normals,
+                                      const Options& options) const = 0;
+};
+
+const Registry<Detector>& Detectors();
+
+// Tangent-plane normals for the boundary test: PCA of the points in the 3 x 3 x 3 block of
+// grid cells (edge `cell`, default 3 point spacings) around each point's cell; all points of a
+// cell share the block's normal, so the cost is per cell, not per point. Unit, sign toward
+// `viewpoint` if given, else the largest component positive; zero for a degenerate block
+// (fewer than 3 points or collinear). Multi-threaded, deterministic.
+Normals3 EstimateTangentNormals(const Points3& points, double cell = 0, int threads = 0,
+                                std::optional<Vec3> viewpoint = std::nullopt);
+
+// Checks options, sizes and finiteness; on failure fills `failed`.
+bool CheckInput(const Points3& points, const Normals3& normals, const Options& options,
+                Result* failed);
+void Finish(Result* r);
+
+// Against the generator's boundary labels.
+struct Metrics {
+  double precision = 0, recall = 0, f1 = 0;
+  std::size_t true_positive = 0, detected = 0, labelled = 0;
+};
+Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<int>& labels);
+
+}  // namespace castbench::boundary

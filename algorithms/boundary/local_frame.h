@@ -1,0 +1,41 @@
+// Internal to the boundary family: a deterministic tangent-plane basis and the projected
+// neighbourhood Q of a point (points within 3D distance 2 alpha, projected onto the plane,
+// those coinciding with p in the plane dropped).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "algorithms/core/types.h"
+#include "algorithms/spatial/grid.h"
+
+namespace castbench::boundary::internal {
+
+inline void Basis(const Vec3& n, Vec3* u, Vec3* v) {
+  // Same rule as circle::PlaneBasis: the coordinate axis least aligned with n, crossed.
+  int a = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(n(j)) < std::abs(n(a))) a = j;
+  *u = n.cross(Vec3::Unit(a)).normalized();
+  *v = n.cross(*u);
+}
+
+constexpr double kCoincident2 = 1e-20;  // mm^2: projected distance below which q is p
+
+inline void ProjectedNeighbourhood(const spatial::Grid& grid, const Points3& P, int i,
+                                   const Vec3& u, const Vec3& v, double alpha,
+                                   std::vector<Vec2>* Q) {
+  Q->clear();
+  const Vec3& p = P[i];
+  const double r2 = 4 * alpha * alpha;
+  grid.ForEachInBox(p, 2 * alpha, [&](int j) {
+    if (j == i) return true;
+    const Vec3 d = P[j] - p;
+    if (d.squaredNorm() > r2) return true;
+    const Vec2 q(u.dot(d), v.dot(d));
+    if (q.squaredNorm() > kCoincident2) Q->push_back(q);
+    return true;
+  });
+}
+
+}  // namespace castbench::boundary::internal

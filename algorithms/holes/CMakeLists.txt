@@ -1,0 +1,3 @@
+add_library(castbench_holes holes.cc)
+target_link_libraries(castbench_holes PUBLIC castbench_core castbench_filter castbench_boundary
+  PRIVATE castbench_circle castbench_plane castbench_spatial castbench_warnings)

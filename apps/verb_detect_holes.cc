@@ -1,0 +1,102 @@
+// castbench detect-holes --input F [--filter M] [--method M] [--json]: every hole in a scanned
+// cloud (PLY, PCD, XYZ/TXT/CSV), with centre, axis and diameter. --method names the boundary
+// method (the stage the methods differ most in); the defaults are the best methods.
+#include <iostream>
+#include <memory>
+
+#include "algorithms/core/timer.h"
+#include "algorithms/holes/holes.h"
+#include "apps/cli.h"
+#include "datasets/point_cloud.h"
+
+namespace castbench::cli {
+
+namespace {
+
+struct DetectHolesArgs {
+  std::string input, method = "sweep_rolling_circle", filter = "grid_radius", viewpoint;
+  double alpha = 1.0;
+  int threads = 0;
+  bool json = false, no_bias = false;
+};
+
+void RunDetectHoles(const DetectHolesArgs& a) {
+  holes::Options opt;
+  opt.boundary = a.method;
+  opt.filter = a.filter;
+  opt.threads = a.threads;
+  opt.boundary_options.alpha = a.alpha;
+  opt.correct_bias = !a.no_bias;
+  if (!a.viewpoint.empty()) opt.viewpoint = ParseVec3(a.viewpoint, "--viewpoint");
+  std::string why;
+  if (!opt.IsValid(&why)) throw UsageError(why);
+  boundary::Detectors().Get(a.method);  // unknown names: exit 2 before reading
+  filter::Filters().Get(a.filter);
+  const Stopwatch watch;
+  const datasets::PointCloud cloud = datasets::ReadPointCloud(a.input);
+  const double read_seconds = watch.Seconds();
+  if (cloud.points.empty()) throw UsageError(a.input + ": no finite points");
+  if (cloud.dims != 3) throw UsageError(a.input + ": 3D points expected, found 2 columns");
+  const holes::Result r = holes::DetectHoles(cloud.points, opt);
+  const double seconds = watch.Seconds();
+  if (!IsUsable(r.summary.termination)) {
+    throw UsageError(a.input + ": " + std::string(ToString(r.summary.termination)) + ": " +
+                     r.summary.message);
+  }
+  if (a.json) {
+    Json j;
+    j["method"] = a.method;
+    j["filter"] = a.filter;
+    Json hs = Json::array();
+    for (const auto& h : r.holes) {
+      Json o;
+      o["center"] = ToJson(h.center);
+      o["axis"] = ToJson(h.axis);
+      o["diameter"] = h.diameter;
+      o["diameter_uncorrected"] = h.diameter_uncorrected;
+      o["rim_points"] = h.rim.size();
+      o["rms"] = h.rms;
+      hs.push_back(o);
+    }
+    j["holes"] = hs;
+    j["boundary_points"] = r.summary.boundary_points;
+    j["points"] = cloud.points.size();
+    j["kept_points"] = r.summary.kept_points;
+    j["spacing"] = r.summary.spacing;
+    if (r.holes.empty()) j["reason"] = r.summary.message;
+    j["seconds"] = seconds;
+    j["stage_seconds"] = {{"read", read_seconds},
+                          {"filter", r.summary.seconds_filter},
+                          {"normals", r.summary.seconds_normals},
+                          {"boundary", r.summary.seconds_boundary},
+                          {"holes", r.summary.seconds_holes}};
+    PrintJson(j);
+    return;
+  }
+  std::cout << "holes: " << r.holes.size() << "  boundary points: " << r.summary.boundary_points
+            << " of " << cloud.points.size() << "  seconds: " << seconds << "\n";
+  if (r.holes.empty()) std::cout << "reason: " << r.summary.message << "\n";
+  for (const auto& h : r.holes)
+    std::cout << "center " << h.center.transpose() << "  axis " << h.axis.transpose()
+              << "  diameter " << h.diameter << "\n";
+}
+
+}  // namespace
+
+void AddDetectHolesVerb(CLI::App& app) {
+  auto a = std::make_shared<DetectHolesArgs>();
+  auto* cmd = app.add_subcommand("detect-holes", "Find the holes in a scanned point cloud");
+  cmd->add_option("--input", a->input, "Point file (.ply .pcd .xyz .txt .csv)")->required();
+  cmd->add_option("--method", a->method, "Boundary method (castbench list)")
+      ->default_val("sweep_rolling_circle");
+  cmd->add_option("--filter", a->filter, "Filter method (castbench list)")
+      ->default_val("grid_radius");
+  cmd->add_option("--alpha", a->alpha, "Rolling-circle radius, mm")->default_val(1.0);
+  cmd->add_option("--viewpoint", a->viewpoint, "Camera position x,y,z (orients the axes)");
+  cmd->add_option("--threads", a->threads, "Threads (0: all cores)")->default_val(0);
+  cmd->add_flag("--no-bias-correction", a->no_bias, "Report the plain rim fit diameter");
+  cmd->add_flag("--json", a->json, "Print one JSON object");
+  cmd->callback([a] { RunDetectHoles(*a); });
+}
+
+}  // namespace castbench::cli

@@ -1,0 +1,117 @@
+// Speed of the hole pipeline on the full-size paper specimen (about 920k points; generated
+// once, written as a binary PLY outside the timed loop):
+//   holes/pipeline/<boundary>   read the PLY, filter, normals, boundary, holes (wall clock)
+//   holes/boundary/<boundary>   the boundary stage alone, on the filtered cloud and its normals
+// Counters: points, boundary points, holes found, boundary F1 against the labels.
+// Targets (issue 4): pipeline < 1.5 s on 2 cores; sweep_rolling_circle >= 5x faster than
+// pcl_angle with a higher F1.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "algorithms/boundary/boundary.h"
+#include "algorithms/filter/filter.h"
+#include "algorithms/holes/holes.h"
+#include "algorithms/spatial/grid.h"
+#include "benchmarks/holes_accuracy.h"
+#include "datasets/point_cloud.h"
+#include "generators/scenes.h"
+
+namespace castbench::bench {
+
+namespace {
+
+struct Specimen {
+  std::string ply;
+  PlateScan scan;
+  Points3 filtered;
+  std::vector<int> filtered_labels;
+  Normals3 normals;
+};
+
+const Specimen& GetSpecimen() {
+  static const std::unique_ptr<Specimen> s = [] {
+    auto sp = std::make_unique<Specimen>();
+    const auto params = generators::ResolveParams(*generators::FindScene("paper-specimen"), {});
+    const auto scans = generators::GenerateScene(generators::BuildScene("paper-specimen", params), 1);
+    const generators::Spliced spliced = generators::Splice(scans);
+    datasets::CloudFile c;
+    c.width = static_cast<int>(spliced.points.size());
+    for (const auto& p : spliced.points) c.xyz.push_back(p.cast<float>());
+    c.surface = spliced.surface;
+    c.boundary = spliced.boundary;
+    sp->ply = (std::filesystem::temp_directory_path() / "castbench_speed_holes.ply").string();
+    datasets::WritePly(sp->ply, c, datasets::Encoding::kBinary);
+    const auto cloud = datasets::ReadPointCloud(sp->ply);
+    sp->scan.points = cloud.points;
+    sp->scan.surface = cloud.surface;
+    sp->scan.boundary = cloud.boundary;
+    for (const auto& h : scans.setup.part.holes()) sp->scan.truth.push_back({h.center, h.axis, h.diameter});
+    const auto fr = filter::Filters().Get("grid_radius").Apply(cloud.points, filter::Options{});
+    std::vector<std::size_t> index;
+    sp->filtered = filter::Select(cloud.points, fr.keep, &index);
+    for (auto i : index) sp->filtered_labels.push_back(cloud.boundary[i]);
+    const double h = spatial::EstimateSpacing(sp->filtered);
+    sp->normals = boundary::EstimateTangentNormals(sp->filtered, 3 * h);
+    return sp;
+  }();
+  return *s;
+}
+
+void BM_Pipeline(benchmark::State& state, const std::string& method) {
+  const Specimen& s = GetSpecimen();
+  holes::Options o;
+  o.boundary = method;
+  holes::Result r;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const auto cloud = datasets::ReadPointCloud(s.ply);
+    n = cloud.points.size();
+    r = holes::DetectHoles(cloud.points, o);
+    benchmark::DoNotOptimize(r.holes.data());
+  }
+  const auto e = EvaluateHoles(s.scan, r);
+  state.counters["points"] = static_cast<double>(n);
+  state.counters["boundary_points"] = static_cast<double>(r.summary.boundary_points);
+  state.counters["holes"] = static_cast<double>(r.holes.size());
+  state.counters["diam_err_mean"] = e.diam_err_mean;
+  state.counters["center_err_mean"] = e.center_err_mean;
+  state.counters["f1"] = e.f1;
+}
+
+void BM_Boundary(benchmark::State& state, const std::string& method) {
+  const Specimen& s = GetSpecimen();
+  const auto& d = boundary::Detectors().Get(method);
+  boundary::Result r;
+  for (auto _ : state) {
+    r = d.Detect(s.filtered, s.normals, boundary::Options{});
+    benchmark::DoNotOptimize(r.boundary.data());
+  }
+  const auto m = boundary::Evaluate(r.boundary, s.filtered_labels);
+  state.counters["points"] = static_cast<double>(s.filtered.size());
+  state.counters["boundary_points"] = static_cast<double>(r.summary.boundary);
+  state.counters["precision"] = m.precision;
+  state.counters["recall"] = m.recall;
+  state.counters["f1"] = m.f1;
+}
+
+}  // namespace
+
+void RegisterHolesBenchmarks() {
+  for (const char* m : {"sweep_rolling_circle", "pcl_angle", "cgal_alpha_shape"}) {
+    benchmark::RegisterBenchmark((std::string("holes/pipeline/") + m).c_str(), BM_Pipeline,
+                                 std::string(m))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(m == std::string("sweep_rolling_circle") ? 3 : 1);
+    benchmark::RegisterBenchmark((std::string("holes/boundary/") + m).c_str(), BM_Boundary,
+                                 std::string(m))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(m == std::string("sweep_rolling_circle") ? 3 : 1);
+  }
+}
+
+}  // namespace castbench::bench

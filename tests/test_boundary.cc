@@ -1,0 +1,123 @@
+// The boundary family: conformance over every registered method, the hand-worked disc with a
+// hole, and the exact fast method against the paper's test point for point.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/boundary/boundary.h"
+#include "benchmarks/holes_accuracy.h"
+#include "tests/plate_sampler.h"
+
+namespace castbench {
+namespace {
+
+using testing::SamplePlate;
+
+Normals3 UpNormals(std::size_t n) { return Normals3(n, Vec3::UnitZ()); }
+
+class BoundaryConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BoundaryConformance, DegenerateInputReportedCleanly) {
+  const auto& d = boundary::Detectors().Get(GetParam());
+  EXPECT_EQ(d.Detect({}, {}, boundary::Options{}).summary.termination, Termination::kDegenerate);
+  Points3 nan_pts = {Vec3(0, 0, 0), Vec3(std::nan(""), 0, 0), Vec3(1, 0, 0)};
+  EXPECT_EQ(d.Detect(nan_pts, UpNormals(3), boundary::Options{}).summary.termination,
+            Termination::kInvalidInput);
+  EXPECT_EQ(d.Detect(nan_pts, UpNormals(2), boundary::Options{}).summary.termination,
+            Termination::kInvalidInput);
+  // Collinear points: no tangent plane (zero normals) -> nothing marked, no crash.
+  Points3 line;
+  for (int i = 0; i < 50; ++i) line.emplace_back(0.1 * i, 0.05 * i, 0);
+  const Normals3 N = boundary::EstimateTangentNormals(line, 0.3);
+  for (const auto& n : N) EXPECT_EQ(n.squaredNorm(), 0.0);
+  const auto r = d.Detect(line, N, boundary::Options{});
+  ASSERT_TRUE(IsUsable(r.summary.termination));
+  EXPECT_EQ(r.summary.boundary, 0u);
+}
+
+// A 12 x 12 mm square grid at 0.1 mm with a hole of radius 2 mm. Worked by hand for the
+// empty-circle test with alpha = 1 mm: (a) nothing deeper than 2 spacings inside the material
+// is a boundary point; (b) on the straight outer border every point at least alpha from a
+// corner is one (the disc outside touches each point of a straight row); (c) around the hole
+// two consecutive marked points share an empty disc, so they are at most 2 alpha apart: the
+// largest angular gap is at most 2 asin(alpha / R) = 60 degrees.
+TEST_P(BoundaryConformance, DiscWithAHole) {
+  const double h = 0.1, L = 6, R = 2;
+  const auto s = SamplePlate(L, h, R, 0.0, 0.0, 0, 9, 2.0 * h);
+  const auto& d = boundary::Detectors().Get(GetParam());
+  const auto r = d.Detect(s.points, UpNormals(s.points.size()), boundary::Options{});
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  std::vector<double> angles;
+  std::size_t deep = 0, border = 0, border_marked = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const Vec3& p = s.points[i];
+    if (std::abs(std::abs(p.x()) - L) < 1e-9 && std::abs(p.y()) < L - 1) {
+      ++border;
+      border_marked += r.boundary[i];
+    }
+    if (!r.boundary[i]) continue;
+    if (!s.near_edge[i]) ++deep;
+    if (p.head<2>().norm() < R + 2 * h) angles.push_back(std::atan2(p.y(), p.x()));
+  }
+  EXPECT_EQ(deep, 0u) << GetParam();
+  EXPECT_EQ(border_marked, border) << GetParam();
+  ASSERT_GE(angles.size(), 6u) << GetParam();
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+  EXPECT_LE(gap, 2 * std::asin(1.0 / R) + 1e-9) << GetParam();
+}
+
+TEST_P(BoundaryConformance, DeterministicAcrossThreadCounts) {
+  const auto s = SamplePlate(5, 0.15, 1.5, 0.01, 0.5, 0, 2);
+  const Normals3 N = boundary::EstimateTangentNormals(s.points, 0.45, 1);
+  EXPECT_EQ(N, boundary::EstimateTangentNormals(s.points, 0.45, 3));
+  const auto& d = boundary::Detectors().Get(GetParam());
+  boundary::Options o1, o3;
+  o1.threads = 1;
+  o3.threads = 3;
+  EXPECT_EQ(d.Detect(s.points, N, o1).boundary, d.Detect(s.points, N, o3).boundary);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDetectors, BoundaryConformance,
+                         ::testing::ValuesIn(boundary::Detectors().Names()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+void ExpectSweepEqualsPaper(const Points3& P, const Normals3& N, const std::string& what) {
+  const auto a = boundary::Detectors().Get("paper_rolling_circle").Detect(P, N, {});
+  const auto b = boundary::Detectors().Get("sweep_rolling_circle").Detect(P, N, {});
+  ASSERT_EQ(a.boundary.size(), b.boundary.size());
+  std::size_t diff = 0;
+  for (std::size_t i = 0; i < a.boundary.size(); ++i) diff += a.boundary[i] != b.boundary[i];
+  EXPECT_EQ(diff, 0u) << what << ": " << a.summary.boundary << " vs " << b.summary.boundary;
+  EXPECT_GT(a.summary.boundary, 0u);
+  EXPECT_LT(b.summary.tested, P.size() / 2) << "prefilter should settle most points";
+}
+
+TEST(SweepRollingCircle, EqualsPaperOnJitteredPlates) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto s = SamplePlate(5, 0.12, 1.5 + 0.3 * static_cast<double>(seed), 0.02, 0.8, 0, seed);
+    ExpectSweepEqualsPaper(s.points, boundary::EstimateTangentNormals(s.points, 0.36),
+                           "plate " + std::to_string(seed));
+  }
+}
+
+TEST(SweepRollingCircle, EqualsPaperOnGeneratedScans) {
+  for (double spacing : {0.3, 0.2}) {
+    bench::PlateSpec spec;
+    spec.spacing = spacing;
+    spec.noise = 0.03;
+    spec.outliers = 0.003;
+    spec.holes = 1;
+    spec.width = static_cast<int>(30 / spacing);
+    spec.height = static_cast<int>(24 / spacing);
+    const auto scan = bench::GeneratePlate(spec);
+    ASSERT_GT(scan.points.size(), 1000u);
+    ExpectSweepEqualsPaper(scan.points,
+                           boundary::EstimateTangentNormals(scan.points, 3 * spacing),
+                           "generated, spacing " + std::to_string(spacing));
+  }
+}
+
+}  // namespace
+}  // namespace castbench

@@ -1,0 +1,120 @@
+// The filter family: conformance over every registered method, then method-specific cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "algorithms/filter/filter.h"
+#include "tests/plate_sampler.h"
+
+namespace castbench {
+namespace {
+
+using testing::SamplePlate;
+
+class FilterConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FilterConformance, EmptyIsDegenerateNotACrash) {
+  const auto r = filter::Filters().Get(GetParam()).Apply({}, filter::Options{});
+  EXPECT_EQ(r.summary.termination, Termination::kDegenerate);
+}
+
+TEST_P(FilterConformance, NanDroppedMaskSizedAndDeterministic) {
+  auto s = SamplePlate(5, 0.2, 1.5, 0.01, 0.3, 20, 7);
+  s.points.insert(s.points.begin() + 10, Vec3(std::nan(""), 0, 0));
+  s.points.push_back(Vec3(0, std::numeric_limits<double>::infinity(), 0));
+  const auto& f = filter::Filters().Get(GetParam());
+  filter::Options o1, o2;
+  o1.threads = 1;
+  o2.threads = 3;
+  const auto a = f.Apply(s.points, o1), b = f.Apply(s.points, o2);
+  ASSERT_TRUE(IsUsable(a.summary.termination)) << a.summary.message;
+  ASSERT_EQ(a.keep.size(), s.points.size());
+  EXPECT_EQ(a.keep[10], 0);
+  EXPECT_EQ(a.keep.back(), 0);
+  EXPECT_EQ(a.keep, b.keep);
+  EXPECT_EQ(a.summary.kept + a.summary.removed, s.points.size());
+  EXPECT_GT(a.summary.kept, 0u);
+}
+
+TEST_P(FilterConformance, RigidMotionDoesNotChangeTheMask) {
+  const auto s = SamplePlate(4, 0.2, 1.2, 0.01, 0.3, 15, 3);
+  const Isometry3 T = Eigen::Translation3d(300, -1200, 650) *
+                      Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
+  Points3 moved;
+  for (const auto& p : s.points) moved.push_back(T * p);
+  const auto& f = filter::Filters().Get(GetParam());
+  filter::Options o;
+  o.spacing = 0.2;  // the same spacing for both (the estimate is sampled)
+  const auto a = f.Apply(s.points, o), b = f.Apply(moved, o);
+  std::size_t diff = 0;
+  for (std::size_t i = 0; i < a.keep.size(); ++i) diff += a.keep[i] != b.keep[i];
+  // A voxel grid is not invariant by design (a tilted plane meets more voxels): only the
+  // counting filters are checked, up to float ties.
+  if (GetParam() != "voxel_grid") {
+    EXPECT_LE(diff, 2u) << GetParam();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFilters, FilterConformance,
+                         ::testing::ValuesIn(filter::Filters().Names()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST(Filter, OutlierRemoversRemoveFarOutliersAndKeepThePlane) {
+  const auto s = SamplePlate(6, 0.2, 2, 0.01, 0.3, 60, 11);
+  for (const char* name : {"grid_radius", "pcl_radius", "pcl_statistical"}) {
+    const auto r = filter::Filters().Get(name).Apply(s.points, filter::Options{});
+    const auto m = filter::Evaluate(r.keep, s.surface, {});
+    EXPECT_GE(m.outliers_removed, 0.95) << name;
+    if (std::string(name) != "pcl_statistical") {
+      EXPECT_GE(m.inliers_kept, 0.99) << name;
+    }
+  }
+}
+
+TEST(Filter, GridRadiusAgreesWithPclRadius) {
+  const auto s = SamplePlate(6, 0.2, 2, 0.02, 0.5, 100, 5);
+  const auto a = filter::Filters().Get("grid_radius").Apply(s.points, filter::Options{});
+  const auto b = filter::Filters().Get("pcl_radius").Apply(s.points, filter::Options{});
+  std::size_t diff = 0;
+  for (std::size_t i = 0; i < a.keep.size(); ++i) diff += a.keep[i] != b.keep[i];
+  EXPECT_LE(diff, a.keep.size() / 1000) << "float ties only";
+}
+
+TEST(Filter, PaperRadiusCountAsWritten) {
+  const auto s = SamplePlate(6, 0.2, 2, 0.0, 0.0, 30, 5);
+  const auto r = filter::Filters().Get("paper_radius_count").Apply(s.points, filter::Options{});
+  ASSERT_TRUE(IsUsable(r.summary.termination));
+  // Pooled 50-NN distances on a square grid of 0.2 mm: sigma_d about 0.94 h, R = 5 sigma_d.
+  EXPECT_NEAR(r.summary.sigma_d, 0.94 * 0.2, 0.03);
+  EXPECT_DOUBLE_EQ(r.summary.radius, 5 * r.summary.sigma_d);
+  const auto m = filter::Evaluate(r.keep, s.surface, {});
+  EXPECT_EQ(m.outliers_removed, 1.0);
+  // Interior kept; points on the border removed (fewer than 50 in the half disc).
+  std::size_t centre_kept = 0, centre = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (s.surface[i] < 0) continue;
+    const double rho = s.points[i].head<2>().norm();
+    if (rho > 3 && std::abs(s.points[i].x()) < 4.5 && std::abs(s.points[i].y()) < 4.5) {
+      ++centre;
+      centre_kept += r.keep[i];
+    }
+    if (std::abs(s.points[i].x()) > 5.99) {
+      EXPECT_EQ(r.keep[i], 0);
+    }
+  }
+  EXPECT_EQ(centre_kept, centre);
+}
+
+TEST(Filter, VoxelGridKeepsOnePointPerVoxel) {
+  const auto s = SamplePlate(3, 0.1, 1, 0.0, 0.0, 0, 1);
+  filter::Options o;
+  o.voxel = 0.5;
+  const auto r = filter::Filters().Get("voxel_grid").Apply(s.points, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination));
+  EXPECT_LT(r.summary.kept, s.points.size() / 15);
+  EXPECT_GT(r.summary.kept, s.points.size() / 40);
+}
+
+}  // namespace
+}  // namespace castbench
