@@ -1,3 +1,3 @@
-add_library(castbench_reports markdown.cc tour_tables.cc cylinder_tables.cc paper.cc)
+add_library(castbench_reports markdown.cc tour_tables.cc cylinder_tables.cc hole_tables.cc paper.cc)
 target_link_libraries(castbench_reports PUBLIC castbench_bench_records castbench_datasets
-  castbench_tour castbench_cylinder castbench_accuracy PRIVATE castbench_warnings)
+  castbench_tour castbench_cylinder castbench_accuracy castbench_holes PRIVATE castbench_warnings)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "reports/cylinder_tables.h"
+#include "reports/hole_tables.h"
 #include "reports/tour_tables.h"
 
 namespace castbench::reports {
@@ -17,6 +18,7 @@ std::string WritePaperReport(const std::string& dir) {
         "irregular porous castings (see shared/seed). Published values are printed beside "
         "the recomputed ones; disagreements are flagged.\n\n";
   // Each family adds its section here, in the paper's order.
+  md += PaperHolesSection();
   md += PaperTable2Section();
   md += PaperTable3Section();
   std::ofstream out(path, std::ios::binary);

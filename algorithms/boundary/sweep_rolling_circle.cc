@@ -60,7 +60,7 @@ Result SweepRollingCircle::Detect(const Points3& P, const Normals3& N,
   const spatial::Grid grid(P, a / 2);
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
-    std::vector<Vec2> Q;
+    std::vector<Vec2> Q, Q1;
     std::vector<std::pair<double, double>> iv;
     std::size_t local_tested = 0;
     for (std::size_t i = lo; i < hi; ++i) {
@@ -80,6 +80,18 @@ Result SweepRollingCircle::Detect(const Points3& P, const Normals3& N,
       });
       if (mask == 0xFFu) continue;  // covered: interior
       ++local_tested;
+      // Cascade, exact: the neighbours in the box of half-edge alpha (all within sqrt(3) alpha
+      // < 2 alpha, so members of Q, with wide intervals) often cover the circle already, and a
+      // covering subset of Q means Q covers it.
+      Q1.clear();
+      grid.ForEachInBox(p, a, [&](int j) {
+        if (static_cast<std::size_t>(j) == i) return true;
+        const Vec3 d = P[j] - p;
+        const Vec2 q(u.dot(d), v.dot(d));
+        if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
+        return true;
+      });
+      if (!Q1.empty() && !HasGap(Q1, a, &iv)) continue;
       internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, a, &Q);
       r.boundary[i] = HasGap(Q, a, &iv) ? 1 : 0;
     }

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 #include "algorithms/circle/fit3d.h"
 #include "algorithms/circle/fitter.h"
@@ -17,13 +15,15 @@ namespace castbench::holes {
 
 namespace {
 
-// Calibrated on generated plates (evaluate --suite holes, seed 1, 8 mm holes, alpha = 1 mm):
-// the mean radial offset of the rolling-circle rim from the true edge, in units of the local
-// spacing h, was 0.26 / 0.31 / 0.36 at h = 0.1 / 0.2 / 0.3 mm for every noise level
-// 0.01-0.05 mm: f(h) = 0.21 + 0.5 h / alpha. (The disc touches only the protruding samples;
+// Calibrated on generated plates (evaluate --suite holes --no-specimen --spacings
+// 0.1,0.125,0.15,0.175,0.2,0.25,0.3 --sigmas 0.02, seed 1, 8 mm holes, alpha = 1 mm): the
+// mean radial offset of the rolling-circle rim from the true edge, in units of the local
+// spacing h, was 0.263 0.260 0.250 0.253 0.314 0.306 0.362 (the same within 0.005 for noise
+// 0.01-0.05 mm at 0.1, 0.2, 0.3 mm); least squares: f(h) = 0.19 + 0.52 h / alpha, residual
+// scatter about +-0.03. (The disc touches only the protruding samples;
 // their depth behind the edge grows with h / alpha, since a disc of radius alpha reaches
 // about h^2 / (8 alpha) into a gap of width h.)
-constexpr double kBiasA = 0.21, kBiasB = 0.5;
+constexpr double kBiasA = 0.19, kBiasB = 0.52;
 constexpr double kDefaultBiasFraction = kBiasA;  // at h -> 0
 
 struct UnionFind {
@@ -114,8 +114,6 @@ std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>
     }
     const double r = fit.circle.radius;
     const Vec3 c = fit.circle.center, n = fit.circle.normal;
-    if (std::getenv("CASTBENCH_DEBUG_HOLES"))
-      std::fprintf(stderr, "rim %zu pts c=(%.3f %.3f %.3f) n=(%.3f %.3f %.3f) r=%.4f rms=%.4f\n", rim.size(), c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), r, fit.summary.rms);
     if (!(2 * r >= options.min_diameter && 2 * r <= options.max_diameter) ||
         !(fit.summary.rms <= options.max_rms_spacings * h)) {
       ++summary->rejected_fit;
@@ -254,16 +252,6 @@ Result DetectHoles(const Points3& points, const Options& options) {
     return r;
   }
   for (std::size_t k = 0; k < F.size(); ++k) r.boundary[index[k]] = br.boundary[k];
-  if (const char* dbg = std::getenv("CASTBENCH_DEBUG_DUMP")) {
-    double x, y;
-    if (std::sscanf(dbg, "%lf,%lf", &x, &y) == 2) {
-      FILE* f = std::fopen("/tmp/holes_dump.txt", "w");
-      for (std::size_t k = 0; k < F.size(); ++k)
-        if (std::hypot(F[k].x() - x, F[k].y() - y) < 8)
-          std::fprintf(f, "%.4f %.4f %.4f %d %.3f %.3f %.3f\n", F[k].x(), F[k].y(), F[k].z(), br.boundary[k], N[k].x(), N[k].y(), N[k].z());
-      std::fclose(f);
-    }
-  }
   r.summary.boundary_points = br.summary.boundary;
   w = Stopwatch();
   r.holes = ExtractHoles(F, br.boundary, h, options, &r.summary);
