@@ -74,28 +74,21 @@ Normals3 EstimateTangentNormals(const Points3& points, double cell, int threads,
   if (!(cell > 0)) cell = 3 * spatial::EstimateSpacing(points);
   if (!(cell > 0)) return normals;
   const spatial::Grid grid(points, cell);
-  const auto& start = grid.start();
   const auto& order = grid.order();
-  const int nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
-  // Per-cell moments about the cell's first point (for precision far from the origin).
+  const auto& runs = grid.runs();
+  // Per-cell (run) moments about a common reference point: the first stored point.
   struct Moments {
     double n = 0;
     Vec3 s = Vec3::Zero();
     Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
   };
-  std::vector<std::size_t> nonempty;
-  for (std::size_t c = 0; c < grid.cells(); ++c)
-    if (start[c + 1] > start[c]) nonempty.push_back(c);
-  std::vector<Moments> mom(nonempty.size());
-  std::vector<int> slot(grid.cells(), -1);
-  for (std::size_t k = 0; k < nonempty.size(); ++k) slot[nonempty[k]] = static_cast<int>(k);
-  // A common reference point: the first stored point (block sums need one frame).
+  std::vector<Moments> mom(runs.size());
+  if (order.empty()) return normals;
   const Vec3 ref = points[order[0]];
-  spatial::ParallelFor(nonempty.size(), threads, [&](std::size_t lo, std::size_t hi) {
+  spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t k = lo; k < hi; ++k) {
-      const std::size_t c = nonempty[k];
       Moments& m = mom[k];
-      for (std::uint32_t t = start[c]; t < start[c + 1]; ++t) {
+      for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {
         const Vec3 q = points[order[t]] - ref;
         m.n += 1;
         m.s += q;
@@ -103,33 +96,25 @@ Normals3 EstimateTangentNormals(const Points3& points, double cell, int threads,
       }
     }
   });
-  spatial::ParallelFor(nonempty.size(), threads, [&](std::size_t lo, std::size_t hi) {
+  spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t k = lo; k < hi; ++k) {
-      const std::size_t c = nonempty[k];
-      const int x = static_cast<int>(c % nx), y = static_cast<int>((c / nx) % ny),
-                z = static_cast<int>(c / (static_cast<std::size_t>(nx) * ny));
       double n = 0;
       Vec3 s = Vec3::Zero();
       Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int X = x + dx, Y = y + dy, Z = z + dz;
-            if (X < 0 || Y < 0 || Z < 0 || X >= nx || Y >= ny || Z >= nz) continue;
-            const int sl = slot[(static_cast<std::size_t>(Z) * ny + Y) * nx + X];
-            if (sl < 0) continue;
-            n += mom[sl].n;
-            s += mom[sl].s;
-            ss += mom[sl].ss;
-          }
+      grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
+        const Moments& m = mom[&run - runs.data()];
+        n += m.n;
+        s += m.s;
+        ss += m.ss;
+      });
       if (n < 3) continue;
       const Vec3 mean = s / n;
       const Eigen::Matrix3d C = ss / n - mean * mean.transpose();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
       const Vec3 ev = es.eigenvalues();
       if (!(ev(2) > 0) || !(ev(1) > 1e-10 * ev(2))) continue;
-      Vec3 nrm = es.eigenvectors().col(0).normalized();
-      for (std::uint32_t t = start[c]; t < start[c + 1]; ++t) {
+      const Vec3 nrm = es.eigenvectors().col(0).normalized();
+      for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {
         const int i = order[t];
         Vec3 ni = nrm;
         if (viewpoint) {

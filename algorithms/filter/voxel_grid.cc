@@ -18,11 +18,9 @@ Result VoxelGrid::Apply(const Points3& points, const Options& options) const {
   }
   r.summary.radius = leaf;
   const spatial::Grid grid(points, leaf, &finite);
-  const auto& start = grid.start();
   const auto& order = grid.order();
-  for (std::size_t c = 0; c < grid.cells(); ++c) {
-    const std::uint32_t b = start[c], e = start[c + 1];
-    if (b == e) continue;
+  for (const auto& run : grid.runs()) {  // the non-empty voxels
+    const std::uint32_t b = run.begin, e = run.end;
     Vec3 m = Vec3::Zero();
     for (std::uint32_t k = b; k < e; ++k) m += points[order[k]];
     m /= static_cast<double>(e - b);

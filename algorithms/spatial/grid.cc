@@ -6,7 +6,7 @@
 namespace castbench::spatial {
 
 Grid::Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* mask)
-    : points_(&points), cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0) {
+    : points_(&points), cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0), col_cell_(cell_) {
   const std::size_t n = points.size();
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   std::size_t stored = 0;
@@ -20,34 +20,58 @@ Grid::Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* 
     ++stored;
   }
   if (stored == 0) {
-    start_.assign(2, 0);
+    col_start_.assign(2, 0);
     return;
   }
-  origin_ = lo;
   const Vec3 ext = hi - lo;
+  // Columns over the two largest extents; the smallest is sorted within columns.
+  int c = 0;
+  for (int j = 1; j < 3; ++j)
+    if (ext(j) < ext(c)) c = j;
+  ax_ = {c == 0 ? 1 : 0, c == 2 ? 1 : 2, c};
+  oa_ = lo(ax_[0]);
+  ob_ = lo(ax_[1]);
+  oc_ = lo(ax_[2]);
   for (;;) {
-    nx_ = static_cast<int>(ext.x() / cell_) + 1;
-    ny_ = static_cast<int>(ext.y() / cell_) + 1;
-    nz_ = static_cast<int>(ext.z() / cell_) + 1;
-    const double total = static_cast<double>(nx_) * ny_ * nz_;
-    if (total <= static_cast<double>(kMaxCells)) break;
-    cell_ *= std::cbrt(total / static_cast<double>(kMaxCells)) * 1.01;
+    na_ = static_cast<int>(ext(ax_[0]) / col_cell_) + 1;
+    nb_ = static_cast<int>(ext(ax_[1]) / col_cell_) + 1;
+    const double total = static_cast<double>(na_) * nb_;
+    if (total <= static_cast<double>(kMaxColumns)) break;
+    col_cell_ *= std::sqrt(total / static_cast<double>(kMaxColumns)) * 1.01;
   }
-  const std::size_t nc = static_cast<std::size_t>(nx_) * ny_ * nz_;
-  std::vector<std::uint32_t> key(n, 0);
-  start_.assign(nc + 1, 0);
+  const std::size_t ncol = static_cast<std::size_t>(na_) * nb_;
+  std::vector<std::uint32_t> key(n, 0), start(ncol + 1, 0);
+  std::vector<int> zc(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!use(i)) continue;
-    int x, y, z;
-    CellOf(points[i], &x, &y, &z);
-    key[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny_ + y) * nx_ + x);
-    ++start_[key[i] + 1];
+    const Vec3& p = points[i];
+    const int a = ClampCol(static_cast<int>(std::floor((p(ax_[0]) - oa_) / col_cell_)), na_);
+    const int b = ClampCol(static_cast<int>(std::floor((p(ax_[1]) - ob_) / col_cell_)), nb_);
+    key[i] = static_cast<std::uint32_t>(static_cast<std::size_t>(b) * na_ + a);
+    zc[i] = static_cast<int>(std::floor((p(ax_[2]) - oc_) / cell_));
+    ++start[key[i] + 1];
   }
-  for (std::size_t c = 0; c < nc; ++c) start_[c + 1] += start_[c];
+  for (std::size_t k = 0; k < ncol; ++k) start[k + 1] += start[k];
   order_.resize(stored);
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (use(i)) order_[fill[key[i]]++] = static_cast<int>(i);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (use(i)) order_[fill[key[i]]++] = static_cast<int>(i);
+  }
+  col_start_.assign(ncol + 1, 0);
+  for (std::size_t col = 0; col < ncol; ++col) {
+    const auto b = order_.begin() + start[col], e = order_.begin() + start[col + 1];
+    if (e - b > 1)
+      std::sort(b, e, [&](int x, int y) { return zc[x] != zc[y] ? zc[x] < zc[y] : x < y; });
+    for (std::uint32_t t = start[col]; t < start[col + 1];) {
+      std::uint32_t u = t + 1;
+      while (u < start[col + 1] && zc[order_[u]] == zc[order_[t]]) ++u;
+      runs_.push_back({zc[order_[t]], t, u});
+      run_col_.push_back(static_cast<std::uint32_t>(col));
+      t = u;
+    }
+    col_start_[col + 1] = static_cast<std::uint32_t>(runs_.size());
+  }
 }
 
 double EstimateSpacing(const Points3& points, int samples) {

@@ -1,9 +1,12 @@
-// A dense uniform grid over a point cloud for fixed-radius neighbour search: points are
-// counting-sorted by cell (O(n)), a query visits the cells overlapping its box. Non-finite
-// points (and points masked out) are not stored. If the bounding box would need more than
-// kMaxCells cells the cell size grows (queries stay exact, only slower).
+// A uniform grid over a point cloud for fixed-radius neighbour search, sized for 2.5D scans:
+// a dense 2D array of columns over the two axes of largest extent, each column's points
+// sorted along the third axis and grouped into runs of equal cell index ("cells": the
+// non-empty cubes of edge `cell`). Memory is O(n + columns), not O(volume), so outliers far
+// off the surface cost nothing. Non-finite points (and points masked out) are not stored.
+// Columns are capped at kMaxColumns by widening them (queries stay exact).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -14,69 +17,79 @@ namespace castbench::spatial {
 
 class Grid {
  public:
-  static constexpr std::size_t kMaxCells = std::size_t{1} << 24;
+  static constexpr std::size_t kMaxColumns = std::size_t{1} << 22;
+
+  struct Run {
+    int zc;               // cell index along the column axis
+    std::uint32_t begin;  // range in order()
+    std::uint32_t end;
+  };
 
   // `mask` (optional): only points with mask[i] != 0 are stored.
   Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* mask = nullptr);
 
   double cell() const { return cell_; }
+  double column_cell() const { return col_cell_; }
   std::size_t stored() const { return order_.size(); }
   const Points3& points() const { return *points_; }
-
-  // Cell coordinates of p (clamped into the grid).
-  void CellOf(const Vec3& p, int* ix, int* iy, int* iz) const {
-    *ix = Clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / cell_)), nx_);
-    *iy = Clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / cell_)), ny_);
-    *iz = Clamp(static_cast<int>(std::floor((p.z() - origin_.z()) / cell_)), nz_);
-  }
+  const std::vector<int>& order() const { return order_; }
+  const std::vector<Run>& runs() const { return runs_; }
 
   // fn(index) for every stored point in the cells overlapping the cube [q - r, q + r];
   // the caller tests the distance. fn returns false to stop early.
   template <typename F>
   void ForEachInBox(const Vec3& q, double r, F&& fn) const {
     if (order_.empty()) return;
-    const int x0 = Clamp(static_cast<int>(std::floor((q.x() - r - origin_.x()) / cell_)), nx_);
-    const int x1 = Clamp(static_cast<int>(std::floor((q.x() + r - origin_.x()) / cell_)), nx_);
-    const int y0 = Clamp(static_cast<int>(std::floor((q.y() - r - origin_.y()) / cell_)), ny_);
-    const int y1 = Clamp(static_cast<int>(std::floor((q.y() + r - origin_.y()) / cell_)), ny_);
-    const int z0 = Clamp(static_cast<int>(std::floor((q.z() - r - origin_.z()) / cell_)), nz_);
-    const int z1 = Clamp(static_cast<int>(std::floor((q.z() + r - origin_.z()) / cell_)), nz_);
-    for (int z = z0; z <= z1; ++z)
-      for (int y = y0; y <= y1; ++y) {
-        const std::size_t row = (static_cast<std::size_t>(z) * ny_ + y) * nx_;
-        const std::uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
-        for (std::uint32_t k = b; k < e; ++k)
-          if (!fn(order_[k])) return;
+    const double qa = q(ax_[0]), qb = q(ax_[1]), qc = q(ax_[2]);
+    const int a0 = ClampCol(static_cast<int>(std::floor((qa - r - oa_) / col_cell_)), na_);
+    const int a1 = ClampCol(static_cast<int>(std::floor((qa + r - oa_) / col_cell_)), na_);
+    const int b0 = ClampCol(static_cast<int>(std::floor((qb - r - ob_) / col_cell_)), nb_);
+    const int b1 = ClampCol(static_cast<int>(std::floor((qb + r - ob_) / col_cell_)), nb_);
+    const double zlo = std::floor((qc - r - oc_) / cell_), zhi = std::floor((qc + r - oc_) / cell_);
+    for (int b = b0; b <= b1; ++b)
+      for (int a = a0; a <= a1; ++a) {
+        const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
+        for (std::uint32_t k = col_start_[col]; k < col_start_[col + 1]; ++k) {
+          const Run& run = runs_[k];
+          if (run.zc < zlo) continue;
+          if (run.zc > zhi) break;
+          for (std::uint32_t t = run.begin; t < run.end; ++t)
+            if (!fn(order_[t])) return;
+        }
       }
   }
 
-  // Indices of stored points within distance r of q (squared test, r inclusive).
-  void Radius(const Vec3& q, double r, std::vector<int>* out) const {
-    out->clear();
-    const double r2 = r * r;
-    const Points3& P = *points_;
-    ForEachInBox(q, r, [&](int i) {
-      if ((P[i] - q).squaredNorm() <= r2) out->push_back(i);
-      return true;
-    });
+  // fn(run) for every run (non-empty cell) in the 3 x 3 x 3 block of cells around `run`,
+  // `run` included. Requires column_cell() == cell() for a cubic block.
+  template <typename F>
+  void ForEachRunInBlock(std::size_t run_index, F&& fn) const {
+    const int zc = runs_[run_index].zc;
+    const std::size_t col = run_col_[run_index];
+    const int a = static_cast<int>(col % na_), b = static_cast<int>(col / na_);
+    for (int db = -1; db <= 1; ++db)
+      for (int da = -1; da <= 1; ++da) {
+        const int A = a + da, B = b + db;
+        if (A < 0 || B < 0 || A >= na_ || B >= nb_) continue;
+        const std::size_t c = static_cast<std::size_t>(B) * na_ + A;
+        for (std::uint32_t k = col_start_[c]; k < col_start_[c + 1]; ++k) {
+          if (runs_[k].zc < zc - 1) continue;
+          if (runs_[k].zc > zc + 1) break;
+          fn(runs_[k]);
+        }
+      }
   }
 
-  // Cells as ranges of the sorted order (for per-cell work).
-  std::size_t cells() const { return start_.size() - 1; }
-  int nx() const { return nx_; }
-  int ny() const { return ny_; }
-  int nz() const { return nz_; }
-  const std::vector<std::uint32_t>& start() const { return start_; }
-  const std::vector<int>& order() const { return order_; }
-
  private:
-  static int Clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+  static int ClampCol(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
 
   const Points3* points_;
-  double cell_;
-  Vec3 origin_ = Vec3::Zero();
-  int nx_ = 1, ny_ = 1, nz_ = 1;
-  std::vector<std::uint32_t> start_;  // per cell, into order_, plus one
+  double cell_, col_cell_;
+  std::array<int, 3> ax_ = {0, 1, 2};  // column axes a, b; sorted axis c
+  double oa_ = 0, ob_ = 0, oc_ = 0;
+  int na_ = 1, nb_ = 1;
+  std::vector<std::uint32_t> col_start_;  // per column, into runs_, plus one
+  std::vector<Run> runs_;
+  std::vector<std::uint32_t> run_col_;
   std::vector<int> order_;
 };
 
