@@ -156,5 +156,23 @@ expect 2 'castbench: error: .*do not fit' -- "$BIN" generate --scene paper-speci
 expect 2 'castbench: error' -- "$BIN" generate --scene casting --seed -1 --out "$TMP/g7"
 expect 2 'castbench: error' -- "$BIN" generate --scene casting --out "$TMP/g7"
 
+# detect-holes: a small generated specimen with one 8 mm hole (PLY), a plane without holes
+# (XYZ), and bad input.
+"$BIN" generate --scene paper-specimen --seed 1 --out "$TMP/dh" --param width=300 --param height=240 --param holes=1 >/dev/null
+expect 0 '"holes": \[\s*\{\s*"center": \[\s*-193\.04[6-8][0-9]*,\s*-1340\.94[5-7]' -- bash -c "'$BIN' detect-holes --input '$TMP/dh/spliced.ply' --json | tr -d '\n'"
+expect 0 '"diameter": (7\.9[89]|8\.0[0-2])' -- "$BIN" detect-holes --input "$TMP/dh/spliced.ply" --json
+expect 0 '"boundary_points": [1-9]' -- "$BIN" detect-holes --input "$TMP/dh/spliced.ply" --json --method cgal_alpha_shape
+expect 0 'holes: 1 ' -- "$BIN" detect-holes --input "$TMP/dh/spliced.ply" --method pcl_angle --filter pcl_radius
+awk 'BEGIN{for(i=0;i<150;i++)for(j=0;j<150;j++)printf "%.3f %.3f 0\n",i*0.1,j*0.1}' >"$TMP/plane.xyz"
+expect 0 '"reason": "no hole' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --json
+expect 2 'castbench: error: .*no points' -- "$BIN" detect-holes --input "$TMP/empty.xyz"
+printf '0 0 0\n1 1 1\n2 2 2\n3 3 3\n4 4 4\n' >"$TMP/line5.xyz"
+expect 2 'castbench: error: .*degenerate' -- "$BIN" detect-holes --input "$TMP/line5.xyz" --json
+printf 'nan nan nan\n' >"$TMP/nan.xyz"
+expect 2 'castbench: error: .*not finite' -- "$BIN" detect-holes --input "$TMP/nan.xyz"
+expect 2 'castbench: error: .*unknown boundary method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --method nope
+expect 2 'castbench: error: .*unknown filter method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --filter nope
+expect 2 'castbench: error' -- "$BIN" detect-holes --input "$TMP/missing.ply"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
