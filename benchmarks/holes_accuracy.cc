@@ -28,6 +28,7 @@ PlateScan GeneratePlate(const PlateSpec& spec) {
       *info, {{"spacing", Fmt(spec.spacing)},
               {"noise", Fmt(spec.noise)},
               {"outliers", Fmt(spec.outliers)},
+              {"multipath", Fmt(spec.multipath)},
               {"width", std::to_string(spec.width)},
               {"height", std::to_string(spec.height)},
               {"holes", std::to_string(spec.holes)}});

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/core/rng.h"
 #include "benchmarks/holes_accuracy.h"
 #include "tests/plate_sampler.h"
 
@@ -83,15 +84,20 @@ INSTANTIATE_TEST_SUITE_P(AllDetectors, BoundaryConformance,
                          ::testing::ValuesIn(boundary::Detectors().Names()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
-void ExpectSweepEqualsPaper(const Points3& P, const Normals3& N, const std::string& what) {
+void ExpectSweepEqualsPaper(const Points3& P, const Normals3& N, const std::string& what,
+                            bool surface = true) {
   const auto a = boundary::Detectors().Get("paper_rolling_circle").Detect(P, N, {});
   const auto b = boundary::Detectors().Get("sweep_rolling_circle").Detect(P, N, {});
   ASSERT_EQ(a.boundary.size(), b.boundary.size());
   std::size_t diff = 0;
   for (std::size_t i = 0; i < a.boundary.size(); ++i) diff += a.boundary[i] != b.boundary[i];
   EXPECT_EQ(diff, 0u) << what << ": " << a.summary.boundary << " vs " << b.summary.boundary;
-  EXPECT_GT(a.summary.boundary, 0u);
-  EXPECT_LT(b.summary.tested, P.size() / 2) << "prefilter should settle most points";
+  if (surface) {
+    EXPECT_GT(a.summary.boundary, 0u);
+  }
+  if (surface) {
+    EXPECT_LT(b.summary.tested, P.size() / 2) << "prefilter should settle most points";
+  }
 }
 
 TEST(SweepRollingCircle, EqualsPaperOnJitteredPlates) {
@@ -102,6 +108,21 @@ TEST(SweepRollingCircle, EqualsPaperOnJitteredPlates) {
   }
 }
 
+// Points scattered sparsely in a volume with random normals: points of the cells near p lie
+// beyond 2 alpha in 3D yet project close to p, so Q's membership test matters.
+TEST(SweepRollingCircle, EqualsPaperOnRandomVolumesWithRandomNormals) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Rng rng(seed);
+    Points3 P;
+    Normals3 N;
+    for (int i = 0; i < 250; ++i) {
+      P.emplace_back(rng.Uniform(0, 5), rng.Uniform(0, 5), rng.Uniform(0, 3));
+      N.push_back(Vec3(rng.Normal(), rng.Normal(), rng.Normal()).normalized());
+    }
+    ExpectSweepEqualsPaper(P, N, "volume " + std::to_string(seed), false);
+  }
+}
+
 TEST(SweepRollingCircle, EqualsPaperOnGeneratedScans) {
   for (double spacing : {0.3, 0.2}) {
     bench::PlateSpec spec;
@@ -109,8 +130,9 @@ TEST(SweepRollingCircle, EqualsPaperOnGeneratedScans) {
     spec.noise = 0.03;
     spec.outliers = 0.003;
     spec.holes = 1;
-    spec.width = static_cast<int>(30 / spacing);
-    spec.height = static_cast<int>(24 / spacing);
+    spec.multipath = 100;  // many spurious clusters in the hole: tilted normals, sparse Q
+    spec.width = static_cast<int>(40 / spacing);
+    spec.height = static_cast<int>(32 / spacing);
     const auto scan = bench::GeneratePlate(spec);
     ASSERT_GT(scan.points.size(), 1000u);
     ExpectSweepEqualsPaper(scan.points,

@@ -80,13 +80,15 @@ Result SweepRollingCircle::Detect(const Points3& P, const Normals3& N,
       });
       if (mask == 0xFFu) continue;  // covered: interior
       ++local_tested;
-      // Cascade, exact: the neighbours in the box of half-edge alpha (all within sqrt(3) alpha
-      // < 2 alpha, so members of Q, with wide intervals) often cover the circle already, and a
-      // covering subset of Q means Q covers it.
+      // Cascade, exact: the points of Q near p (the cells overlapping the box of half-edge
+      // alpha, with wide intervals) often cover the circle already, and a covering subset of Q
+      // means Q covers it. The cells reach beyond the box, so membership of Q (3D distance
+      // <= 2 alpha) is tested.
       Q1.clear();
       grid.ForEachInBox(p, a, [&](int j) {
         if (static_cast<std::size_t>(j) == i) return true;
         const Vec3 d = P[j] - p;
+        if (d.squaredNorm() > 4 * a * a) return true;
         const Vec2 q(u.dot(d), v.dot(d));
         if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
         return true;
