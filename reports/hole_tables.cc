@@ -103,6 +103,11 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
         "spacings (about +-0.03 in the mean, more per hole, from the phase of "
         "the pixel lattice against each rim) is what limits the corrected diameters, not the "
         "noise: the |dD| / KCR ratios above are well above 1 for that reason.\n\n"
+        "`pcl_angle` marks samples deeper behind the edge (about two rows): its f measured "
+        "0.562-0.571 at every spacing and noise, so its rows use the constant 0.564. Both "
+        "calibrations were measured on the same generated plates the suite evaluates "
+        "(seed 1), so the corrected diameters there are in-sample; the specimen here uses "
+        "another seed (the pixel lattice, which sets the bias, is the same).\n\n"
         "KCR: the Kanatani-Cramer-Rao bound (algorithms/circle/kcr.h) of each hole's rim "
         "points (their directions from the true centre in the fitted face plane) at their "
         "measured radial scatter.\n\n";

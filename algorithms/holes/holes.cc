@@ -24,6 +24,10 @@ namespace {
 // their depth behind the edge grows with h / alpha, since a disc of radius alpha reaches
 // about h^2 / (8 alpha) into a gap of width h.)
 constexpr double kBiasA = 0.19, kBiasB = 0.52;
+// pcl_angle marks about two rows of samples behind the edge (its angular-gap test on k = 30
+// neighbours): f measured 0.562-0.571 over the same nine sweep plates and the specimen, with
+// no trend in h: a constant.
+constexpr double kBiasPclAngle = 0.564;
 constexpr double kDefaultBiasFraction = kBiasA;  // at h -> 0
 
 struct UnionFind {
@@ -192,7 +196,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>
     hole.diameter_uncorrected = 2 * f2.circle.radius;
     const double f = options.bias_fraction >= 0
                          ? options.bias_fraction
-                         : kBiasA + kBiasB * hole.spacing / options.boundary_options.alpha;
+                         : options.boundary == "pcl_angle"
+                               ? kBiasPclAngle
+                               : kBiasA + kBiasB * hole.spacing / options.boundary_options.alpha;
     hole.diameter = hole.diameter_uncorrected - (options.correct_bias ? 2 * f * hole.spacing : 0);
     hole.rms = f2.summary.rms;
     hole.coverage = coverage;

@@ -23,8 +23,10 @@
 // Rim bias: a detected rim point is the outermost sample of the material, on the material
 // side of the true edge, so the plain fit overestimates the radius. The correction subtracts
 // f x h_local from the radius, h_local = sqrt(annulus area / annulus points) (the local
-// spacing), f = bias_fraction if set, else the calibration f(h) = 0.19 + 0.52 h / alpha
-// measured on generated plates (holes.cc); diameter_uncorrected keeps the plain fit.
+// spacing), f = bias_fraction if set, else the calibration measured on generated plates
+// (holes.cc): f(h) = 0.19 + 0.52 h / alpha for the rolling-circle methods (sweep, paper,
+// cgal), f = 0.564 for pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the
+// plain fit.
 #pragma once
 
 #include <cstdint>
