@@ -1,0 +1,113 @@
+#include "algorithms/spatial/grid.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace castbench::spatial {
+
+Grid::Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* mask)
+    : points_(&points), cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0), col_cell_(cell_) {
+  const std::size_t n = points.size();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  std::size_t stored = 0;
+  auto use = [&](std::size_t i) {
+    return points[i].allFinite() && (mask == nullptr || (*mask)[i] != 0);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!use(i)) continue;
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
+    ++stored;
+  }
+  if (stored == 0) {
+    col_start_.assign(2, 0);
+    return;
+  }
+  const Vec3 ext = hi - lo;
+  // Columns over the two largest extents; the smallest is sorted within columns.
+  int c = 0;
+  for (int j = 1; j < 3; ++j)
+    if (ext(j) < ext(c)) c = j;
+  ax_ = {c == 0 ? 1 : 0, c == 2 ? 1 : 2, c};
+  oa_ = lo(ax_[0]);
+  ob_ = lo(ax_[1]);
+  oc_ = lo(ax_[2]);
+  for (;;) {
+    na_ = static_cast<int>(ext(ax_[0]) / col_cell_) + 1;
+    nb_ = static_cast<int>(ext(ax_[1]) / col_cell_) + 1;
+    const double total = static_cast<double>(na_) * nb_;
+    if (total <= static_cast<double>(kMaxColumns)) break;
+    col_cell_ *= std::sqrt(total / static_cast<double>(kMaxColumns)) * 1.01;
+  }
+  const std::size_t ncol = static_cast<std::size_t>(na_) * nb_;
+  std::vector<std::uint32_t> key(n, 0), start(ncol + 1, 0);
+  std::vector<int> zc(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!use(i)) continue;
+    const Vec3& p = points[i];
+    const int a = ClampCol(static_cast<int>(std::floor((p(ax_[0]) - oa_) / col_cell_)), na_);
+    const int b = ClampCol(static_cast<int>(std::floor((p(ax_[1]) - ob_) / col_cell_)), nb_);
+    key[i] = static_cast<std::uint32_t>(static_cast<std::size_t>(b) * na_ + a);
+    zc[i] = static_cast<int>(std::floor((p(ax_[2]) - oc_) / cell_));
+    ++start[key[i] + 1];
+  }
+  for (std::size_t k = 0; k < ncol; ++k) start[k + 1] += start[k];
+  order_.resize(stored);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (use(i)) order_[fill[key[i]]++] = static_cast<int>(i);
+  }
+  col_start_.assign(ncol + 1, 0);
+  for (std::size_t col = 0; col < ncol; ++col) {
+    const auto b = order_.begin() + start[col], e = order_.begin() + start[col + 1];
+    if (e - b > 1)
+      std::sort(b, e, [&](int x, int y) { return zc[x] != zc[y] ? zc[x] < zc[y] : x < y; });
+    for (std::uint32_t t = start[col]; t < start[col + 1];) {
+      std::uint32_t u = t + 1;
+      while (u < start[col + 1] && zc[order_[u]] == zc[order_[t]]) ++u;
+      runs_.push_back({zc[order_[t]], t, u});
+      run_col_.push_back(static_cast<std::uint32_t>(col));
+      t = u;
+    }
+    col_start_[col + 1] = static_cast<std::uint32_t>(runs_.size());
+  }
+}
+
+double EstimateSpacing(const Points3& points, int samples) {
+  std::vector<std::size_t> finite;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].allFinite()) finite.push_back(i);
+  if (finite.size() < 2) return 0;
+  // Pilot cell: the bounding box's extent over sqrt(n) (a surface sampled n times).
+  Vec3 lo = points[finite[0]], hi = lo;
+  for (auto i : finite) {
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
+  }
+  double cell = (hi - lo).norm() / std::sqrt(static_cast<double>(finite.size()));
+  if (!(cell > 0)) return 0;
+  const Grid grid(points, cell);
+  const std::size_t m = std::min<std::size_t>(finite.size(), static_cast<std::size_t>(samples));
+  std::vector<double> nn;
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::size_t i = finite[s * finite.size() / m];
+    double best = std::numeric_limits<double>::infinity();
+    for (double r = cell; r < 64 * cell && !std::isfinite(best); r *= 2) {
+      grid.ForEachInBox(points[i], r, [&](int j) {
+        if (static_cast<std::size_t>(j) != i) {
+          const double d = (points[j] - points[i]).norm();
+          if (d > 0 && d < best) best = d;
+        }
+        return true;
+      });
+      if (best > r) best = std::numeric_limits<double>::infinity();  // may miss a closer one
+    }
+    if (std::isfinite(best)) nn.push_back(best);
+  }
+  if (nn.empty()) return 0;
+  std::nth_element(nn.begin(), nn.begin() + nn.size() / 2, nn.end());
+  return nn[nn.size() / 2];
+}
+
+}  // namespace castbench::spatial

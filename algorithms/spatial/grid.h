@@ -1,0 +1,100 @@
+// A uniform grid over a point cloud for fixed-radius neighbour search, sized for 2.5D scans:
+// a dense 2D array of columns over the two axes of largest extent, each column's points
+// sorted along the third axis and grouped into runs of equal cell index ("cells": the
+// non-empty cubes of edge `cell`). Memory is O(n + columns), not O(volume), so outliers far
+// off the surface cost nothing. Non-finite points (and points masked out) are not stored.
+// Columns are capped at kMaxColumns by widening them (queries stay exact).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/core/types.h"
+
+namespace castbench::spatial {
+
+class Grid {
+ public:
+  static constexpr std::size_t kMaxColumns = std::size_t{1} << 22;
+
+  struct Run {
+    int zc;               // cell index along the column axis
+    std::uint32_t begin;  // range in order()
+    std::uint32_t end;
+  };
+
+  // `mask` (optional): only points with mask[i] != 0 are stored.
+  Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* mask = nullptr);
+
+  double cell() const { return cell_; }
+  double column_cell() const { return col_cell_; }
+  std::size_t stored() const { return order_.size(); }
+  const Points3& points() const { return *points_; }
+  const std::vector<int>& order() const { return order_; }
+  const std::vector<Run>& runs() const { return runs_; }
+
+  // fn(index) for every stored point in the cells overlapping the cube [q - r, q + r];
+  // the caller tests the distance. fn returns false to stop early.
+  template <typename F>
+  void ForEachInBox(const Vec3& q, double r, F&& fn) const {
+    if (order_.empty()) return;
+    const double qa = q(ax_[0]), qb = q(ax_[1]), qc = q(ax_[2]);
+    const int a0 = ClampCol(static_cast<int>(std::floor((qa - r - oa_) / col_cell_)), na_);
+    const int a1 = ClampCol(static_cast<int>(std::floor((qa + r - oa_) / col_cell_)), na_);
+    const int b0 = ClampCol(static_cast<int>(std::floor((qb - r - ob_) / col_cell_)), nb_);
+    const int b1 = ClampCol(static_cast<int>(std::floor((qb + r - ob_) / col_cell_)), nb_);
+    const double zlo = std::floor((qc - r - oc_) / cell_), zhi = std::floor((qc + r - oc_) / cell_);
+    for (int b = b0; b <= b1; ++b)
+      for (int a = a0; a <= a1; ++a) {
+        const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
+        for (std::uint32_t k = col_start_[col]; k < col_start_[col + 1]; ++k) {
+          const Run& run = runs_[k];
+          if (run.zc < zlo) continue;
+          if (run.zc > zhi) break;
+          for (std::uint32_t t = run.begin; t < run.end; ++t)
+            if (!fn(order_[t])) return;
+        }
+      }
+  }
+
+  // fn(run) for every run (non-empty cell) in the 3 x 3 x 3 block of cells around `run`,
+  // `run` included. Requires column_cell() == cell() for a cubic block.
+  template <typename F>
+  void ForEachRunInBlock(std::size_t run_index, F&& fn) const {
+    const int zc = runs_[run_index].zc;
+    const std::size_t col = run_col_[run_index];
+    const int a = static_cast<int>(col % na_), b = static_cast<int>(col / na_);
+    for (int db = -1; db <= 1; ++db)
+      for (int da = -1; da <= 1; ++da) {
+        const int A = a + da, B = b + db;
+        if (A < 0 || B < 0 || A >= na_ || B >= nb_) continue;
+        const std::size_t c = static_cast<std::size_t>(B) * na_ + A;
+        for (std::uint32_t k = col_start_[c]; k < col_start_[c + 1]; ++k) {
+          if (runs_[k].zc < zc - 1) continue;
+          if (runs_[k].zc > zc + 1) break;
+          fn(runs_[k]);
+        }
+      }
+  }
+
+ private:
+  static int ClampCol(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+
+  const Points3* points_;
+  double cell_, col_cell_;
+  std::array<int, 3> ax_ = {0, 1, 2};  // column axes a, b; sorted axis c
+  double oa_ = 0, ob_ = 0, oc_ = 0;
+  int na_ = 1, nb_ = 1;
+  std::vector<std::uint32_t> col_start_;  // per column, into runs_, plus one
+  std::vector<Run> runs_;
+  std::vector<std::uint32_t> run_col_;
+  std::vector<int> order_;
+};
+
+// Median nearest-neighbour distance over up to `samples` evenly strided finite points (the
+// point spacing); 0 for fewer than 2 finite points.
+double EstimateSpacing(const Points3& points, int samples = 4096);
+
+}  // namespace castbench::spatial
