@@ -1,8 +1,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "apps/cli.h"
 #include "algorithms/boundary/boundary.h"
+#include "apps/cli.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/holes_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
@@ -97,8 +97,7 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--suite", a->suite, std::string("Suite: ") + kSuites)->required();
   cmd->add_option("--out", a->out, "Directory for SUITE.jsonl")->required();
   cmd->add_option("--seed", a->seed, "Catalogue seed")->default_val(1);
-  cmd->add_option("--time-limit", a->time_limit, "Seconds per time-limited run")
-      ->default_val(2.0);
+  cmd->add_option("--time-limit", a->time_limit, "Seconds per time-limited run")->default_val(2.0);
   cmd->add_option("--instances", a->instances, "Instances per (dataset, size)")
       ->default_val(2)
       ->check(CLI::PositiveNumber);
@@ -108,8 +107,7 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--tsplib", a->tsplib, "TSPLIB instance names (tsplib)")->delimiter(',');
   cmd->add_option("--arcs", a->arcs, "Arc angles in degrees (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
-  cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")
-      ->delimiter(',');
+  cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
   cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes)")->delimiter(',');
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");

@@ -49,9 +49,9 @@ void RunFitPlane(const FitPlaneArgs& a) {
   const auto& p = r.plane.point;
   const auto& n = r.plane.normal;
   std::cout << "method:  " << a.method << "\npoint:   " << p.x() << ' ' << p.y() << ' ' << p.z()
-            << "\nnormal:  " << n.x() << ' ' << n.y() << ' ' << n.z() << "\nrms:     "
-            << r.summary.rms << "\ninliers: " << r.summary.inliers << " of " << pf.points.size()
-            << "\nseconds: " << seconds << "\n";
+            << "\nnormal:  " << n.x() << ' ' << n.y() << ' ' << n.z()
+            << "\nrms:     " << r.summary.rms << "\ninliers: " << r.summary.inliers << " of "
+            << pf.points.size() << "\nseconds: " << seconds << "\n";
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 #include <iostream>
 
+#include "algorithms/boundary/boundary.h"
 #include "algorithms/circle/fitter.h"
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/filter/filter.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/tour/solver.h"
-#include "algorithms/boundary/boundary.h"
-#include "algorithms/filter/filter.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
 #include "generators/scenes.h"
@@ -26,13 +26,14 @@ Json FamilyJson(const R& registry) {
 }  // namespace
 
 void AddListVerb(CLI::App& app) {
-  auto* cmd = app.add_subcommand("list", "List the method families, their methods, datasets and scenes");
+  auto* cmd =
+      app.add_subcommand("list", "List the method families, their methods, datasets and scenes");
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([json] {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
-                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
-                                  FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors())});
+                                 FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
+                                 FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});
@@ -41,8 +42,12 @@ void AddListVerb(CLI::App& app) {
     for (const auto& s : generators::Scenes()) {
       Json params = Json::array();
       for (const auto& p : s.params) {
-        params.push_back({{"key", p.key}, {"default", p.value}, {"min", p.min}, {"max", p.max},
-                          {"integer", p.integer}, {"description", p.help}});
+        params.push_back({{"key", p.key},
+                          {"default", p.value},
+                          {"min", p.min},
+                          {"max", p.max},
+                          {"integer", p.integer},
+                          {"description", p.help}});
       }
       scenes.push_back({{"name", s.name}, {"description", s.description}, {"params", params}});
     }

@@ -27,9 +27,8 @@ void RejectDuplicates(const Points3& pts, const std::string& file) {
   std::vector<int> idx(pts.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
   auto key = [&](int i) { return std::tuple(pts[i].x(), pts[i].y(), pts[i].z()); };
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return key(a) < key(b) || (key(a) == key(b) && a < b);
-  });
+  std::sort(idx.begin(), idx.end(),
+            [&](int a, int b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
   for (std::size_t k = 1; k < idx.size(); ++k) {
     if (key(idx[k - 1]) == key(idx[k])) {
       throw UsageError(file + ": points " + std::to_string(idx[k - 1]) + " and " +
@@ -106,14 +105,14 @@ void RunPlan(const PlanArgs& a) {
     PrintJson(j);
     return;
   }
-  std::cout << "method:      " << r.summary.method << (a.method != r.summary.method ?
-                                                        " (requested " + a.method + ")" : "")
+  std::cout << "method:      " << r.summary.method
+            << (a.method != r.summary.method ? " (requested " + a.method + ")" : "")
             << "\nlength:      " << r.length << "\nclosed:      " << (problem.closed ? "yes" : "no")
             << "\noptimal:     " << (r.summary.optimal ? "proven" : "not proven")
             << "\nlower bound: "
             << (r.summary.lower_bound >= 0 ? std::to_string(r.summary.lower_bound) : "none")
-            << "\nseconds:     " << r.summary.seconds << "\norder:      "
-            << (extra_start ? " start" : "");
+            << "\nseconds:     " << r.summary.seconds
+            << "\norder:      " << (extra_start ? " start" : "");
   for (int v : order) std::cout << ' ' << v;
   std::cout << "\n";
 }
@@ -126,8 +125,9 @@ void AddPlanVerb(CLI::App& app) {
       "plan", "Plan the order of visiting features: open path from a start, or a closed tour");
   cmd->add_option("--input", a->input, "TSPLIB .tsp, or a point file (.xyz .txt .csv .ds)")
       ->required();
-  cmd->add_option("--start", a->start, "Extra start point x,y,z not in the input (the end "
-                                       "effector's initial point O)");
+  cmd->add_option("--start", a->start,
+                  "Extra start point x,y,z not in the input (the end "
+                  "effector's initial point O)");
   cmd->add_option("--start-node", a->start_node, "Start at node K of the input (0-based)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--closed", a->closed, "Closed tour (return to the start); default open path");

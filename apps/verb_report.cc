@@ -66,8 +66,9 @@ void RunReport(const ReportArgs& a) {
 
 void AddReportVerb(CLI::App& app) {
   auto a = std::make_shared<ReportArgs>();
-  auto* cmd = app.add_subcommand("report", "Turn records into Markdown tables; 'paper' "
-                                           "regenerates the paper's tables");
+  auto* cmd = app.add_subcommand("report",
+                                 "Turn records into Markdown tables; 'paper' "
+                                 "regenerates the paper's tables");
   cmd->add_option("kind", a->kind, "paper | tour | cylinder")->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");

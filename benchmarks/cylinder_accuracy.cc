@@ -67,8 +67,7 @@ CylinderScan SampleCylinderScan(const CylinderScanSpec& spec, std::uint64_t seed
   return s;
 }
 
-CramerRao CylinderCramerRao(const cylinder::Cylinder& truth, const Points3& surface,
-                            double sigma) {
+CramerRao CylinderCramerRao(const cylinder::Cylinder& truth, const Points3& surface, double sigma) {
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
   const Vec3 a = truth.axis.normalized();

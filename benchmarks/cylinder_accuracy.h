@@ -35,9 +35,9 @@
 namespace castbench::bench {
 
 struct CylinderScan {
-  Points3 points;          // with noise and outliers
-  Normals3 normals;        // true normals (random for outliers)
-  Points3 surface;         // the noise-free surface points of the inliers
+  Points3 points;    // with noise and outliers
+  Normals3 normals;  // true normals (random for outliers)
+  Points3 surface;   // the noise-free surface points of the inliers
   std::vector<char> inlier;
   cylinder::Cylinder truth;
 };
@@ -56,8 +56,7 @@ CylinderScan SampleCylinderScan(const CylinderScanSpec& spec, std::uint64_t seed
 struct CramerRao {
   double angle_deg = 0, axis_dist_mm = 0, radius_mm = 0;
 };
-CramerRao CylinderCramerRao(const cylinder::Cylinder& truth, const Points3& surface,
-                            double sigma);
+CramerRao CylinderCramerRao(const cylinder::Cylinder& truth, const Points3& surface, double sigma);
 
 struct CylinderErrors {
   double angle_deg = 0, axis_dist_mm = 0, radius_err_mm = 0;

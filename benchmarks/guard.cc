@@ -6,8 +6,8 @@
 //   castbench_guard --baseline benchmarks/baseline/tour.json --current run.json
 //                   [--threshold 1.5] [--reference BM_Reference]
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -41,7 +41,8 @@ std::map<std::string, double> Load(const std::string& path) {
   std::map<std::string, double> iter, median;
   for (const auto& b : j["benchmarks"]) {
     const std::string run = b.value("run_name", b.value("name", std::string()));
-    const double scale = unit.count(b.value("time_unit", "ns")) ? unit.at(b.value("time_unit", "ns")) : 1.0;
+    const double scale =
+        unit.count(b.value("time_unit", "ns")) ? unit.at(b.value("time_unit", "ns")) : 1.0;
     const double t = b.value("cpu_time", 0.0) * scale;
     if (b.value("error_occurred", false) || !(t > 0)) continue;  // skipped with an error
     if (b.value("run_type", "iteration") == "aggregate") {
@@ -68,9 +69,12 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--baseline") baseline = next("--baseline");
-    else if (a == "--current") current = next("--current");
-    else if (a == "--reference") reference = next("--reference");
+    if (a == "--baseline")
+      baseline = next("--baseline");
+    else if (a == "--current")
+      current = next("--current");
+    else if (a == "--reference")
+      reference = next("--reference");
     else if (a == "--threshold") {
       try {
         threshold = std::stod(next("--threshold"));
@@ -126,8 +130,8 @@ int main(int argc, char** argv) {
                 bad ? "REGRESSION" : "ok");
   }
   for (const auto& [name, c] : cur) {
-    if (!base.count(name)) std::printf("%-40s %14s %14.0f %8s  new (not in baseline)\n",
-                                       name.c_str(), "—", c, "—");
+    if (!base.count(name))
+      std::printf("%-40s %14s %14.0f %8s  new (not in baseline)\n", name.c_str(), "—", c, "—");
   }
   std::printf("%d compared, %d regressions beyond %.2fx\n", compared, regressions, threshold);
   return regressions > 0 ? 1 : 0;

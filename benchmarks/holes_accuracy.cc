@@ -24,14 +24,13 @@ std::string Fmt(double v) {
 
 PlateScan GeneratePlate(const PlateSpec& spec) {
   const generators::SceneInfo* info = generators::FindScene("paper-specimen");
-  const auto params = generators::ResolveParams(
-      *info, {{"spacing", Fmt(spec.spacing)},
-              {"noise", Fmt(spec.noise)},
-              {"outliers", Fmt(spec.outliers)},
-              {"multipath", Fmt(spec.multipath)},
-              {"width", std::to_string(spec.width)},
-              {"height", std::to_string(spec.height)},
-              {"holes", std::to_string(spec.holes)}});
+  const auto params = generators::ResolveParams(*info, {{"spacing", Fmt(spec.spacing)},
+                                                        {"noise", Fmt(spec.noise)},
+                                                        {"outliers", Fmt(spec.outliers)},
+                                                        {"multipath", Fmt(spec.multipath)},
+                                                        {"width", std::to_string(spec.width)},
+                                                        {"height", std::to_string(spec.height)},
+                                                        {"holes", std::to_string(spec.holes)}});
   auto scans = generators::GenerateScene(
       generators::BuildScene("paper-specimen", params, spec.seed), spec.seed);
   PlateScan out;
@@ -39,7 +38,8 @@ PlateScan GeneratePlate(const PlateSpec& spec) {
   out.points = sp.points;
   out.surface.assign(sp.surface.begin(), sp.surface.end());
   out.boundary.assign(sp.boundary.begin(), sp.boundary.end());
-  for (const auto& h : scans.setup.part.holes()) out.truth.push_back({h.center, h.axis, h.diameter});
+  for (const auto& h : scans.setup.part.holes())
+    out.truth.push_back({h.center, h.axis, h.diameter});
   out.camera = scans.setup.views.at(0).T_base_camera.translation();
   return out;
 }
@@ -106,7 +106,8 @@ HoleEvaluation EvaluateHoles(const PlateScan& scan, const holes::Result& result)
     Vec3 u, v;
     circle::PlaneBasis(h.axis, &u, &v);
     Points2 q;
-    for (auto i : h.rim) q.emplace_back(u.dot(scan.points[i] - h.center), v.dot(scan.points[i] - h.center));
+    for (auto i : h.rim)
+      q.emplace_back(u.dot(scan.points[i] - h.center), v.dot(scan.points[i] - h.center));
     circle::Circle2 truth2;
     truth2.center = Vec2(u.dot(t.center - h.center), v.dot(t.center - h.center));
     truth2.radius = h.diameter_uncorrected / 2;
@@ -215,14 +216,16 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
     }
     for (double sp : options.spacings)
       for (double no : options.noises)
-        configs.push_back({"plate_s" + Fmt(sp) + "_n" + Fmt(no), SweepPlate(sp, no, options.outliers, seed)});
+        configs.push_back(
+            {"plate_s" + Fmt(sp) + "_n" + Fmt(no), SweepPlate(sp, no, options.outliers, seed)});
   }
   std::vector<Record> out;
   long long instance = 0;
   for (const auto& c : configs) {
     const PlateScan scan = GeneratePlate(c.spec);
     for (const auto& method : methods) {
-      if (method == "paper_rolling_circle" && scan.points.size() > options.paper_max_points) continue;
+      if (method == "paper_rolling_circle" && scan.points.size() > options.paper_max_points)
+        continue;
       holes::Options o;
       o.boundary = method;
       const Stopwatch w;
@@ -232,9 +235,9 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
       if (progress) {
         auto m = out.back().metrics;
         *progress << c.name << " " << method << ": found " << m["found"] << "/" << m["expected"]
-                  << " false " << m["false_holes"] << " centre " << m["center_err_mean"]
-                  << " diam " << m["diam_err_mean"] << " (raw bias " << m["diam_bias_raw"]
-                  << ", f " << m["bias_fraction"] << ") axis " << m["axis_deg_max"] << " F1 "
+                  << " false " << m["false_holes"] << " centre " << m["center_err_mean"] << " diam "
+                  << m["diam_err_mean"] << " (raw bias " << m["diam_bias_raw"] << ", f "
+                  << m["bias_fraction"] << ") axis " << m["axis_deg_max"] << " F1 "
                   << m["boundary_f1"] << " " << sec << " s\n";
       }
     }

@@ -28,7 +28,7 @@ namespace castbench::bench {
 
 struct PlateSpec {
   double spacing = 0.15, noise = 0.02, outliers = 1e-4;
-  double multipath = 2;  // clusters of spurious points per hole per scan
+  double multipath = 2;             // clusters of spurious points per hole per scan
   int width = 1280, height = 1024;  // pixels
   int holes = 9;
   std::uint64_t seed = 1;

@@ -18,8 +18,10 @@ std::string ToJsonLine(const Record& r) {
   j["seconds"] = r.seconds;
   nlohmann::ordered_json m = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.metrics) {
-    if (std::isfinite(v)) m[k] = v;
-    else m[k] = nullptr;  // JSON has no NaN; a missing figure is null
+    if (std::isfinite(v))
+      m[k] = v;
+    else
+      m[k] = nullptr;  // JSON has no NaN; a missing figure is null
   }
   j["metrics"] = m;
   if (!r.labels.empty()) j["labels"] = r.labels;
@@ -53,8 +55,8 @@ Record ParseJsonLine(const std::string& line, const std::string& file, long line
     }
     return r;
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(where + "record is missing a field or has a wrong type (" +
-                             e.what() + ")");
+    throw std::runtime_error(where + "record is missing a field or has a wrong type (" + e.what() +
+                             ")");
   }
 }
 

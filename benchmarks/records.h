@@ -10,9 +10,9 @@
 namespace castbench::bench {
 
 struct Record {
-  std::string family;       // "tour", "cylinder", ...
-  std::string method;       // registry name
-  std::string dataset;      // catalogue name or file stem
+  std::string family;   // "tour", "cylinder", ...
+  std::string method;   // registry name
+  std::string dataset;  // catalogue name or file stem
   std::uint64_t seed = 0;
   long long instance = 0;
   std::string termination;  // ToString(Termination)

@@ -1,6 +1,6 @@
 // Speed of every circle and plane method over the number of points. Circles: a full hole rim
-// of radius 5 mm with noise 0.03 mm; planes: a 100 x 100 mm patch with the same noise. Data is made outside the timed loop; the
-// error against the truth is attached as a counter.
+// of radius 5 mm with noise 0.03 mm; planes: a 100 x 100 mm patch with the same noise. Data is made
+// outside the timed loop; the error against the truth is attached as a counter.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -35,7 +35,8 @@ const Specimen& GetSpecimen() {
   static const std::unique_ptr<Specimen> s = [] {
     auto sp = std::make_unique<Specimen>();
     const auto params = generators::ResolveParams(*generators::FindScene("paper-specimen"), {});
-    const auto scans = generators::GenerateScene(generators::BuildScene("paper-specimen", params), 1);
+    const auto scans =
+        generators::GenerateScene(generators::BuildScene("paper-specimen", params), 1);
     const generators::Spliced spliced = generators::Splice(scans);
     datasets::CloudFile c;
     c.width = static_cast<int>(spliced.points.size());
@@ -48,7 +49,8 @@ const Specimen& GetSpecimen() {
     sp->scan.points = cloud.points;
     sp->scan.surface = cloud.surface;
     sp->scan.boundary = cloud.boundary;
-    for (const auto& h : scans.setup.part.holes()) sp->scan.truth.push_back({h.center, h.axis, h.diameter});
+    for (const auto& h : scans.setup.part.holes())
+      sp->scan.truth.push_back({h.center, h.axis, h.diameter});
     const auto fr = filter::Filters().Get("grid_radius").Apply(cloud.points, filter::Options{});
     std::vector<std::size_t> index;
     sp->filtered = filter::Select(cloud.points, fr.keep, &index);

@@ -21,12 +21,9 @@ namespace {
 // The sizes each method is timed at (beyond them it refuses or takes too long to repeat).
 std::vector<int> SizesFor(const std::string& method) {
   static const std::map<std::string, std::vector<int>> sizes = {
-      {"enumerate", {5, 8, 10}},
-      {"held_karp", {8, 12, 16, 20}},
-      {"branch_bound", {10, 20, 30, 50}},
-      {"auto", {10, 20, 50, 200}},
-      {"nearest_neighbor", {100, 1000}},
-      {"two_opt", {100, 1000}},
+      {"enumerate", {5, 8, 10}},          {"held_karp", {8, 12, 16, 20}},
+      {"branch_bound", {10, 20, 30, 50}}, {"auto", {10, 20, 50, 200}},
+      {"nearest_neighbor", {100, 1000}},  {"two_opt", {100, 1000}},
       {"local_search", {100, 1000}},
   };
   auto it = sizes.find(method);

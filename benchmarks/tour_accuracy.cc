@@ -76,8 +76,8 @@ void AttachGaps(std::vector<Record>& recs, const tour::Problem& problem, double 
         lb = std::max(lb, tour::HeldKarpBound(*problem.instance, best_ub, 1000).bound);
       } else {
         const auto red = tour::ReduceOpenPathToTour(problem);
-        lb = std::max(lb, tour::HeldKarpBound(red.instance, best_ub + red.offset, 1000).bound -
-                              red.offset);
+        lb = std::max(
+            lb, tour::HeldKarpBound(red.instance, best_ub + red.offset, 1000).bound - red.offset);
       }
     }
     ref = lb;
@@ -115,8 +115,8 @@ std::vector<Record> RunTourComparison(const TourSuiteOptions& options, std::ostr
         std::vector<Record> recs;
         for (const auto& m : methods) {
           const tour::Result r = tour::Solvers().Get(m).Solve(problem, opt);
-          recs.push_back(MakeRecord(m, ds.name + "_n" + std::to_string(n), options.seed, i,
-                                    problem, r));
+          recs.push_back(
+              MakeRecord(m, ds.name + "_n" + std::to_string(n), options.seed, i, problem, r));
           recs.back().metrics["features"] = n;
           recs.back().labels["layout"] = ds.name;
           if (progress) {

@@ -26,11 +26,10 @@ std::vector<Record> RunTourComparison(const TourSuiteOptions& options, std::ostr
 
 struct TsplibSuiteOptions {
   std::string directory;  // holds NAME.tsp and optima.txt
-  std::vector<std::string> instances = {"burma14", "ulysses16", "gr17", "gr21", "ulysses22",
-                                        "fri26", "bays29", "dantzig42", "att48", "eil51",
-                                        "berlin52", "st70", "kroA100", "kroA200", "lin318",
-                                        "pcb442", "att532", "gr666", "rat783", "dsj1000",
-                                        "pr1002"};
+  std::vector<std::string> instances = {
+      "burma14",   "ulysses16", "gr17",   "gr21",     "ulysses22", "fri26",   "bays29",
+      "dantzig42", "att48",     "eil51",  "berlin52", "st70",      "kroA100", "kroA200",
+      "lin318",    "pcb442",    "att532", "gr666",    "rat783",    "dsj1000", "pr1002"};
   std::vector<std::string> methods;
   double time_limit = 2.0;
 };

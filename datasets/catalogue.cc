@@ -36,15 +36,14 @@ tour::Problem MakeTourProblem(const TourDataset& dataset, int n, std::uint64_t s
   generators::LayoutSpec spec = dataset.spec;
   spec.n = n;
   Points3 pts{Vec3::Zero()};
-  const Points3 features =
-      generators::GenerateLayout(spec, DeriveSeed(seed, dataset.name + "/" + std::to_string(n),
-                                                  instance));
+  const Points3 features = generators::GenerateLayout(
+      spec, DeriveSeed(seed, dataset.name + "/" + std::to_string(n), instance));
   pts.insert(pts.end(), features.begin(), features.end());
   tour::Problem p;
-  p.instance = std::make_shared<tour::Instance>(tour::Instance::FromPoints(
-      std::move(pts), tour::Metric::kEuclidean,
-      dataset.name + "_n" + std::to_string(n) + "_s" + std::to_string(seed) + "_i" +
-          std::to_string(instance)));
+  p.instance = std::make_shared<tour::Instance>(
+      tour::Instance::FromPoints(std::move(pts), tour::Metric::kEuclidean,
+                                 dataset.name + "_n" + std::to_string(n) + "_s" +
+                                     std::to_string(seed) + "_i" + std::to_string(instance)));
   p.closed = closed;
   p.start = 0;
   return p;

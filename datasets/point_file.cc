@@ -1,10 +1,10 @@
 #include "datasets/point_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <algorithm>
 
 #include "datasets/tsplib.h"
 
@@ -84,9 +84,8 @@ PointFile ParseXyz(const std::string& text, const std::string& file) {
       if (all_alpha) return;
     }
     if (f.size() != 2 && f.size() != 3) {
-      throw FormatError(file, no,
-                        "expected 2 or 3 coordinates, found " + std::to_string(f.size()) +
-                            " fields");
+      throw FormatError(
+          file, no, "expected 2 or 3 coordinates, found " + std::to_string(f.size()) + " fields");
     }
     const int d = static_cast<int>(f.size());
     if (dims == 0) {
@@ -144,8 +143,9 @@ PointFile ReadPlainPointFile(const std::string& path) {
   const std::string ext = Extension(path);
   if (ext == ".xyz" || ext == ".txt" || ext == ".csv") return ParseXyz(ReadFileText(path), path);
   if (ext == ".ds") return ParseNistDs(ReadFileText(path), path);
-  throw FormatError(path, 0, "unknown point-file extension '" + ext +
-                                 "' (expected .xyz .txt .csv .ds .ply .pcd)");
+  throw FormatError(
+      path, 0,
+      "unknown point-file extension '" + ext + "' (expected .xyz .txt .csv .ds .ply .pcd)");
 }
 
 }  // namespace castbench::datasets

@@ -105,8 +105,8 @@ std::vector<std::string> SplitLines(const std::string& text) {
 
 struct Header {
   std::map<std::string, std::string> keys;
-  std::string section;        // the first data section's keyword
-  std::size_t section_line;   // index of the line after the section keyword
+  std::string section;       // the first data section's keyword
+  std::size_t section_line;  // index of the line after the section keyword
 };
 
 Header ReadHeader(const std::vector<std::string>& lines, const std::string& file,
@@ -162,10 +162,14 @@ std::vector<double> ReadMatrix(Tokens& tok, int n, const std::string& format,
   };
   // Row-wise layouts of a symmetric matrix; the column-wise ones are their transposes.
   std::string f = format;
-  if (f == "UPPER_COL") f = "LOWER_ROW";
-  else if (f == "LOWER_COL") f = "UPPER_ROW";
-  else if (f == "UPPER_DIAG_COL") f = "LOWER_DIAG_ROW";
-  else if (f == "LOWER_DIAG_COL") f = "UPPER_DIAG_ROW";
+  if (f == "UPPER_COL")
+    f = "LOWER_ROW";
+  else if (f == "LOWER_COL")
+    f = "UPPER_ROW";
+  else if (f == "UPPER_DIAG_COL")
+    f = "LOWER_DIAG_ROW";
+  else if (f == "LOWER_DIAG_COL")
+    f = "UPPER_DIAG_ROW";
   if (f == "FULL_MATRIX") {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -232,12 +236,18 @@ TsplibInstance ParseTsplib(const std::string& text, const std::string& file) {
     return out;
   }
   tour::Metric metric;
-  if (wt == "EUC_2D") metric = tour::Metric::kEuc2d;
-  else if (wt == "CEIL_2D") metric = tour::Metric::kCeil2d;
-  else if (wt == "ATT") metric = tour::Metric::kAtt;
-  else if (wt == "GEO") metric = tour::Metric::kGeo;
-  else if (wt.empty()) throw FormatError(file, 0, "missing EDGE_WEIGHT_TYPE");
-  else throw FormatError(file, 0, "unsupported EDGE_WEIGHT_TYPE '" + wt + "'");
+  if (wt == "EUC_2D")
+    metric = tour::Metric::kEuc2d;
+  else if (wt == "CEIL_2D")
+    metric = tour::Metric::kCeil2d;
+  else if (wt == "ATT")
+    metric = tour::Metric::kAtt;
+  else if (wt == "GEO")
+    metric = tour::Metric::kGeo;
+  else if (wt.empty())
+    throw FormatError(file, 0, "missing EDGE_WEIGHT_TYPE");
+  else
+    throw FormatError(file, 0, "unsupported EDGE_WEIGHT_TYPE '" + wt + "'");
   if (h.section != "NODE_COORD_SECTION") {
     throw FormatError(file, static_cast<long>(h.section_line),
                       "EDGE_WEIGHT_TYPE " + wt + " needs a NODE_COORD_SECTION");
@@ -254,9 +264,9 @@ TsplibInstance ParseTsplib(const std::string& text, const std::string& file) {
     char* end = nullptr;
     const long id = std::strtol(id_tok.c_str(), &end, 10);
     if (end == id_tok.c_str() || *end != '\0' || id < 1 || id > n) {
-      throw FormatError(file, tok.line(),
-                        "expected a node number 1.." + std::to_string(n) + ", found '" + id_tok +
-                            "'");
+      throw FormatError(
+          file, tok.line(),
+          "expected a node number 1.." + std::to_string(n) + ", found '" + id_tok + "'");
     }
     if (seen[id - 1]) {
       throw FormatError(file, tok.line(), "node " + std::to_string(id) + " appears twice");

@@ -63,7 +63,8 @@ std::vector<SceneInfo> MakeScenes() {
     i.params.push_back(
         {"bores", 4, 0, 8, true, "number of deep narrow bores in the body's top face"});
     i.params.push_back({"bore_diameter", 12, 2, 30, false, "bore diameter, mm"});
-    i.params.push_back({"bore_depth", 100, 5, 110, false, "bore depth, mm (the bores stay in the body)"});
+    i.params.push_back(
+        {"bore_depth", 100, 5, 110, false, "bore depth, mm (the bores stay in the body)"});
     i.params.push_back({"placement", 5, 0, 20, false,
                         "seeded placement error on the table: up to this many mm and degrees"});
     i.params.push_back(

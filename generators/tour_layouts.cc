@@ -9,9 +9,12 @@ namespace castbench::generators {
 
 const char* ToString(Layout layout) {
   switch (layout) {
-    case Layout::kUniform: return "uniform";
-    case Layout::kClustered: return "clustered";
-    case Layout::kGridJitter: return "grid";
+    case Layout::kUniform:
+      return "uniform";
+    case Layout::kClustered:
+      return "clustered";
+    case Layout::kGridJitter:
+      return "grid";
   }
   return "?";
 }

@@ -107,14 +107,17 @@ std::string PaperTable2Section(const Table2Options& o) {
         "camera and printed each fit beside the theoretical model (axis point (−47.6108, "
         "28.2363, 434.6591), direction (59.6430, −158.7892, −985.2741), radius 156.734 mm). "
         "Its scans are not published. Here: the five scans of the scanner-model scene "
-        "`paper-cylinders` (castbench generate --scene paper-cylinders, seed " << o.seed
+        "`paper-cylinders` (castbench generate --scene paper-cylinders, seed "
+     << o.seed
      << "; the camera on the robot sees a partial arc from five poses, depth noise growing "
         "with range, grazing dropout; generators/README.md), each reduced to about "
-     << o.points << " points of the cylinder by a fixed stride (segmented by the truth "
+     << o.points
+     << " points of the cylinder by a fixed stride (segmented by the truth "
         "labels, as the paper segmented its scans before fitting). Each method gets points "
         "only (methods that need normals estimate them).\n\n"
      << "Columns as in the paper: the fitted axis point (here the one nearest the theoretical "
-        "point), the direction scaled to the theoretical direction's length (999.77), the radius; then the angle to the "
+        "point), the direction scaled to the theoretical direction's length (999.77), the radius; "
+        "then the angle to the "
         "theoretical axis, the radius error and the distance of the theoretical axis point from "
         "the fitted axis. The published rows are the paper's five fits with the same three "
         "figures computed from its printed numbers.\n\n";
@@ -136,15 +139,15 @@ std::string PaperTable2Section(const Table2Options& o) {
     };
     order.push_back("*published*");
     for (const auto& name : cylinder::Fitters().Names()) order.push_back(name);
-    const std::vector<Points3> scans = PaperCylinderScans(
-        o.seed, o.points, outliers > 0 ? outliers : -1, outliers > 0);
+    const std::vector<Points3> scans =
+        PaperCylinderScans(o.seed, o.points, outliers > 0 ? outliers : -1, outliers > 0);
     for (int scan = 0; scan < static_cast<int>(scans.size()) && scan < 5; ++scan) {
       struct {
         const Points3& points;
       } s{scans[scan]};
       const std::string label = std::to_string(scan + 1);
-      const Row pub = MakeRow(kPublished[scan].point, kPublished[scan].direction,
-                              kPublished[scan].radius);
+      const Row pub =
+          MakeRow(kPublished[scan].point, kPublished[scan].direction, kPublished[scan].radius);
       if (t)
         t->Row({label, "*published*", V3(kPublished[scan].point, 4),
                 V3(kPublished[scan].direction, 4), Fmt(pub.radius, 3), Fmt(pub.angle_deg, 4),
@@ -156,8 +159,8 @@ std::string PaperTable2Section(const Table2Options& o) {
         const cylinder::Result r = cylinder::Fitters().Get(name).Fit(s.points, nullptr, opt);
         if (!IsUsable(r.summary.termination)) {
           if (t)
-            t->Row({label, name, std::string(ToString(r.summary.termination)),
-                    r.summary.message, "", "", "", ""});
+            t->Row({label, name, std::string(ToString(r.summary.termination)), r.summary.message,
+                    "", "", "", ""});
           ++acc[name].failed;
           continue;
         }
@@ -174,8 +177,7 @@ std::string PaperTable2Section(const Table2Options& o) {
       const Acc& a = acc[name];
       const double k = std::max(a.ok, 1);
       sum.Row({name, std::to_string(a.ok) + "/" + std::to_string(a.ok + a.failed),
-               Fmt(a.angle / k, 4), Fmt(a.worst_angle, 4), Fmt(a.dr / k, 4),
-               Fmt(a.dist / k, 4)});
+               Fmt(a.angle / k, 4), Fmt(a.worst_angle, 4), Fmt(a.dr / k, 4), Fmt(a.dist / k, 4)});
     }
     return std::make_pair(sum.Markdown(), acc["*published*"]);
   };
@@ -193,7 +195,8 @@ std::string PaperTable2Section(const Table2Options& o) {
         "scans.\n\n";
   if (o.robustness_outliers > 0) {
     md << "The same five scans with the camera's outlier rate at "
-       << Fmt(100 * o.robustness_outliers, 1) << " % and its outliers left in (the paper removes them first, section 2.1 formula 1): "
+       << Fmt(100 * o.robustness_outliers, 1)
+       << " % and its outliers left in (the paper removes them first, section 2.1 formula 1): "
           "least_squares, ceres_lm and paper_gauss_newton have no outlier rejection, and "
           "nlopt_minimum_zone must by definition hold every point in its band.\n\n"
        << run(o.robustness_outliers, nullptr).first << "\n";
@@ -233,8 +236,8 @@ std::string CylinderArcsSection(const std::vector<bench::Record>& records) {
           sr += rr * rr;
           ++ok;
         }
-        std::string cell = ok ? Fmt(std::sqrt(sa / ok), 1) + " / " + Fmt(std::sqrt(sr / ok), 1)
-                              : std::string("—");
+        std::string cell =
+            ok ? Fmt(std::sqrt(sa / ok), 1) + " / " + Fmt(std::sqrt(sr / ok), 1) : std::string("—");
         if (ok < n) cell += " (" + std::to_string(n - ok) + " failed)";
         row.push_back(cell);
       }

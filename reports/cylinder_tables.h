@@ -11,11 +11,11 @@
 namespace castbench::reports {
 
 struct Table2Options {
-  int points = 20000;         // per scan, by a fixed stride over the camera's points
-  double outliers = 0;        // the main table: the paper removed outliers first
+  int points = 20000;                 // per scan, by a fixed stride over the camera's points
+  double outliers = 0;                // the main table: the paper removed outliers first
   double robustness_outliers = 0.01;  // a second summary: the camera's outlier rate, outliers
                                       // kept; <= 0: none
-  std::uint64_t seed = 2022;  // the scene's seed (noise and artefacts)
+  std::uint64_t seed = 2022;          // the scene's seed (noise and artefacts)
 };
 
 // Markdown section: the five scans of the scanner-model scene paper-cylinders, every

@@ -14,9 +14,10 @@ std::string WritePaperReport(const std::string& dir) {
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/paper.md";
   std::string md = "# castbench — the paper's tables regenerated\n\n";
-  md += "Paper: a point-cloud-based feature recognition and path planning method for "
-        "irregular porous castings (see shared/seed). Published values are printed beside "
-        "the recomputed ones; disagreements are flagged.\n\n";
+  md +=
+      "Paper: a point-cloud-based feature recognition and path planning method for "
+      "irregular porous castings (see shared/seed). Published values are printed beside "
+      "the recomputed ones; disagreements are flagged.\n\n";
   // Each family adds its section here, in the paper's order.
   md += PaperHolesSection();
   md += PaperTable2Section();

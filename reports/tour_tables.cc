@@ -18,8 +18,8 @@ struct Published {
   int features;
   double d_min, d_max, efficiency;  // efficiency in %
 };
-constexpr Published kTable3[] = {{3, 1127.1, 1210.9, 6.9}, {4, 1933.5, 2184.7, 11.5},
-                                 {5, 2274.3, 2638.6, 13.8}};
+constexpr Published kTable3[] = {
+    {3, 1127.1, 1210.9, 6.9}, {4, 1933.5, 2184.7, 11.5}, {5, 2274.3, 2638.6, 13.8}};
 
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -69,34 +69,40 @@ std::string PaperTable3Section(const Table3Options& options) {
   const double eff = (st.longest - st.shortest) / st.longest;
   const double saving = (st.mean - st.shortest) / st.mean;
   md += "### The paper's 3-feature example, recomputed from its coordinates\n\n";
-  md += "O = (0, 0, 0), A = (250, 200, 0), B = (600, 150, 0), C = (300, 450, 0) mm; open path "
-        "from O (formulas 9-10), all 3! = 6 orders enumerated (`enumerate`).\n\n";
+  md +=
+      "O = (0, 0, 0), A = (250, 200, 0), B = (600, 150, 0), C = (300, 450, 0) mm; open path "
+      "from O (formulas 9-10), all 3! = 6 orders enumerated (`enumerate`).\n\n";
   md += orders.Markdown() + "\n";
   Table t({"quantity", "published", "recomputed", "check"});
   t.Row({"d_min (mm)", Fmt(1127.1, 1), Fmt(st.shortest, 1), Flag(1127.1, st.shortest, 0.05)});
   t.Row({"d_max (mm)", Fmt(1210.9, 1), Fmt(st.longest, 1), Flag(1210.9, st.longest, 0.05)});
-  t.Row({"efficiency (d_max − d_min)/d_max", "6.9 %", Percent(eff),
-         Flag(6.9, 100 * eff, 0.05)});
+  t.Row({"efficiency (d_max − d_min)/d_max", "6.9 %", Percent(eff), Flag(6.9, 100 * eff, 0.05)});
   t.Row({"shortest order", "A → B → C", OrderName(st.shortest_order),
          OrderName(st.shortest_order) == "A → B → C" ? "agrees" : "**disagrees**"});
   t.Row({"saving against a random order (mean − d_min)/mean", "—", Percent(saving), ""});
   md += t.Markdown() + "\n";
-  md += "The published d_min, d_max and order do not follow from the published coordinates "
-        "under the paper's own distance (formulas 9-10, planar Euclidean); the figures above "
-        "are what those coordinates give. (As a closed tour back to O the 6 orders give "
-        "1617.8 to 1767.8 mm, which does not match either.)\n\n";
+  md +=
+      "The published d_min, d_max and order do not follow from the published coordinates "
+      "under the paper's own distance (formulas 9-10, planar Euclidean); the figures above "
+      "are what those coordinates give. (As a closed tour back to O the 6 orders give "
+      "1617.8 to 1767.8 mm, which does not match either.)\n\n";
 
   // 4- and 5-feature rows: no coordinates published; seeded layouts instead.
   md += "### Generated layouts (the paper gives no coordinates for 4 and 5 features)\n\n";
-  md += "Features uniform in the 600 × 450 mm field of view of the example, start O at the "
-        "origin, " + std::to_string(options.layouts) + " layouts per row (catalogue "
-        "`uniform_fov`, seed " + std::to_string(options.seed) + "), every order enumerated. "
-        "Both ratios are scale-free: scaling the field of view with O at its corner changes "
-        "nothing, so to be of comparable scale each published row is also run with O moved "
-        "away until the median d_min equals the published one. "
-        "Efficiency is the paper's (d_max − d_min)/d_max, the best case against the worst "
-        "order; the saving against a random order, (mean − d_min)/mean, is what planning "
-        "gains over an unplanned visit and is the fairer figure.\n\n";
+  md +=
+      "Features uniform in the 600 × 450 mm field of view of the example, start O at the "
+      "origin, " +
+      std::to_string(options.layouts) +
+      " layouts per row (catalogue "
+      "`uniform_fov`, seed " +
+      std::to_string(options.seed) +
+      "), every order enumerated. "
+      "Both ratios are scale-free: scaling the field of view with O at its corner changes "
+      "nothing, so to be of comparable scale each published row is also run with O moved "
+      "away until the median d_min equals the published one. "
+      "Efficiency is the paper's (d_max − d_min)/d_max, the best case against the worst "
+      "order; the saving against a random order, (mean − d_min)/mean, is what planning "
+      "gains over an unplanned visit and is the fairer figure.\n\n";
   const auto& ds = datasets::FindTourDataset("uniform_fov");
   // Statistics of `layouts` layouts with n features and the start O at `offset` (mm) from
   // the field of view's corner, along the diagonal away from it.
@@ -126,8 +132,7 @@ std::string PaperTable3Section(const Table3Options& options) {
            ")";
   };
   Table g({"features", "start O", "published d_min / d_max (mm)", "median d_min / d_max (mm)",
-           "published efficiency", "efficiency mean (p10–p90)",
-           "saving vs random mean (p10–p90)"});
+           "published efficiency", "efficiency mean (p10–p90)", "saving vs random mean (p10–p90)"});
   std::vector<double> corner_35, offset_35;
   for (int n = 3; n <= options.max_features; ++n) {
     const Published* pub = nullptr;
@@ -142,14 +147,13 @@ std::string PaperTable3Section(const Table3Options& options) {
         const double mid = 0.5 * (lo + hi);
         (Quantile(run(n, mid, 200).mins, 0.5) < pub->d_min ? lo : hi) = mid;
       }
-      starts.push_back({Fmt(0.5 * (lo + hi), 0) + " mm away (matches published d_min)",
-                        0.5 * (lo + hi)});
+      starts.push_back(
+          {Fmt(0.5 * (lo + hi), 0) + " mm away (matches published d_min)", 0.5 * (lo + hi)});
     }
     for (const auto& [label, offset] : starts) {
       const RowStats rs = run(n, offset, options.layouts);
       if (n <= 5) (offset > 0 ? offset_35 : corner_35).push_back(Mean(rs.effs));
-      g.Row({std::to_string(n), label,
-             pub ? Fmt(pub->d_min, 1) + " / " + Fmt(pub->d_max, 1) : "—",
+      g.Row({std::to_string(n), label, pub ? Fmt(pub->d_min, 1) + " / " + Fmt(pub->d_max, 1) : "—",
              Fmt(Quantile(rs.mins, 0.5), 1) + " / " + Fmt(Quantile(rs.maxs, 0.5), 1),
              pub ? Fmt(pub->efficiency, 1) + " %" : "—", dist(rs.effs), dist(rs.savs)});
     }
@@ -157,7 +161,8 @@ std::string PaperTable3Section(const Table3Options& options) {
   md += g.Markdown() + "\n";
   md += "Average efficiency over 3, 4 and 5 features: published 10.7 %; generated layouts " +
         Percent(Mean(corner_35)) + " with O at the corner of the field of view, " +
-        Percent(Mean(offset_35)) + " with O as far away as the published d_min implies. "
+        Percent(Mean(offset_35)) +
+        " with O as far away as the published d_min implies. "
         "Moving O away lowers the efficiency (the common approach leg weighs on every order) "
         "but uniform layouts still give about twice the published figures: the published "
         "rows imply d_max / d_min of only 1.07–1.16, layouts in which every order is nearly "
@@ -198,8 +203,8 @@ std::string TourComparisonSection(const std::vector<bench::Record>& records) {
     if (r.labels.count("reference")) a.ref.insert(r.labels.at("reference"));
   }
   std::string md;
-  Table t({"dataset", "features (layouts) / nodes (TSPLIB)", "method", "ran", "mean length", "mean gap", "max gap", "proven optimal",
-           "mean time (s)", "reference"});
+  Table t({"dataset", "features (layouts) / nodes (TSPLIB)", "method", "ran", "mean length",
+           "mean gap", "max gap", "proven optimal", "mean time (s)", "reference"});
   for (const auto& [key, by_method] : groups) {
     for (const auto& m : method_order) {
       auto it = by_method.find(m);
@@ -216,8 +221,7 @@ std::string TourComparisonSection(const std::vector<bench::Record>& records) {
       }
       t.Row({key.first, std::to_string(key.second), m, ran, Fmt(Mean(a.len), 1),
              Percent(Mean(a.gap), 2), Percent(*std::max_element(a.gap.begin(), a.gap.end()), 2),
-             std::to_string(a.optimal) + "/" + std::to_string(a.count), Fmt(Mean(a.sec), 4),
-             ref});
+             std::to_string(a.optimal) + "/" + std::to_string(a.count), Fmt(Mean(a.sec), 4), ref});
     }
   }
   md += t.Markdown();

@@ -13,7 +13,7 @@ namespace castbench::testing {
 
 struct PlateSample {
   Points3 points;
-  std::vector<int> surface;  // -1 for outliers
+  std::vector<int> surface;    // -1 for outliers
   std::vector<int> near_edge;  // 1 within `edge` of the hole or the border
 };
 

@@ -135,8 +135,7 @@ TEST(SweepRollingCircle, EqualsPaperOnGeneratedScans) {
     spec.height = static_cast<int>(32 / spacing);
     const auto scan = bench::GeneratePlate(spec);
     ASSERT_GT(scan.points.size(), 1000u);
-    ExpectSweepEqualsPaper(scan.points,
-                           boundary::EstimateTangentNormals(scan.points, 3 * spacing),
+    ExpectSweepEqualsPaper(scan.points, boundary::EstimateTangentNormals(scan.points, 3 * spacing),
                            "generated, spacing " + std::to_string(spacing));
   }
 }

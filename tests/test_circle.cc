@@ -24,8 +24,8 @@ Points2 ArcPoints(Rng& rng, const Circle2& c, int n, double arc, double start, d
   Points2 pts;
   const bool full = arc >= 2 * M_PI - 1e-12;
   for (int i = 0; i < n; ++i) {
-    const double t = random_angles ? rng.Uniform(0, arc)
-                                   : arc * i / (full ? n : std::max(n - 1, 1));
+    const double t =
+        random_angles ? rng.Uniform(0, arc) : arc * i / (full ? n : std::max(n - 1, 1));
     const double phi = start + t;
     pts.push_back(c.center + c.radius * Vec2(std::cos(phi), std::sin(phi)));
     if (sigma > 0) pts.back() += sigma * Vec2(rng.Normal(), rng.Normal());
@@ -58,8 +58,8 @@ TEST_P(CircleConformance, ExactRecoveryOnNoiseFreePointsIncludingShortArcs) {
       const Circle2 truth{Vec2(rng.Uniform(-100, 100), rng.Uniform(-100, 100)),
                           rng.Uniform(0.5, 50)};
       const int n = 3 + trial * 4;
-      const Points2 pts = ArcPoints(rng, truth, n, arc_deg * M_PI / 180,
-                                    rng.Uniform(0, 2 * M_PI), 0.0, trial % 2 == 1);
+      const Points2 pts = ArcPoints(rng, truth, n, arc_deg * M_PI / 180, rng.Uniform(0, 2 * M_PI),
+                                    0.0, trial % 2 == 1);
       const Result r = fitter().Fit(pts, Options{});
       SCOPED_TRACE("arc " + std::to_string(arc_deg) + " n " + std::to_string(n));
       ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
@@ -329,10 +329,11 @@ std::map<std::string, ErrorStats> RunTrials(double arc, int n, double sigma, int
     s.radius_bias /= s.trials;
     s.bound_center /= s.trials;
     s.bound_radius /= s.trials;
-    std::printf("  %-10s centre MSE / KCR %.3f  radius MSE / KCR %.3f  radius bias %+.2e mm"
-                " (KCR sd %.2e)  failures %d\n",
-                name.c_str(), s.center_ratio(), s.radius_ratio(), s.radius_bias,
-                std::sqrt(s.bound_radius), s.failures);
+    std::printf(
+        "  %-10s centre MSE / KCR %.3f  radius MSE / KCR %.3f  radius bias %+.2e mm"
+        " (KCR sd %.2e)  failures %d\n",
+        name.c_str(), s.center_ratio(), s.radius_ratio(), s.radius_bias, std::sqrt(s.bound_radius),
+        s.failures);
   }
   return stats;
 }

@@ -9,9 +9,9 @@
 #include <set>
 #include <thread>
 
+#include "algorithms/core/rng.h"
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/cylinder/nlopt_minimum_zone.h"
-#include "algorithms/core/rng.h"
 #include "algorithms/normals/normals.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "datasets/point_file.h"
@@ -39,7 +39,7 @@ void ExpectSameCylinder(const Cylinder& truth, const Cylinder& fit, const Vec3& 
                         const std::string& what) {
   EXPECT_LE(AxisAngle(truth.axis, fit.axis), tol.rad) << what;
   EXPECT_LE(DistanceToAxis(fit, truth.point + truth.axis.normalized() *
-                                                   truth.axis.normalized().dot(at - truth.point)),
+                                                  truth.axis.normalized().dot(at - truth.point)),
             tol.mm)
       << what;
   EXPECT_NEAR(fit.radius, truth.radius, tol.mm) << what;
@@ -109,8 +109,9 @@ TEST_P(CylinderConformance, DegenerateInputIsReported) {
   }
   with_nan[17].y() = std::nan("");
   const std::pair<const char*, const Points3*> cases[] = {
-      {"plane", &plane}, {"line", &line}, {"three points", &few}, {"nan", &with_nan},
-      {"empty", nullptr}, {"noisy plane", &noisy_plane}, {"noisy line", &noisy_line}};
+      {"plane", &plane},          {"line", &line},    {"three points", &few},
+      {"nan", &with_nan},         {"empty", nullptr}, {"noisy plane", &noisy_plane},
+      {"noisy line", &noisy_line}};
   for (const auto& [name, pts] : cases) {
     const Points3 empty;
     const Result r = fitter().Fit(pts ? *pts : empty, nullptr, Options{});
@@ -155,8 +156,7 @@ TEST_P(CylinderConformance, ThreadSafe) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllFitters, CylinderConformance,
-                         ::testing::ValuesIn(Fitters().Names()),
+INSTANTIATE_TEST_SUITE_P(AllFitters, CylinderConformance, ::testing::ValuesIn(Fitters().Names()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 TEST(CylinderRegistry, DefaultIsRegistered) {
@@ -198,8 +198,7 @@ TEST_P(CylinderNist, AgreesWithEveryReferenceFit) {
     worst_diam = std::max(worst_diam, std::fabs(2 * r.cylinder.radius - 2 * ref.c.radius));
   }
   std::cout << "NIST cylinders, " << GetParam() << ": worst angle " << worst_angle
-            << " rad, axis distance " << worst_dist << " mm, diameter " << worst_diam
-            << " mm\n";
+            << " rad, axis distance " << worst_dist << " mm, diameter " << worst_diam << " mm\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(LeastSquaresFitters, CylinderNist,
@@ -283,8 +282,8 @@ TEST(CylinderMinimumZone, RecoversAKnownZoneAndBeatsLeastSquares) {
   for (int i = 0; i < 3000; ++i) {
     const double phi = rng.Uniform(0, 2 * std::numbers::pi), z = rng.Uniform(-40, 40);
     const double off = i % 10 == 0 ? (i % 20 == 0 ? t : -t) : rng.Uniform(-t, t);
-    P.push_back(truth.point + z * a + (truth.radius + off) *
-                                          (std::cos(phi) * e1 + std::sin(phi) * e2));
+    P.push_back(truth.point + z * a +
+                (truth.radius + off) * (std::cos(phi) * e1 + std::sin(phi) * e2));
   }
   const Result mz = Fitters().Get("nlopt_minimum_zone").Fit(P, nullptr, Options{});
   ASSERT_EQ(mz.summary.termination, Termination::kConverged) << mz.summary.message;

@@ -39,8 +39,8 @@ TEST_P(FilterConformance, NanDroppedMaskSizedAndDeterministic) {
 
 TEST_P(FilterConformance, RigidMotionDoesNotChangeTheMask) {
   const auto s = SamplePlate(4, 0.2, 1.2, 0.01, 0.3, 15, 3);
-  const Isometry3 T = Eigen::Translation3d(300, -1200, 650) *
-                      Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
+  const Isometry3 T =
+      Eigen::Translation3d(300, -1200, 650) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
   Points3 moved;
   for (const auto& p : s.points) moved.push_back(T * p);
   const auto& f = filter::Filters().Get(GetParam());

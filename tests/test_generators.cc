@@ -315,9 +315,12 @@ TEST(Scenes, ParametersAreValidated) {
 // Boundary labels on the specimen's top face, recomputed from the plate's drawing: within one
 // point spacing (depth / fx) of a hole rim or of the plate's edge.
 TEST(Scenes, SpecimenBoundaryLabelsMatchTheDrawing) {
-  const auto params = ResolveParams(*FindScene("paper-specimen"),
-                                    {{"width", "320"}, {"height", "256"}, {"spacing", "0.6"},
-                                     {"noise", "0"}, {"outliers", "0"}, {"view_angle", "20"}});
+  const auto params = ResolveParams(*FindScene("paper-specimen"), {{"width", "320"},
+                                                                   {"height", "256"},
+                                                                   {"spacing", "0.6"},
+                                                                   {"noise", "0"},
+                                                                   {"outliers", "0"},
+                                                                   {"view_angle", "20"}});
   const SceneScans s = GenerateScene(BuildScene("paper-specimen", params), 4);
   const Surface& top = s.setup.part.surfaces()[5];
   ASSERT_EQ(top.name, "plate/top");

@@ -179,9 +179,9 @@ TEST(NistPlane, LeastSquaresAgreesWithEveryReferencePair) {
     ++sets;
   }
   EXPECT_EQ(sets, 30);
-  std::cout << "NIST planes: " << sets << " sets; worst normal angle " << worst_angle
-            << " rad (" << worst_angle_set << "), worst reference-point distance "
-            << worst_distance << " mm (" << worst_distance_set << ")\n";
+  std::cout << "NIST planes: " << sets << " sets; worst normal angle " << worst_angle << " rad ("
+            << worst_angle_set << "), worst reference-point distance " << worst_distance << " mm ("
+            << worst_distance_set << ")\n";
   RecordProperty("worst_angle_rad", std::to_string(worst_angle));
   RecordProperty("worst_distance_mm", std::to_string(worst_distance));
 }

@@ -11,16 +11,23 @@ namespace {
 const double kM[4][4] = {{0, 3, 5, 9}, {3, 0, 4, 7}, {5, 4, 0, 2}, {9, 7, 2, 0}};
 
 std::string Explicit(const std::string& format) {
-  std::string s = "NAME: m4\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
-                  "EDGE_WEIGHT_FORMAT: " + format + "\nEDGE_WEIGHT_SECTION\n";
+  std::string s =
+      "NAME: m4\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
+      "EDGE_WEIGHT_FORMAT: " +
+      format + "\nEDGE_WEIGHT_SECTION\n";
   auto add = [&](int i, int j) { s += std::to_string(static_cast<int>(kM[i][j])) + " "; };
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
-      if (format == "FULL_MATRIX") add(i, j);
-      else if ((format == "UPPER_ROW" || format == "LOWER_COL") && j > i) add(i, j);
-      else if ((format == "LOWER_ROW" || format == "UPPER_COL") && j < i) add(i, j);
-      else if ((format == "UPPER_DIAG_ROW" || format == "LOWER_DIAG_COL") && j >= i) add(i, j);
-      else if ((format == "LOWER_DIAG_ROW" || format == "UPPER_DIAG_COL") && j <= i) add(i, j);
+      if (format == "FULL_MATRIX")
+        add(i, j);
+      else if ((format == "UPPER_ROW" || format == "LOWER_COL") && j > i)
+        add(i, j);
+      else if ((format == "LOWER_ROW" || format == "UPPER_COL") && j < i)
+        add(i, j);
+      else if ((format == "UPPER_DIAG_ROW" || format == "LOWER_DIAG_COL") && j >= i)
+        add(i, j);
+      else if ((format == "LOWER_DIAG_ROW" || format == "UPPER_DIAG_COL") && j <= i)
+        add(i, j);
     }
     s += "\n";
   }
@@ -28,9 +35,9 @@ std::string Explicit(const std::string& format) {
 }
 
 TEST(Tsplib, EveryExplicitLayout) {
-  for (const std::string f : {"FULL_MATRIX", "UPPER_ROW", "LOWER_ROW", "UPPER_DIAG_ROW",
-                              "LOWER_DIAG_ROW", "UPPER_COL", "LOWER_COL", "UPPER_DIAG_COL",
-                              "LOWER_DIAG_COL"}) {
+  for (const std::string f :
+       {"FULL_MATRIX", "UPPER_ROW", "LOWER_ROW", "UPPER_DIAG_ROW", "LOWER_DIAG_ROW", "UPPER_COL",
+        "LOWER_COL", "UPPER_DIAG_COL", "LOWER_DIAG_COL"}) {
     const auto t = ParseTsplib(Explicit(f), f);
     ASSERT_EQ(t.instance.size(), 4) << f;
     for (int i = 0; i < 4; ++i)
@@ -47,8 +54,9 @@ TEST(Tsplib, CoordinateMetricsFollowTsplib95) {
   // ATT: r = sqrt(100 / 10) = 3.162, nint 3 < r, so 4.
   EXPECT_EQ(ParseTsplib(head3 + "ATT" + body, "a").instance(0, 2), 4);
   (void)head;
-  const std::string geo = "NAME: g\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: GEO\n"
-                          "NODE_COORD_SECTION\n1 38.24 20.42\n2 39.57 26.15\nEOF\n";
+  const std::string geo =
+      "NAME: g\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: GEO\n"
+      "NODE_COORD_SECTION\n1 38.24 20.42\n2 39.57 26.15\nEOF\n";
   // ulysses16 nodes 1 and 2: the TSPLIB GEO distance is 509.
   EXPECT_EQ(ParseTsplib(geo, "g").instance(0, 1), 509);
 }
@@ -67,35 +75,42 @@ TEST(Tsplib, MalformedFilesAreRejectedWithTheirReason) {
   ExpectError("", "empty file");
   ExpectError("NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n",
               "DIMENSION");
-  ExpectError("NAME: x\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
-              "2 1 1\n",
-              "ends after 2 of 3");
-  ExpectError("NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
-              "2 1 abc\n",
-              "found 'abc'");
-  ExpectError("NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
-              "2 1 nan\n",
-              "non-finite");
+  ExpectError(
+      "NAME: x\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
+      "2 1 1\n",
+      "ends after 2 of 3");
+  ExpectError(
+      "NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
+      "2 1 abc\n",
+      "found 'abc'");
+  ExpectError(
+      "NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
+      "2 1 nan\n",
+      "non-finite");
   ExpectError("NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_3D\nNODE_COORD_SECTION\n1 0 0\n",
               "unsupported EDGE_WEIGHT_TYPE");
-  ExpectError("NAME: x\nTYPE: ATSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
-              "EDGE_WEIGHT_SECTION\n0 1 2 0\n",
-              "not supported");
-  ExpectError("NAME: x\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: "
-              "UPPER_ROW\nEDGE_WEIGHT_SECTION\n1 2\n",
-              "file ends early");
-  ExpectError("NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: "
-              "FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n2 0\n",
-              "not symmetric");
-  ExpectError("NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
-              "1 1 1\n",
-              "appears twice");
+  ExpectError(
+      "NAME: x\nTYPE: ATSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
+      "EDGE_WEIGHT_SECTION\n0 1 2 0\n",
+      "not supported");
+  ExpectError(
+      "NAME: x\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: "
+      "UPPER_ROW\nEDGE_WEIGHT_SECTION\n1 2\n",
+      "file ends early");
+  ExpectError(
+      "NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: "
+      "FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n2 0\n",
+      "not symmetric");
+  ExpectError(
+      "NAME: x\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n"
+      "1 1 1\n",
+      "appears twice");
   ExpectError("this is not a tsp file\n", "expected 'KEY : VALUE'");
 }
 
 TEST(Tsplib, TourFiles) {
-  const auto t = ParseTsplibTour("NAME: t\nTYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n3\n2\n-1\n",
-                                 "t");
+  const auto t =
+      ParseTsplibTour("NAME: t\nTYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n3\n2\n-1\n", "t");
   EXPECT_EQ(t, (std::vector<int>{0, 2, 1}));
   EXPECT_THROW(ParseTsplibTour("NAME: t\nDIMENSION: 3\nTOUR_SECTION\n1\n3\n", "t"), FormatError);
   EXPECT_THROW(ParseTsplibTour("NAME: t\nDIMENSION: 3\nTOUR_SECTION\n1\n3\n3\n-1\n", "t"),

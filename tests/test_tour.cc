@@ -137,8 +137,7 @@ TEST_P(TourConformance, InvalidProblemIsReportedNotCrashed) {
   EXPECT_EQ(r.summary.termination, Termination::kInvalidInput);
   EXPECT_FALSE(r.summary.message.empty());
   Problem empty;
-  EXPECT_EQ(solver().Solve(empty, Repeatable()).summary.termination,
-            Termination::kInvalidInput);
+  EXPECT_EQ(solver().Solve(empty, Repeatable()).summary.termination, Termination::kInvalidInput);
   Options bad = Repeatable();
   bad.time_limit = std::nan("");
   EXPECT_EQ(solver().Solve(RandomProblem(5, 1, false), bad).summary.termination,
@@ -202,7 +201,9 @@ Problem Tsplib(const std::string& name) {
 
 struct ExactCase {
   std::string instance, method;
-  friend void PrintTo(const ExactCase& c, std::ostream* os) { *os << c.instance << "/" << c.method; }
+  friend void PrintTo(const ExactCase& c, std::ostream* os) {
+    *os << c.instance << "/" << c.method;
+  }
 };
 
 class TsplibOptimum : public ::testing::TestWithParam<ExactCase> {};

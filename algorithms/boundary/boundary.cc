@@ -61,8 +61,10 @@ Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<in
     m.labelled += l;
     m.true_positive += d && l;
   }
-  if (m.detected > 0) m.precision = static_cast<double>(m.true_positive) / static_cast<double>(m.detected);
-  if (m.labelled > 0) m.recall = static_cast<double>(m.true_positive) / static_cast<double>(m.labelled);
+  if (m.detected > 0)
+    m.precision = static_cast<double>(m.true_positive) / static_cast<double>(m.detected);
+  if (m.labelled > 0)
+    m.recall = static_cast<double>(m.true_positive) / static_cast<double>(m.labelled);
   if (m.precision + m.recall > 0) m.f1 = 2 * m.precision * m.recall / (m.precision + m.recall);
   return m;
 }

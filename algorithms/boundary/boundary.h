@@ -21,12 +21,12 @@
 namespace castbench::boundary {
 
 struct Options {
-  double alpha = 1.0;                     // rolling-circle radius, mm (paper: 1 mm)
-  int threads = 0;                        // 0: hardware concurrency; results do not depend on it
+  double alpha = 1.0;  // rolling-circle radius, mm (paper: 1 mm)
+  int threads = 0;     // 0: hardware concurrency; results do not depend on it
   double pcl_angle_threshold = 1.5707963267948966;  // rad; PCL's default pi/2
-  int pcl_k = 30;                         // pcl_angle: neighbours
-  double tile = 10;                       // cgal_alpha_shape: tile edge, mm
-  double tile_normal_deg = 30;            // cgal_alpha_shape: normal cone of one projection
+  int pcl_k = 30;                                   // pcl_angle: neighbours
+  double tile = 10;                                 // cgal_alpha_shape: tile edge, mm
+  double tile_normal_deg = 30;  // cgal_alpha_shape: normal cone of one projection
   bool IsValid(std::string* why) const;
 };
 

@@ -40,8 +40,8 @@ Result CgalAlphaShape::Detect(const Points3& P, const Normals3& N, const Options
   std::map<std::tuple<long, long, long>, std::vector<int>> tiles;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Vec3 t = (P[i] - lo) / T;
-    tiles[{static_cast<long>(t.x()), static_cast<long>(t.y()), static_cast<long>(t.z())}]
-        .push_back(static_cast<int>(i));
+    tiles[{static_cast<long>(t.x()), static_cast<long>(t.y()), static_cast<long>(t.z())}].push_back(
+        static_cast<int>(i));
   }
   std::vector<const std::vector<int>*> list;
   for (const auto& [key, members] : tiles) list.push_back(&members);
@@ -101,7 +101,8 @@ Result CgalAlphaShape::Detect(const Points3& P, const Normals3& N, const Options
           if (cls == AlphaShape::SINGULAR) {
             auto ec = shape.incident_edges(vit), end = ec;
             if (ec != nullptr) do {
-                if (!shape.is_infinite(ec) && shape.classify(*ec) != AlphaShape::EXTERIOR) on = true;
+                if (!shape.is_infinite(ec) && shape.classify(*ec) != AlphaShape::EXTERIOR)
+                  on = true;
               } while (!on && ++ec != end);
           }
           r.boundary[static_cast<std::size_t>(j)] = on ? 1 : 0;

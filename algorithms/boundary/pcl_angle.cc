@@ -30,7 +30,8 @@ Result PclAngle::Detect(const Points3& P, const Normals3& N, const Options& opti
   pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary> est;
   est.setInputCloud(cloud);
   est.setInputNormals(normals);
-  est.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  est.setSearchMethod(
+      pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
   est.setKSearch(std::min<int>(options.pcl_k, static_cast<int>(P.size())));
   est.setAngleThreshold(static_cast<float>(options.pcl_angle_threshold));
   pcl::PointCloud<pcl::Boundary> out;

@@ -56,7 +56,7 @@ Result SweepRollingCircle::Detect(const Points3& P, const Normals3& N,
   if (!CheckInput(P, N, options, &r)) return r;
   r.boundary.assign(P.size(), 0);
   const double a = options.alpha;
-  const double pre_r = a / 2;   // prefilter box: every point in it is within 0.87 alpha
+  const double pre_r = a / 2;  // prefilter box: every point in it is within 0.87 alpha
   const spatial::Grid grid(P, a / 2);
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {

@@ -18,7 +18,7 @@ struct Circle3 {
 };
 
 struct Result3 {
-  Circle3 circle;  // valid iff IsUsable(summary.termination)
+  Circle3 circle;   // valid iff IsUsable(summary.termination)
   Summary summary;  // rms: 3D distance sqrt(h² + (ρ - r)²) from each point to the circle
 };
 

@@ -37,16 +37,15 @@ Result Failure(Termination t, std::string message) {
   return r;
 }
 
-bool CheckInput(const Points2& points, const Options& options, Normalized* out,
-                Result* failed) {
+bool CheckInput(const Points2& points, const Options& options, Normalized* out, Result* failed) {
   std::string why;
   if (!options.IsValid(&why)) {
     *failed = Failure(Termination::kInvalidInput, why);
     return false;
   }
   if (!AllFinite(points)) {
-    *failed = Failure(Termination::kInvalidInput,
-                      "a point has a coordinate that is NaN or infinite");
+    *failed =
+        Failure(Termination::kInvalidInput, "a point has a coordinate that is NaN or infinite");
     return false;
   }
   const std::size_t n = points.size();
@@ -97,8 +96,8 @@ double RmsDistance(const Points2& points, const Circle2& circle) {
   return std::sqrt(s / static_cast<double>(points.size()));
 }
 
-Result FromAlgebraic(const Eigen::Vector4d& abcd, const Normalized& frame,
-                     const Points2& original, int iterations) {
+Result FromAlgebraic(const Eigen::Vector4d& abcd, const Normalized& frame, const Points2& original,
+                     int iterations) {
   const double a = abcd[0], b = abcd[1], c = abcd[2], d = abcd[3];
   // In the normalised frame the points have unit rms radius about the origin, so a circle
   // through them has |B|, |C| ~ |A| and a line has A ~ 0 relative to (B, C).

@@ -17,11 +17,11 @@ struct Circle2 {
 };
 
 struct Options {
-  int max_iterations = 100;         // geometric: Levenberg-Marquardt iterations
-  double tolerance = 1e-12;         // geometric: relative cost / step tolerance
-  std::uint64_t seed = 0;           // ransac draws from Rng(DeriveSeed(seed, "circle_ransac"))
-  double ransac_threshold = 0.1;    // mm: a point this close to a circle is an inlier
-  int ransac_max_trials = 1000;     // cap on minimal samples
+  int max_iterations = 100;          // geometric: Levenberg-Marquardt iterations
+  double tolerance = 1e-12;          // geometric: relative cost / step tolerance
+  std::uint64_t seed = 0;            // ransac draws from Rng(DeriveSeed(seed, "circle_ransac"))
+  double ransac_threshold = 0.1;     // mm: a point this close to a circle is an inlier
+  int ransac_max_trials = 1000;      // cap on minimal samples
   double ransac_confidence = 0.999;  // adaptive stop: P(at least one all-inlier sample)
   bool IsValid(std::string* why) const;
 };
@@ -68,8 +68,8 @@ bool CheckInput(const Points2& points, const Options& options, Normalized* norma
 // A result from an algebraic circle (A (x²+y²) + B x + C y + D = 0, in the normalised frame):
 // kDegenerate if it is a line (A = 0 to working precision), else the circle in the original
 // frame with its rms.
-Result FromAlgebraic(const Eigen::Vector4d& abcd, const Normalized& frame,
-                     const Points2& original, int iterations);
+Result FromAlgebraic(const Eigen::Vector4d& abcd, const Normalized& frame, const Points2& original,
+                     int iterations);
 
 double RmsDistance(const Points2& points, const Circle2& circle);
 

@@ -8,8 +8,8 @@ namespace castbench::circle {
 
 KcrBound CircleKcr(const Points2& points, const Circle2& truth, double sigma) {
   KcrBound k;
-  if (!(sigma >= 0) || !std::isfinite(sigma) || !truth.center.allFinite() ||
-      !(truth.radius > 0) || !AllFinite(points)) {
+  if (!(sigma >= 0) || !std::isfinite(sigma) || !truth.center.allFinite() || !(truth.radius > 0) ||
+      !AllFinite(points)) {
     k.message = "sigma, the circle and the points must be finite, sigma >= 0 and radius > 0";
     return k;
   }
@@ -34,8 +34,8 @@ KcrBound CircleKcr(const Points2& points, const Circle2& truth, double sigma) {
     k.message = "the points' directions from the centre do not determine the circle";
     return k;
   }
-  const Eigen::Matrix3d inv = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() *
-                              eig.eigenvectors().transpose();
+  const Eigen::Matrix3d inv =
+      eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
   k.covariance = sigma * sigma * inv;
   k.center_mse = k.covariance(0, 0) + k.covariance(1, 1);
   k.radius_variance = k.covariance(2, 2);

@@ -10,7 +10,8 @@ std::uint64_t DeriveSeed(std::uint64_t seed, std::string_view name, std::uint64_
     h ^= c;
     h *= 0x100000001b3ULL;
   }
-  return Mix64(Mix64(seed) ^ Mix64(h + 0x632be59bd9b4e019ULL) ^ Mix64(index * 0xd1b54a32d192ed03ULL));
+  return Mix64(Mix64(seed) ^ Mix64(h + 0x632be59bd9b4e019ULL) ^
+               Mix64(index * 0xd1b54a32d192ed03ULL));
 }
 
 namespace {

@@ -26,10 +26,10 @@ class Rng {
   explicit Rng(std::uint64_t seed);
 
   std::uint64_t NextU64();
-  double Uniform();                       // [0, 1), 53 random bits
-  double Uniform(double lo, double hi);   // [lo, hi)
-  std::uint64_t Below(std::uint64_t n);   // [0, n), unbiased; n > 0
-  double Normal();                        // standard normal (Marsaglia polar method)
+  double Uniform();                      // [0, 1), 53 random bits
+  double Uniform(double lo, double hi);  // [lo, hi)
+  std::uint64_t Below(std::uint64_t n);  // [0, n), unbiased; n > 0
+  double Normal();                       // standard normal (Marsaglia polar method)
   double Normal(double mean, double sigma) { return mean + sigma * Normal(); }
 
  private:

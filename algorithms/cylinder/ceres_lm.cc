@@ -40,12 +40,12 @@ class AllPointsCost : public ceres::CostFunction {
     set_num_residuals(static_cast<int>(X->size()));
     mutable_parameter_block_sizes()->push_back(5);
   }
-  bool Evaluate(double const* const* params, double* residuals,
-                double** jacobians) const override {
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
     const double* th = params[0];
     double* J = (jacobians && jacobians[0]) ? jacobians[0] : nullptr;
     const std::size_t n = X_->size();
-    for (std::size_t i = 0; i < n; ++i) residuals[i] = PointResidual((*X_)[i], th, J ? J + 5 * i : nullptr);
+    for (std::size_t i = 0; i < n; ++i)
+      residuals[i] = PointResidual((*X_)[i], th, J ? J + 5 * i : nullptr);
     return true;
   }
 
@@ -56,8 +56,7 @@ class AllPointsCost : public ceres::CostFunction {
 class OnePointCost : public ceres::SizedCostFunction<1, 5> {
  public:
   explicit OnePointCost(const Vec3& x) : x_(x) {}
-  bool Evaluate(double const* const* params, double* residuals,
-                double** jacobians) const override {
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
     double* J = (jacobians && jacobians[0]) ? jacobians[0] : nullptr;
     residuals[0] = PointResidual(x_, params[0], J);
     return true;
@@ -93,9 +92,10 @@ Result CeresLm::Fit(const Points3& P, const Normals3* N, const Options& options)
     problem.AddResidualBlock(new AllPointsCost(&X), nullptr, th);
   } else {
     for (const auto& x : X) {
-      ceres::LossFunction* lf = loss == Loss::kHuber
-                                    ? static_cast<ceres::LossFunction*>(new ceres::HuberLoss(options.loss_scale))
-                                    : new ceres::CauchyLoss(options.loss_scale);
+      ceres::LossFunction* lf =
+          loss == Loss::kHuber
+              ? static_cast<ceres::LossFunction*>(new ceres::HuberLoss(options.loss_scale))
+              : new ceres::CauchyLoss(options.loss_scale);
       problem.AddResidualBlock(new OnePointCost(x), lf, th);
     }
   }
@@ -119,7 +119,7 @@ Result CeresLm::Fit(const Points3& P, const Normals3* N, const Options& options)
     return r;
   }
   r.summary.termination = sum.termination_type == ceres::CONVERGENCE ? Termination::kConverged
-                                                                    : Termination::kMaxIterations;
+                                                                     : Termination::kMaxIterations;
   if (sum.termination_type != ceres::CONVERGENCE) r.summary.message = sum.message;
   const Vec3 u = Vec3(th[2], th[3], 1.0).normalized();
   r.cylinder.point = Rm.transpose() * Vec3(th[0], th[1], 0.0) + start.point;

@@ -23,8 +23,8 @@ using PointWithNormal = std::pair<Kernel::Point_3, Kernel::Vector_3>;
 using PwnVector = std::vector<PointWithNormal>;
 using PointMap = CGAL::First_of_pair_property_map<PointWithNormal>;
 using NormalMap = CGAL::Second_of_pair_property_map<PointWithNormal>;
-using Traits = CGAL::Shape_detection::Efficient_RANSAC_traits<Kernel, PwnVector, PointMap,
-                                                              NormalMap>;
+using Traits =
+    CGAL::Shape_detection::Efficient_RANSAC_traits<Kernel, PwnVector, PointMap, NormalMap>;
 using EfficientRansac = CGAL::Shape_detection::Efficient_RANSAC<Traits>;
 using CgalCylinder = CGAL::Shape_detection::Cylinder<Traits>;
 

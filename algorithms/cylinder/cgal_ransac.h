@@ -5,8 +5,9 @@
 // assigned points is returned. CGAL does not refit a detected cylinder by least squares: its
 // axis and radius come from the best minimal sample, so its accuracy follows the normals.
 // CGAL draws from its default random generator (thread-local); it is reseeded from
-// options.seed on every call so that runs repeat. Normals: the given ones, else PCA (algorithms/normals).
-// Measured: ~100-1000x the Cramer-Rao bound (suite cylinder_arcs), 0.5-1.8 deg on Table 2.
+// options.seed on every call so that runs repeat. Normals: the given ones, else PCA
+// (algorithms/normals). Measured: ~100-1000x the Cramer-Rao bound (suite cylinder_arcs), 0.5-1.8
+// deg on Table 2.
 #pragma once
 
 #include "algorithms/cylinder/fitter.h"

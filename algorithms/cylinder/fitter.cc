@@ -78,8 +78,8 @@ bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int
   if (N != nullptr) {
     if (N->size() != P.size()) {
       failed->summary.termination = Termination::kInvalidInput;
-      failed->summary.message = "normals: " + std::to_string(N->size()) + " for " +
-                                std::to_string(P.size()) + " points";
+      failed->summary.message =
+          "normals: " + std::to_string(N->size()) + " for " + std::to_string(P.size()) + " points";
       return false;
     }
     if (!AllFinite(*N)) {
@@ -125,8 +125,8 @@ void Finish(const Points3& P, const Points3& used, const Options& options, Resul
     return;
   }
   Cylinder& c = r->cylinder;
-  const bool finite = c.point.allFinite() && c.axis.allFinite() && std::isfinite(c.radius) &&
-                      c.axis.norm() > 0;
+  const bool finite =
+      c.point.allFinite() && c.axis.allFinite() && std::isfinite(c.radius) && c.axis.norm() > 0;
   if (!finite || !(c.radius > 0)) {
     r->summary.termination = Termination::kFailed;
     r->summary.message = "the fit produced a non-finite or non-positive cylinder";
@@ -164,9 +164,9 @@ void Finish(const Points3& P, const Points3& used, const Options& options, Resul
     const double med_plane = median(plane), med_cyl = median(cyl);
     if (med_plane <= 1.2 * med_cyl) {
       r->summary.termination = Termination::kDegenerate;
-      r->summary.message = "the cylinder fits the points no better than a plane (median plane residual " +
-                           std::to_string(med_plane) + " mm, cylinder " +
-                           std::to_string(med_cyl) + " mm)";
+      r->summary.message =
+          "the cylinder fits the points no better than a plane (median plane residual " +
+          std::to_string(med_plane) + " mm, cylinder " + std::to_string(med_cyl) + " mm)";
       r->cylinder = Cylinder{};
       return;
     }

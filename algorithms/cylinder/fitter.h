@@ -31,10 +31,10 @@ struct Cylinder {
 enum class Loss { kNone, kHuber, kCauchy };
 
 struct Options {
-  int max_iterations = 100;       // iterations of the iterative refinements
-  double tolerance = 1e-12;       // relative step / cost tolerance of the refinements
-  std::uint64_t seed = 0;         // randomised steps (subsamples, RANSAC) derive from this
-  int normals_k = 16;             // neighbours of the PCA normal estimate (when N is null)
+  int max_iterations = 100;  // iterations of the iterative refinements
+  double tolerance = 1e-12;  // relative step / cost tolerance of the refinements
+  std::uint64_t seed = 0;    // randomised steps (subsamples, RANSAC) derive from this
+  int normals_k = 16;        // neighbours of the PCA normal estimate (when N is null)
   // RANSAC (pcl_ransac, cgal_ransac): inlier band half-width in mm, and the radius range.
   double inlier_threshold = 0.25;
   double min_radius = 0.5, max_radius = 5000;

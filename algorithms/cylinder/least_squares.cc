@@ -402,9 +402,9 @@ RefineReport RefineLeastSquares(const Points3& P, const std::vector<int>* idx,
         R = R2;
         accepted = true;
         lambda = std::max(lambda * 0.1, 1e-12);
-        const double step = (std::fabs(delta(0)) + std::fabs(delta(1)) + std::fabs(delta(4))) /
-                                (1 + std::fabs(R)) +
-                            std::fabs(delta(2)) + std::fabs(delta(3));
+        const double step =
+            (std::fabs(delta(0)) + std::fabs(delta(1)) + std::fabs(delta(4))) / (1 + std::fabs(R)) +
+            std::fabs(delta(2)) + std::fabs(delta(3));
         if (step <= options.tolerance) {
           rep.termination = Termination::kConverged;
           cost = cost2;

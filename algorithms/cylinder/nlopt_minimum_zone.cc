@@ -34,9 +34,9 @@ inline double AxisDistance(const Vec3& x, const double* th, double* g) {
 }
 
 struct ZoneData {
-  const Points3* X;          // points in the frame
-  std::vector<int> active;   // indices into X
-  double scale;              // a and b are optimised as a * scale, b * scale (mm)
+  const Points3* X;         // points in the frame
+  std::vector<int> active;  // indices into X
+  double scale;             // a and b are optimised as a * scale, b * scale (mm)
 };
 
 // Parameters u = (x0, y0, a*L, b*L, r, t). Constraints, two per active point:
@@ -122,7 +122,8 @@ Result NloptMinimumZone::Fit(const Points3& P, const Normals3* N, const Options&
     auto by_dev = [&](int a, int b) { return rho[a] > rho[b]; };
     const std::size_t kk = std::min<std::size_t>(static_cast<std::size_t>(k), order.size());
     int added = 0;
-    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kk), order.end(), by_dev);
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kk), order.end(),
+                      by_dev);
     for (std::size_t j = 0; j < kk; ++j) {
       const int i = order[j];
       if (in[i] || (only_violators && rho[i] - mid <= t)) continue;
@@ -187,7 +188,7 @@ Result NloptMinimumZone::Fit(const Points3& P, const Normals3* N, const Options&
       r.summary.termination = Termination::kConverged;
       break;
     }
-    u[5] = t;  // a feasible start for the next round
+    u[5] = t;                                       // a feasible start for the next round
     if (add_extremes(x[4], x[5], 32, true) == 0) {  // violators of the solved band
       r.summary.termination = Termination::kConverged;
       break;

@@ -9,8 +9,7 @@
 
 namespace castbench::cylinder {
 
-Result PaperGaussNewton::Fit(const Points3& P, const Normals3* N,
-                             const Options& options) const {
+Result PaperGaussNewton::Fit(const Points3& P, const Normals3* N, const Options& options) const {
   Result r;
   Stopwatch watch;
   if (!CheckInput(P, N, options, 6, &r)) return r;
@@ -75,7 +74,7 @@ Result PaperGaussNewton::Fit(const Points3& P, const Normals3* N,
       // only for |(a, b, c)| = 1, and a free scale would let the solution shrink the axis.
       const Vec3 g = -s * w / rad;
       row.segment<3>(3) = g - a * a.dot(g);
-      row(6) = -1 - f0 / rad;               // df/dr
+      row(6) = -1 - f0 / rad;  // df/dr
       AtA.selfadjointView<Eigen::Lower>().rankUpdate(row);
       AtY -= row * f0;
     }
@@ -104,8 +103,8 @@ Result PaperGaussNewton::Fit(const Points3& P, const Normals3* N,
       r.summary.message = "the iteration diverged";
       return r;
     }
-    const double step = X.head<3>().norm() / (1 + rad) + X.segment<3>(3).norm() +
-                        std::fabs(X(6)) / (1 + rad);
+    const double step =
+        X.head<3>().norm() / (1 + rad) + X.segment<3>(3).norm() + std::fabs(X(6)) / (1 + rad);
     if (step <= options.tolerance) {
       r.summary.termination = Termination::kConverged;
       ++it;

@@ -48,8 +48,7 @@ bool Rounds(const Points3& P, const Options& options, Cylinder* c, RefineReport*
 
 }  // namespace
 
-Result RobustLeastSquares::Fit(const Points3& P, const Normals3* N,
-                               const Options& options) const {
+Result RobustLeastSquares::Fit(const Points3& P, const Normals3* N, const Options& options) const {
   Result r;
   Stopwatch watch;
   if (!CheckInput(P, N, options, 6, &r)) return r;

@@ -149,8 +149,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>
       const double hn = n.dot(d);
       const double rho = (d - hn * n).norm();
       if (std::abs(hn) <= slab) {
-        if (rho < disc) ++inside;
-        else if (rho > ann_in && rho < ann_out) annulus.push_back(P[j]);
+        if (rho < disc)
+          ++inside;
+        else if (rho > ann_in && rho < ann_out)
+          annulus.push_back(P[j]);
       }
       if (rho < r && std::abs(hn) > slab) through.emplace_back(hn, P[j]);
       return true;
@@ -194,11 +196,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>
     hole.axis = axis;
     hole.spacing = std::sqrt(area_out / static_cast<double>(annulus.size()));
     hole.diameter_uncorrected = 2 * f2.circle.radius;
-    const double f = options.bias_fraction >= 0
-                         ? options.bias_fraction
-                         : options.boundary == "pcl_angle"
-                               ? kBiasPclAngle
-                               : kBiasA + kBiasB * hole.spacing / options.boundary_options.alpha;
+    const double f = options.bias_fraction >= 0 ? options.bias_fraction
+                     : options.boundary == "pcl_angle"
+                         ? kBiasPclAngle
+                         : kBiasA + kBiasB * hole.spacing / options.boundary_options.alpha;
     hole.diameter = hole.diameter_uncorrected - (options.correct_bias ? 2 * f * hole.spacing : 0);
     hole.rms = f2.summary.rms;
     hole.coverage = coverage;
@@ -269,12 +270,11 @@ Result DetectHoles(const Points3& points, const Options& options) {
     if (r.summary.boundary_points == 0)
       r.summary.message = "no boundary points";
     else
-      r.summary.message =
-          "no hole: " + std::to_string(r.summary.rims) + " rims, rejected " +
-          std::to_string(r.summary.rejected_small) + " small, " +
-          std::to_string(r.summary.rejected_fit) + " not circular, " +
-          std::to_string(r.summary.rejected_open) + " open, " +
-          std::to_string(r.summary.rejected_material) + " without material around";
+      r.summary.message = "no hole: " + std::to_string(r.summary.rims) + " rims, rejected " +
+                          std::to_string(r.summary.rejected_small) + " small, " +
+                          std::to_string(r.summary.rejected_fit) + " not circular, " +
+                          std::to_string(r.summary.rejected_open) + " open, " +
+                          std::to_string(r.summary.rejected_material) + " without material around";
   }
   return r;
 }

@@ -66,9 +66,9 @@ struct Hole {
   Vec3 axis = Vec3::UnitZ();   // unit, out of the material
   double diameter = 0;         // bias-corrected
   double diameter_uncorrected = 0;
-  double rms = 0;              // rim points' radial RMS about the fitted circle (mm)
-  double spacing = 0;          // local spacing h_local (mm)
-  double coverage = 0;         // fraction of angular bins occupied
+  double rms = 0;                // rim points' radial RMS about the fitted circle (mm)
+  double spacing = 0;            // local spacing h_local (mm)
+  double coverage = 0;           // fraction of angular bins occupied
   std::vector<std::size_t> rim;  // indices (into the input cloud) of the rim points
 };
 

@@ -12,16 +12,16 @@
 namespace castbench::plane {
 
 struct Plane {
-  Vec3 point = Vec3::Zero();   // a point on the plane (the centroid of the points fitted)
-  Vec3 normal = Vec3::UnitZ(); // unit normal; its sign is fixed by SignConvention()
+  Vec3 point = Vec3::Zero();    // a point on the plane (the centroid of the points fitted)
+  Vec3 normal = Vec3::UnitZ();  // unit normal; its sign is fixed by SignConvention()
 
   double SignedDistance(const Vec3& p) const { return normal.dot(p - point); }
 };
 
 struct Options {
-  std::uint64_t seed = 0;          // ransac draws from Rng(DeriveSeed(seed, "plane_ransac"))
-  double ransac_threshold = 0.1;   // mm: a point within this distance of a plane is an inlier
-  int ransac_max_trials = 1000;    // cap on minimal samples
+  std::uint64_t seed = 0;            // ransac draws from Rng(DeriveSeed(seed, "plane_ransac"))
+  double ransac_threshold = 0.1;     // mm: a point within this distance of a plane is an inlier
+  int ransac_max_trials = 1000;      // cap on minimal samples
   double ransac_confidence = 0.999;  // adaptive stop: P(at least one all-inlier sample)
   bool IsValid(std::string* why) const;
 };

@@ -11,7 +11,8 @@ namespace castbench::plane {
 const Registry<Fitter>& Fitters() {
   static const Registry<Fitter> registry = [] {
     Registry<Fitter> r("plane");
-    r.Add("least_squares", "orthogonal least squares: centroid + least singular vector of the centred points",
+    r.Add("least_squares",
+          "orthogonal least squares: centroid + least singular vector of the centred points",
           std::make_unique<LeastSquares>());
     r.Add("ransac", "RANSAC on point triples (seeded, threshold), least-squares refit on inliers",
           std::make_unique<Ransac>());

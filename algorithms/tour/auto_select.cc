@@ -14,12 +14,12 @@ Result AutoSelect::Solve(const Problem& problem, const Options& options) const {
   const auto& solvers = Solvers();
   if (n <= kHeldKarpMax) {
     r = solvers.Get("held_karp").Solve(problem, options);
-    r.summary.message = "auto: held_karp (n = " + std::to_string(n) + " <= " +
-                        std::to_string(kHeldKarpMax) + ")";
+    r.summary.message =
+        "auto: held_karp (n = " + std::to_string(n) + " <= " + std::to_string(kHeldKarpMax) + ")";
   } else if (n <= kBranchBoundMax) {
     r = solvers.Get("branch_bound").Solve(problem, options);
-    r.summary.message = "auto: branch_bound (n = " + std::to_string(n) + " <= " +
-                        std::to_string(kBranchBoundMax) + ")";
+    r.summary.message = "auto: branch_bound (n = " + std::to_string(n) +
+                        " <= " + std::to_string(kBranchBoundMax) + ")";
     if (!r.summary.optimal) {
       Options ls = options;
       ls.time_limit = options.time_limit > 0 ? std::max(0.1, options.time_limit * 0.5) : 2.0;

@@ -591,8 +591,7 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     r.summary.iterations = sol.nodes;
   } else {
     const DummyReduction red = ReduceOpenPathToTour(problem);
-    Search search(red.instance, {{n, s, true}}, options.seed, deadline,
-                  options.max_iterations);
+    Search search(red.instance, {{n, s, true}}, options.seed, deadline, options.max_iterations);
     TourSolution sol = search.Run(n);
     r.order = PathFromDummyTour(problem, sol.tour);
     r.summary.optimal = sol.optimal;
@@ -605,7 +604,8 @@ Result BranchBound::Solve(const Problem& problem, const Options& options) const 
     r.summary.termination = Termination::kOptimal;
     r.summary.lower_bound = r.length;
   } else {
-    const bool capped = options.max_iterations >= 0 && r.summary.iterations >= options.max_iterations;
+    const bool capped =
+        options.max_iterations >= 0 && r.summary.iterations >= options.max_iterations;
     r.summary.termination = capped ? Termination::kMaxIterations : Termination::kTimeLimit;
     r.summary.lower_bound = std::min(r.summary.lower_bound, r.length);
     r.summary.message = capped ? "node budget (max_iterations) reached before optimality was proven"

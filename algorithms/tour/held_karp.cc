@@ -1,16 +1,16 @@
 #include "algorithms/tour/held_karp.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
-#include <limits>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <new>
-
-#include <sys/mman.h>
 
 #include "algorithms/core/timer.h"
 
@@ -30,7 +30,8 @@ class Table {
     if (bytes < kHugeFrom) {
       data_ = static_cast<double*>(std::malloc(std::max<std::size_t>(bytes, 1)));
     } else {
-      data_ = static_cast<double*>(std::aligned_alloc(kAlign, (bytes + kAlign - 1) / kAlign * kAlign));
+      data_ =
+          static_cast<double*>(std::aligned_alloc(kAlign, (bytes + kAlign - 1) / kAlign * kAlign));
 #ifdef MADV_HUGEPAGE
       if (data_ != nullptr) madvise(data_, bytes, MADV_HUGEPAGE);  // advice only
 #endif

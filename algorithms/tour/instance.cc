@@ -8,12 +8,18 @@ namespace castbench::tour {
 
 const char* ToString(Metric m) {
   switch (m) {
-    case Metric::kExplicit: return "EXPLICIT";
-    case Metric::kEuclidean: return "EUCLIDEAN";
-    case Metric::kEuc2d: return "EUC_2D";
-    case Metric::kCeil2d: return "CEIL_2D";
-    case Metric::kAtt: return "ATT";
-    case Metric::kGeo: return "GEO";
+    case Metric::kExplicit:
+      return "EXPLICIT";
+    case Metric::kEuclidean:
+      return "EUCLIDEAN";
+    case Metric::kEuc2d:
+      return "EUC_2D";
+    case Metric::kCeil2d:
+      return "CEIL_2D";
+    case Metric::kAtt:
+      return "ATT";
+    case Metric::kGeo:
+      return "GEO";
   }
   return "?";
 }
@@ -45,12 +51,12 @@ Instance Instance::FromMatrix(std::vector<double> matrix, int n, std::string nam
       const double a = matrix[static_cast<std::size_t>(i) * n + j];
       const double b = matrix[static_cast<std::size_t>(j) * n + i];
       if (!std::isfinite(a) || a < 0) {
-        throw std::invalid_argument("distance (" + std::to_string(i) + ", " +
-                                    std::to_string(j) + ") is negative or not finite");
+        throw std::invalid_argument("distance (" + std::to_string(i) + ", " + std::to_string(j) +
+                                    ") is negative or not finite");
       }
       if (a != b) {
-        throw std::invalid_argument("distance matrix is not symmetric at (" +
-                                    std::to_string(i) + ", " + std::to_string(j) + ")");
+        throw std::invalid_argument("distance matrix is not symmetric at (" + std::to_string(i) +
+                                    ", " + std::to_string(j) + ")");
       }
       if (a != std::floor(a)) inst.integral_matrix_ = false;
     }

@@ -47,7 +47,6 @@ class Solver {
 const Registry<Solver>& Solvers();
 
 // Validates problem and options; on failure fills a Result with kInvalidInput.
-bool CheckInput(const Problem& problem, const Options& options, const char* method,
-                Result* failed);
+bool CheckInput(const Problem& problem, const Options& options, const char* method, Result* failed);
 
 }  // namespace castbench::tour
