@@ -14,4 +14,5 @@ mkdir -p "$OUT"
 "$BIN" report tour --records "$OUT/tour_comparison.jsonl" "$OUT/tsplib.jsonl" --out "$OUT"
 "$BIN" evaluate --suite cylinder_arcs --out "$OUT" --quiet
 "$BIN" report cylinder --records "$OUT/cylinder_arcs.jsonl" --out "$OUT"
-echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md and $OUT/cylinder_arcs.md"
+"$BIN" evaluate --suite holes --out "$OUT" --quiet
+echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md, $OUT/cylinder_arcs.md and the records ($OUT/*.jsonl)"
