@@ -14,8 +14,8 @@ Result AutoSelect::Solve(const Problem& problem, const Options& options) const {
   const auto& solvers = Solvers();
   if (n <= kHeldKarpMax) {
     r = solvers.Get("held_karp").Solve(problem, options);
-    r.summary.message =
-        "auto: held_karp (n = " + std::to_string(n) + " <= " + std::to_string(kHeldKarpMax) + ")";
+    r.summary.message = "auto: held_karp (n = " + std::to_string(n) +
+                        " <= " + std::to_string(kHeldKarpMax) + "); " + r.summary.message;
   } else if (n <= kBranchBoundMax) {
     r = solvers.Get("branch_bound").Solve(problem, options);
     r.summary.message = "auto: branch_bound (n = " + std::to_string(n) +

@@ -152,6 +152,12 @@ Result HeldKarp::Solve(const Problem& problem, const Options& options) const {
   r.summary.optimal = true;
   r.summary.lower_bound = r.length;
   r.summary.iterations = static_cast<long long>(std::ldexp(1.0, m));
+  {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "table of 2^%d x %d doubles = %.1f MB", m, m,
+                  bytes / (1024.0 * 1024.0));
+    r.summary.message = buf;
+  }
   r.summary.seconds = watch.Seconds();
   return r;
 }
