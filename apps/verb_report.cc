@@ -17,6 +17,23 @@ struct ReportArgs {
   std::vector<std::string> records;
 };
 
+// Every --records file, concatenated; a missing file or none given is a usage error.
+std::vector<bench::Record> LoadRecords(const ReportArgs& a) {
+  if (a.records.empty()) throw UsageError("report " + a.kind + " needs --records FILE.jsonl");
+  std::vector<bench::Record> recs;
+  for (const auto& f : a.records) {
+    if (!std::filesystem::exists(f)) throw UsageError(f + ": no such records file");
+    auto r = bench::ReadRecords(f);
+    recs.insert(recs.end(), r.begin(), r.end());
+  }
+  return recs;
+}
+
+std::string OutputPath(const ReportArgs& a, const std::string& file) {
+  std::filesystem::create_directories(a.out);
+  return a.out + "/" + file;
+}
+
 void RunReport(const ReportArgs& a) {
   if (a.kind == "paper") {
     const std::string path = reports::WritePaperReport(a.out);
@@ -24,15 +41,8 @@ void RunReport(const ReportArgs& a) {
     return;
   }
   if (a.kind == "tour") {
-    if (a.records.empty()) throw UsageError("report tour needs --records FILE.jsonl");
-    std::vector<bench::Record> recs;
-    for (const auto& f : a.records) {
-      if (!std::filesystem::exists(f)) throw UsageError(f + ": no such records file");
-      auto r = bench::ReadRecords(f);
-      recs.insert(recs.end(), r.begin(), r.end());
-    }
-    std::filesystem::create_directories(a.out);
-    const std::string path = a.out + "/tour_comparison.md";
+    const std::vector<bench::Record> recs = LoadRecords(a);
+    const std::string path = OutputPath(a, "tour_comparison.md");
     std::ofstream out(path);
     if (!out) throw std::runtime_error(path + ": cannot write");
     out << "# Tour methods compared\n\nOpen path from the start O (the paper's problem) on "
@@ -44,15 +54,8 @@ void RunReport(const ReportArgs& a) {
     return;
   }
   if (a.kind == "cylinder") {
-    if (a.records.empty()) throw UsageError("report cylinder needs --records FILE.jsonl");
-    std::vector<bench::Record> recs;
-    for (const auto& f : a.records) {
-      if (!std::filesystem::exists(f)) throw UsageError(f + ": no such records file");
-      auto r = bench::ReadRecords(f);
-      recs.insert(recs.end(), r.begin(), r.end());
-    }
-    std::filesystem::create_directories(a.out);
-    const std::string path = a.out + "/cylinder_arcs.md";
+    const std::vector<bench::Record> recs = LoadRecords(a);
+    const std::string path = OutputPath(a, "cylinder_arcs.md");
     std::ofstream out(path);
     if (!out) throw std::runtime_error(path + ": cannot write");
     out << "# Cylinder methods compared\n\n" << reports::CylinderArcsSection(recs);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "algorithms/core/timer.h"
+#include "algorithms/cylinder/axis_distance.h"
 #include "algorithms/cylinder/least_squares.h"
 
 namespace castbench::cylinder {
@@ -15,21 +16,8 @@ namespace {
 
 // Residual and gradient of one point x (start frame) at parameters th = (x0, y0, a, b, r).
 inline double PointResidual(const Vec3& x, const double* th, double* grad) {
-  const Vec3 D(th[2], th[3], 1.0);
-  const Vec3 w(x.x() - th[0], x.y() - th[1], x.z());
-  const double dd = D.squaredNorm();
-  const double wd = w.dot(D);
-  const Vec3 q = w - (wd / dd) * D;
-  const double rho = q.norm();
-  if (grad) {
-    Vec3 n = Vec3::Zero();
-    if (rho > 0) n = q / rho;
-    grad[0] = -n.x();
-    grad[1] = -n.y();
-    grad[2] = -(wd / dd) * n.x();
-    grad[3] = -(wd / dd) * n.y();
-    grad[4] = -1.0;
-  }
+  const double rho = AxisDistance(x, th, grad);
+  if (grad) grad[4] = -1.0;
   return rho - th[4];
 }
 

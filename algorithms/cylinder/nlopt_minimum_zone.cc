@@ -8,30 +8,12 @@
 #include <string>
 
 #include "algorithms/core/timer.h"
+#include "algorithms/cylinder/axis_distance.h"
 #include "algorithms/cylinder/least_squares.h"
 
 namespace castbench::cylinder {
 
 namespace {
-
-// Distance to the axis (x0, y0, 0) + s (a, b, 1) and its gradient in (x0, y0, a, b).
-inline double AxisDistance(const Vec3& x, const double* th, double* g) {
-  const Vec3 D(th[2], th[3], 1.0);
-  const Vec3 w(x.x() - th[0], x.y() - th[1], x.z());
-  const double dd = D.squaredNorm();
-  const double wd = w.dot(D);
-  const Vec3 q = w - (wd / dd) * D;
-  const double rho = q.norm();
-  if (g) {
-    Vec3 n = Vec3::Zero();
-    if (rho > 0) n = q / rho;
-    g[0] = -n.x();
-    g[1] = -n.y();
-    g[2] = -(wd / dd) * n.x();
-    g[3] = -(wd / dd) * n.y();
-  }
-  return rho;
-}
 
 struct ZoneData {
   const Points3* X;         // points in the frame
