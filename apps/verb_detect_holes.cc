@@ -14,7 +14,7 @@ namespace castbench::cli {
 namespace {
 
 struct DetectHolesArgs {
-  std::string input, method = "sweep_rolling_circle", filter = "grid_radius", viewpoint;
+  std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint;
   double alpha = 1.0;
   int threads = 0;
   bool json = false, no_bias = false;
@@ -88,7 +88,7 @@ void AddDetectHolesVerb(CLI::App& app) {
   auto* cmd = app.add_subcommand("detect-holes", "Find the holes in a scanned point cloud");
   cmd->add_option("--input", a->input, "Point file (.ply .pcd .xyz .txt .csv)")->required();
   cmd->add_option("--method", a->method, "Boundary method (castbench list)")
-      ->default_val("sweep_rolling_circle");
+      ->default_val(holes::Options{}.boundary);
   cmd->add_option("--filter", a->filter, "Filter method (castbench list)")
       ->default_val("grid_radius");
   cmd->add_option("--alpha", a->alpha, "Rolling-circle radius, mm")->default_val(1.0);

@@ -17,7 +17,7 @@ struct EvalArgs {
   double time_limit = 2.0;
   int instances = 2;
   int points = 5000;
-  std::vector<double> arcs, sigmas, outliers, spacings;
+  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters;
   bool no_specimen = false, instances_set = false;
   std::vector<int> sizes;
   std::vector<std::string> methods, datasets, tsplib;
@@ -75,6 +75,10 @@ void RunEvaluate(const EvalArgs& a) {
     for (double v : o.noises)
       if (!(v >= 0 && v <= 1)) throw UsageError("--sigmas must be in [0, 1] mm");
     if (!(o.outliers >= 0 && o.outliers < 0.5)) throw UsageError("--outliers must be in [0, 0.5)");
+    if (!a.hole_diameters.empty()) o.hole_diameters = a.hole_diameters;
+    for (double v : o.hole_diameters)
+      if (!(v >= 3 && v <= 16))
+        throw UsageError("--hole-diameters must be in [3, 16] mm (the 3 x 3 plate pattern)");
     for (const auto& m : a.methods) boundary::Detectors().Get(m);
     o.methods = a.methods;
     o.specimen = !a.no_specimen;
@@ -110,6 +114,8 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
   cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes)")->delimiter(',');
+  cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
+      ->delimiter(',');
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {

@@ -24,13 +24,15 @@ std::string Fmt(double v) {
 
 PlateScan GeneratePlate(const PlateSpec& spec) {
   const generators::SceneInfo* info = generators::FindScene("paper-specimen");
-  const auto params = generators::ResolveParams(*info, {{"spacing", Fmt(spec.spacing)},
-                                                        {"noise", Fmt(spec.noise)},
-                                                        {"outliers", Fmt(spec.outliers)},
-                                                        {"multipath", Fmt(spec.multipath)},
-                                                        {"width", std::to_string(spec.width)},
-                                                        {"height", std::to_string(spec.height)},
-                                                        {"holes", std::to_string(spec.holes)}});
+  const auto params =
+      generators::ResolveParams(*info, {{"spacing", Fmt(spec.spacing)},
+                                        {"noise", Fmt(spec.noise)},
+                                        {"outliers", Fmt(spec.outliers)},
+                                        {"multipath", Fmt(spec.multipath)},
+                                        {"width", std::to_string(spec.width)},
+                                        {"height", std::to_string(spec.height)},
+                                        {"holes", std::to_string(spec.holes)},
+                                        {"hole_diameter", Fmt(spec.hole_diameter)}});
   auto scans = generators::GenerateScene(
       generators::BuildScene("paper-specimen", params, spec.seed), spec.seed);
   PlateScan out;
@@ -147,6 +149,10 @@ HoleEvaluation EvaluateHoles(const PlateScan& scan, const holes::Result& result)
   e.precision = bm.precision;
   e.recall = bm.recall;
   e.f1 = bm.f1;
+  const boundary::Metrics pm = boundary::Evaluate(det, scan.boundary, &scan.surface);
+  e.precision_part = pm.precision;
+  e.recall_part = pm.recall;
+  e.f1_part = pm.f1;
   return e;
 }
 
@@ -181,6 +187,9 @@ Record HolesRecord(const std::string& method, const std::string& dataset, std::u
   m["boundary_precision"] = e.precision;
   m["boundary_recall"] = e.recall;
   m["boundary_f1"] = e.f1;
+  m["boundary_precision_part"] = e.precision_part;
+  m["boundary_recall_part"] = e.recall_part;
+  m["boundary_f1_part"] = e.f1_part;
   m["boundary_points"] = static_cast<double>(result.summary.boundary_points);
   m["seconds_filter"] = result.summary.seconds_filter;
   m["seconds_normals"] = result.summary.seconds_normals;
@@ -214,10 +223,14 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
       s.seed = seed;
       configs.push_back({"specimen", s});
     }
-    for (double sp : options.spacings)
-      for (double no : options.noises)
-        configs.push_back(
-            {"plate_s" + Fmt(sp) + "_n" + Fmt(no), SweepPlate(sp, no, options.outliers, seed)});
+    for (double dia : options.hole_diameters)
+      for (double sp : options.spacings)
+        for (double no : options.noises) {
+          PlateSpec s = SweepPlate(sp, no, options.outliers, seed);
+          s.hole_diameter = dia;
+          configs.push_back(
+              {"plate_s" + Fmt(sp) + "_n" + Fmt(no) + (dia != 8 ? "_d" + Fmt(dia) : ""), s});
+        }
   }
   std::vector<Record> out;
   long long instance = 0;
@@ -238,7 +251,8 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
                   << " false " << m["false_holes"] << " centre " << m["center_err_mean"] << " diam "
                   << m["diam_err_mean"] << " (raw bias " << m["diam_bias_raw"] << ", f "
                   << m["bias_fraction"] << ") axis " << m["axis_deg_max"] << " F1 "
-                  << m["boundary_f1"] << " " << sec << " s\n";
+                  << m["boundary_f1"] << " (part " << m["boundary_f1_part"] << ") " << sec
+                  << " s\n";
       }
     }
     ++instance;

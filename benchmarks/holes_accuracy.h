@@ -12,7 +12,9 @@
 //   kcr_center / kcr_diam    Cramer-Rao (KCR) standard deviations per hole from its rim points'
 //                            directions and their measured radial scatter; ratio_* = error /
 //                            bound, mean over the holes
-//   boundary_precision/recall/f1   against the `boundary` labels;  boundary_points
+//   boundary_precision/recall/f1   against the `boundary` labels, every point scored (the
+//                            table's borders count as false);  boundary_*_part  the part's
+//                            points only (boundary.h, Evaluate);  boundary_points
 //   seconds_*                stage times
 #pragma once
 
@@ -31,6 +33,7 @@ struct PlateSpec {
   double multipath = 2;             // clusters of spurious points per hole per scan
   int width = 1280, height = 1024;  // pixels
   int holes = 9;
+  double hole_diameter = 8;  // mm
   std::uint64_t seed = 1;
 };
 
@@ -65,7 +68,8 @@ struct HoleEvaluation {
   double center_err_mean = 0, center_err_max = 0, diam_err_mean = 0, diam_err_max = 0;
   double diam_bias_raw = 0, bias_fraction = 0, axis_deg_max = 0;
   double ratio_center = 0, ratio_diameter = 0;
-  double precision = 0, recall = 0, f1 = 0;
+  double precision = 0, recall = 0, f1 = 0;                 // every point scored (background as 0)
+  double precision_part = 0, recall_part = 0, f1_part = 0;  // part points only
 };
 
 HoleEvaluation EvaluateHoles(const PlateScan& scan, const holes::Result& result);
@@ -73,6 +77,7 @@ HoleEvaluation EvaluateHoles(const PlateScan& scan, const holes::Result& result)
 struct HolesSuiteOptions {
   std::vector<double> spacings = {0.1, 0.2, 0.3};
   std::vector<double> noises = {0.01, 0.03, 0.05};
+  std::vector<double> hole_diameters = {8};  // sweep plates (the specimen keeps 8 mm)
   double outliers = 0.003;
   bool specimen = true;              // also the full-size default specimen
   std::vector<std::string> methods;  // boundary methods; empty: every registered one

@@ -2,9 +2,10 @@
 // once, written as a binary PLY outside the timed loop):
 //   holes/pipeline/<boundary>   read the PLY, filter, normals, boundary, holes (wall clock)
 //   holes/boundary/<boundary>   the boundary stage alone, on the filtered cloud and its normals
-// Counters: points, boundary points, holes found, boundary F1 against the labels.
-// Targets (issue 4): pipeline < 1.5 s on 2 cores; sweep_rolling_circle >= 5x faster than
-// pcl_angle with a higher F1.
+// Counters: points, boundary points, holes found, boundary F1 against the labels (every point,
+// and the part's points only: f1_part).
+// Targets (issue 4): pipeline < 1.5 s on 2 cores; the default boundary stage
+// (sweep_rolling_band) >= 5x faster than pcl_angle with a higher F1.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -27,7 +28,7 @@ struct Specimen {
   std::string ply;
   PlateScan scan;
   Points3 filtered;
-  std::vector<int> filtered_labels;
+  std::vector<int> filtered_labels, filtered_surface;
   Normals3 normals;
 };
 
@@ -54,7 +55,10 @@ const Specimen& GetSpecimen() {
     const auto fr = filter::Filters().Get("grid_radius").Apply(cloud.points, filter::Options{});
     std::vector<std::size_t> index;
     sp->filtered = filter::Select(cloud.points, fr.keep, &index);
-    for (auto i : index) sp->filtered_labels.push_back(cloud.boundary[i]);
+    for (auto i : index) {
+      sp->filtered_labels.push_back(cloud.boundary[i]);
+      sp->filtered_surface.push_back(cloud.surface[i]);
+    }
     const double h = spatial::EstimateSpacing(sp->filtered);
     sp->normals = boundary::EstimateTangentNormals(sp->filtered, 3 * h);
     return sp;
@@ -81,6 +85,7 @@ void BM_Pipeline(benchmark::State& state, const std::string& method) {
   state.counters["diam_err_mean"] = e.diam_err_mean;
   state.counters["center_err_mean"] = e.center_err_mean;
   state.counters["f1"] = e.f1;
+  state.counters["f1_part"] = e.f1_part;
 }
 
 void BM_Boundary(benchmark::State& state, const std::string& method) {
@@ -97,22 +102,29 @@ void BM_Boundary(benchmark::State& state, const std::string& method) {
   state.counters["precision"] = m.precision;
   state.counters["recall"] = m.recall;
   state.counters["f1"] = m.f1;
+  const auto mp = boundary::Evaluate(r.boundary, s.filtered_labels, &s.filtered_surface);
+  state.counters["precision_part"] = mp.precision;
+  state.counters["recall_part"] = mp.recall;
+  state.counters["f1_part"] = mp.f1;
 }
 
 }  // namespace
 
 void RegisterHolesBenchmarks() {
-  for (const char* m : {"sweep_rolling_circle", "pcl_angle", "cgal_alpha_shape"}) {
+  for (const char* m :
+       {"sweep_rolling_band", "sweep_rolling_circle", "pcl_angle", "cgal_alpha_shape"}) {
+    const bool fast =
+        m == std::string("sweep_rolling_band") || m == std::string("sweep_rolling_circle");
     benchmark::RegisterBenchmark((std::string("holes/pipeline/") + m).c_str(), BM_Pipeline,
                                  std::string(m))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
-        ->Iterations(m == std::string("sweep_rolling_circle") ? 3 : 1);
+        ->Iterations(fast ? 3 : 1);
     benchmark::RegisterBenchmark((std::string("holes/boundary/") + m).c_str(), BM_Boundary,
                                  std::string(m))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
-        ->Iterations(m == std::string("sweep_rolling_circle") ? 3 : 1);
+        ->Iterations(fast ? 3 : 1);
   }
 }
 

@@ -45,7 +45,7 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
   }
   Table t({"boundary method", "boundary points", "holes found", "false", "mean |dD| (mm)",
            "max |dD| (mm)", "mean position (mm)", "max position (mm)", "max axis (deg)",
-           "boundary F1", "seconds"});
+           "boundary F1", "F1 (part)", "seconds"});
   bench::HoleEvaluation best;
   holes::Result best_result;
   for (const auto& method : boundary::Detectors().Names()) {
@@ -60,14 +60,14 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
            std::to_string(e.matched) + " / " + std::to_string(e.expected),
            std::to_string(e.false_holes), Fmt(e.diam_err_mean, 4), Fmt(e.diam_err_max, 4),
            Fmt(e.center_err_mean, 4), Fmt(e.center_err_max, 4), Fmt(e.axis_deg_max, 3),
-           Fmt(e.f1, 3), Fmt(sec, 2)});
-    if (method == "sweep_rolling_circle") {
+           Fmt(e.f1, 3), Fmt(e.f1_part, 3), Fmt(sec, 2)});
+    if (method == holes::Options{}.boundary) {
       best = e;
       best_result = r;
     }
   }
-  t.Row(
-      {"published (paper)", "37,392", "9", "-", "0.002", "0.02", "0.107", "0.266", "-", "-", "-"});
+  t.Row({"published (paper)", "37,392", "9", "-", "0.002", "0.02", "0.107", "0.266", "-", "-", "-",
+         "-"});
   md += t.Markdown() + "\n";
   if (!options.include_paper_method)
     md +=
@@ -75,10 +75,17 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
         "560 within 2 alpha); `sweep_rolling_circle` gives its answer point for point "
         "(tests/test_boundary.cc, SweepRollingCircle.*), so its row stands for both.\n\n";
   md +=
-      "The rolling circle with alpha = 1 mm marks only the samples its disc can touch, "
-      "about one in four along a rim on the camera's grid; the generator labels every "
-      "sample within one spacing of an edge, hence the low recall and F1 of the exact "
-      "method against the labels, while the hole fits do not suffer.\n\n";
+      "Boundary F1 against the generator's labels, which mark every part sample within one "
+      "spacing of a face border: *boundary F1* scores every point, so the borders of the "
+      "table's visible patch (through the holes, beside the plate), which every method marks "
+      "and no label covers, count as false; *F1 (part)* scores the part's points only. The "
+      "rolling circle with alpha = 1 mm marks only the samples its disc can touch: along a "
+      "straight border parallel to the pixel rows that is the whole outer row, but around a "
+      "hole (which crosses the pixel lattice at every angle) about one sample in three, since "
+      "a sample set back from its neighbours by more than the disc's sagitta (about 0.01 mm "
+      "at 0.15 mm spacing) cannot be reached. `sweep_rolling_band` (ours, the default) also "
+      "marks the samples an empty disc passes within half a spacing of, which the same sweep "
+      "decides exactly; it contains the rolling circle's answer.\n\n";
   // Per-hole table (Figure 17).
   Table h({"hole", "true centre (mm)", "found centre (mm)", "position error (mm)",
            "D plain fit (mm)", "D corrected (mm)", "dD (mm)", "KCR sd D (mm)", "|dD| / KCR",
@@ -97,28 +104,26 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
            Fmt(m.kcr_center, 4), Fmt(m.center_err / m.kcr_center, 2),
            std::to_string(f.rim.size())});
   }
-  md +=
-      "Per hole (`sweep_rolling_circle`; the paper's Figure 17 gives the deviations of its "
-      "nine holes from d = 8 mm: mean 0.002 mm, maximum 0.02 mm):\n\n" +
-      h.Markdown() + "\n";
+  md += "Per hole (`" + holes::Options{}.boundary +
+        "`, the default; the paper's Figure 17 gives the deviations of its "
+        "nine holes from d = 8 mm: mean 0.002 mm, maximum 0.02 mm):\n\n" +
+        h.Markdown() + "\n";
   if (best.matched > 0) raw /= best.matched;
   md +=
       "**Rim bias.** A detected rim sample is the outermost sample of the material, behind "
       "the true edge, so the plain circle fit overestimates the diameter: here by " +
       Fmt(raw - 8.0, 4) + " mm on average (" + Fmt(best.bias_fraction, 3) +
       " local spacings in radius). The correction subtracts f(h) h_local from the radius, "
-      "h_local = sqrt(annulus area / annulus points) around each hole, f(h) = 0.19 + 0.52 "
-      "h / alpha, a least-squares line through the mean f measured with `evaluate --suite "
-      "holes` at seven spacings 0.1-0.3 mm (0.263 0.260 0.250 0.253 0.314 0.306 0.362; the "
-      "same within 0.005 for noise 0.01-0.05 mm). The scatter of f between holes and "
-      "spacings (about +-0.03 in the mean, more per hole, from the phase of "
-      "the pixel lattice against each rim) is what limits the corrected diameters, not the "
-      "noise: the |dD| / KCR ratios above are well above 1 for that reason.\n\n"
-      "`pcl_angle` marks samples deeper behind the edge (about two rows): its f measured "
-      "0.562-0.571 at every spacing and noise, so its rows use the constant 0.564. Both "
-      "calibrations were measured on the same generated plates the suite evaluates "
-      "(seed 1), so the corrected diameters there are in-sample; the specimen here uses "
-      "another seed (the pixel lattice, which sets the bias, is the same).\n\n"
+      "h_local = sqrt(annulus area / annulus points) around each hole, with f a line in "
+      "h / alpha fitted to the mean f measured by `evaluate --suite holes` on generated "
+      "plates (seed 1, noise 0.02 mm, seven spacings 0.1-0.3 mm): for `sweep_rolling_band` "
+      "f = 0.417 + 0.183 h / alpha (4, 8 and 12 mm holes, residual RMS 0.018), for the "
+      "rolling-circle methods f = 0.19 + 0.52 h / alpha (8 mm holes), for `pcl_angle` the "
+      "constant 0.564 (no trend in h). Out of sample (seed 7, 4-16 mm holes, spacing "
+      "0.1-0.3 mm) the band's f stays within 0.05 of its line. The scatter of f between "
+      "holes and spacings (from the phase of the pixel lattice against each rim) is what "
+      "limits the corrected diameters, not the noise: the |dD| / KCR ratios above are above "
+      "1 for that reason.\n\n"
       "KCR: the Kanatani-Cramer-Rao bound (algorithms/circle/kcr.h) of each hole's rim "
       "points (their directions from the true centre in the fitted face plane) at their "
       "measured radial scatter.\n\n";

@@ -140,5 +140,68 @@ TEST(SweepRollingCircle, EqualsPaperOnGeneratedScans) {
   }
 }
 
+// The band contains the rolling circle's answer, equals it at zero clearance, and marks
+// nothing deeper than the clearance allows.
+TEST(SweepRollingBand, ContainsTheRollingCircle) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto s =
+        SamplePlate(5, 0.12, 1.5 + 0.3 * static_cast<double>(seed), 0.02, 0.8, 0, seed, 3 * 0.12);
+    const Normals3 N = boundary::EstimateTangentNormals(s.points, 0.36);
+    const auto circle = boundary::Detectors().Get("sweep_rolling_circle").Detect(s.points, N, {});
+    boundary::Options zero;
+    zero.band_spacings = 0;
+    const auto& band = boundary::Detectors().Get("sweep_rolling_band");
+    EXPECT_EQ(band.Detect(s.points, N, zero).boundary, circle.boundary);
+    const auto b = band.Detect(s.points, N, {});
+    std::size_t extra = 0, deep = 0;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      if (circle.boundary[i]) EXPECT_TRUE(b.boundary[i]) << i;
+      extra += b.boundary[i] && !circle.boundary[i];
+      deep += b.boundary[i] && !s.near_edge[i];
+    }
+    EXPECT_GT(extra, 0u) << "the clearance should reach set-back rim samples";
+    EXPECT_EQ(deep, 0u);
+  }
+}
+
+// Against a brute force: for each point, 3600 centre directions at distance alpha and at
+// alpha + band, each tested against every point. Sampled directions can only miss a gap, so
+// brute-force marks must be a subset of the sweep's; gaps narrower than the sampling are rare.
+TEST(SweepRollingBand, AgreesWithSampledBruteForce) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const auto s = SamplePlate(2.5, 0.15, 1.2, 0.0, 0.9, 0, seed);
+    const Normals3 N = UpNormals(s.points.size());
+    boundary::Options o;
+    o.band = 0.08;
+    const auto b = boundary::Detectors().Get("sweep_rolling_band").Detect(s.points, N, o);
+    ASSERT_TRUE(IsUsable(b.summary.termination));
+    std::size_t brute_marked = 0, missing = 0, only_sweep = 0;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const Vec2 p = s.points[i].head<2>();
+      std::vector<Vec2> near;  // only these can reach a centre within alpha + band of p
+      for (std::size_t j = 0; j < s.points.size(); ++j)
+        if (j != i && (s.points[j].head<2>() - p).norm() <= 2 * o.alpha + o.band)
+          near.push_back(s.points[j].head<2>());
+      bool marked = false;
+      for (double rho : {o.alpha, o.alpha + o.band}) {
+        for (int t = 0; t < 3600 && !marked; ++t) {
+          const double th = 2 * M_PI * t / 3600;
+          const Vec2 c = p + rho * Vec2(std::cos(th), std::sin(th));
+          bool empty = true;
+          for (std::size_t j = 0; j < near.size() && empty; ++j)
+            if ((near[j] - c).norm() <= o.alpha) empty = false;
+          marked = empty;
+        }
+      }
+      brute_marked += marked;
+      missing += marked && !b.boundary[i];
+      only_sweep += !marked && b.boundary[i];
+    }
+    EXPECT_EQ(missing, 0u) << "seed " << seed;
+    EXPECT_GT(brute_marked, 50u);
+    EXPECT_LE(only_sweep, brute_marked / 100 + 1) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace castbench

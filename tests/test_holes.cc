@@ -77,5 +77,23 @@ TEST(Holes, GeneratedPlateMeetsTargets) {
   for (const auto& m : e.matches) EXPECT_GT(m.kcr_center, 0);
 }
 
+// Small holes (4 mm, alpha = 1 mm) at 0.2 mm spacing: the rolling circle touches about one
+// rim sample in three, too few for a rim; the default (sweep_rolling_band) finds all nine,
+// within the same targets. Seed 11 is not one the bias calibration used.
+TEST(Holes, SmallHolesFoundByTheDefault) {
+  bench::PlateSpec spec = bench::SweepPlate(0.2, 0.03, 0.003, 11);
+  spec.hole_diameter = 4;
+  const auto scan = bench::GeneratePlate(spec);
+  const auto r = holes::DetectHoles(scan.points);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  const auto e = bench::EvaluateHoles(scan, r);
+  EXPECT_EQ(e.expected, 9);
+  EXPECT_EQ(e.matched, 9);
+  EXPECT_EQ(e.false_holes, 0);
+  EXPECT_LE(e.center_err_mean, 0.02);
+  EXPECT_LE(e.diam_err_mean, 0.02);
+  EXPECT_LE(e.axis_deg_max, 0.1);
+}
+
 }  // namespace
 }  // namespace castbench

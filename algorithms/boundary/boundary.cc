@@ -18,6 +18,8 @@ bool Options::IsValid(std::string* why) const {
   if (pcl_k < 3) return fail("pcl_k must be >= 3");
   if (!(tile > 0)) return fail("tile must be > 0");
   if (!(tile_normal_deg > 0 && tile_normal_deg < 90)) return fail("tile_normal_deg in (0, 90)");
+  if (!std::isfinite(band) || band >= alpha) return fail("band must be finite and < alpha");
+  if (!(band_spacings >= 0 && band_spacings < 10)) return fail("band_spacings in [0, 10)");
   return true;
 }
 
@@ -53,9 +55,11 @@ void Finish(Result* r) {
   r->summary.termination = Termination::kFeasible;
 }
 
-Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<int>& labels) {
+Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<int>& labels,
+                 const std::vector<int>* surface) {
   Metrics m;
   for (std::size_t i = 0; i < detected.size() && i < labels.size(); ++i) {
+    if (surface && (i >= surface->size() || (*surface)[i] < 0)) continue;
     const bool d = detected[i] != 0, l = labels[i] != 0;
     m.detected += d;
     m.labelled += l;

@@ -1,6 +1,6 @@
 // Internal to the boundary family: a deterministic tangent-plane basis and the projected
-// neighbourhood Q of a point (points within 3D distance 2 alpha, projected onto the plane,
-// those coinciding with p in the plane dropped).
+// neighbourhood Q of a point (points within 3D distance `radius`, 2 alpha for the paper's
+// test, projected onto the plane, those coinciding with p in the plane dropped).
 #pragma once
 
 #include <cmath>
@@ -23,12 +23,12 @@ inline void Basis(const Vec3& n, Vec3* u, Vec3* v) {
 constexpr double kCoincident2 = 1e-20;  // mm^2: projected distance below which q is p
 
 inline void ProjectedNeighbourhood(const spatial::Grid& grid, const Points3& P, int i,
-                                   const Vec3& u, const Vec3& v, double alpha,
+                                   const Vec3& u, const Vec3& v, double radius,
                                    std::vector<Vec2>* Q) {
   Q->clear();
   const Vec3& p = P[i];
-  const double r2 = 4 * alpha * alpha;
-  grid.ForEachInBox(p, 2 * alpha, [&](int j) {
+  const double r2 = radius * radius;
+  grid.ForEachInBox(p, radius, [&](int j) {
     if (j == i) return true;
     const Vec3 d = P[j] - p;
     if (d.squaredNorm() > r2) return true;

@@ -35,6 +35,20 @@ class SweepRollingCircle final : public Detector {
                 const Options& options) const override;
 };
 
+// Ours, the border band: p is marked if an empty disc of radius alpha touches it (exactly the
+// rolling circle's test) or passes at clearance e from it (centre at distance alpha + e, e =
+// band, else band_spacings x the estimated spacing). The rolling circle marks only the samples
+// an alpha-disc can touch: on a rim that crosses the sampling grid obliquely (every hole) that
+// is about one in three of the outermost row, because a sample set back from its neighbours by
+// more than the disc's sagitta (about 0.01 mm at 0.15 mm spacing) cannot be reached; with
+// clearance e the disc reaches samples set back by up to e. Same sweep (a neighbour at distance
+// d blocks the centre directions within acos((rho^2 + d^2 - alpha^2) / (2 rho d)) of it).
+class SweepRollingBand final : public Detector {
+ public:
+  Result Detect(const Points3& points, const Normals3& normals,
+                const Options& options) const override;
+};
+
 // pcl::BoundaryEstimation: the largest angular gap between the tangent-plane projections of
 // the k nearest neighbours exceeds the threshold (pi/2). Our normals are passed in.
 class PclAngle final : public Detector {

@@ -19,7 +19,7 @@ Result PaperRollingCircle::Detect(const Points3& P, const Normals3& N,
       if (N[i].squaredNorm() == 0) continue;
       Vec3 u, v;
       internal::Basis(N[i], &u, &v);
-      internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, a, &Q);
+      internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, 2 * a, &Q);
       bool is_boundary = false;
       for (std::size_t j = 0; j < Q.size() && !is_boundary; ++j) {
         const Vec2 d = Q[j];  // p1 - p, with p at the origin

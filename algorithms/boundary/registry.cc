@@ -11,6 +11,10 @@ const Registry<Detector>& Detectors() {
     r.Add("sweep_rolling_circle",
           "ours: the rolling circle's exact answer by octant prefilter + angular sweep, threads",
           std::make_unique<SweepRollingCircle>());
+    r.Add("sweep_rolling_band",
+          "ours: the rolling circle's points plus those an empty disc passes within half a "
+          "spacing of",
+          std::make_unique<SweepRollingBand>());
     r.Add("paper_rolling_circle",
           "paper formulas 3-4 as written (alpha = 1 mm, tangent-plane projections within 2 alpha)",
           std::make_unique<PaperRollingCircle>());

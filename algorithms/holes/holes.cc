@@ -28,7 +28,13 @@ constexpr double kBiasA = 0.19, kBiasB = 0.52;
 // neighbours): f measured 0.562-0.571 over the same nine sweep plates and the specimen, with
 // no trend in h: a constant.
 constexpr double kBiasPclAngle = 0.564;
-constexpr double kDefaultBiasFraction = kBiasA;  // at h -> 0
+// sweep_rolling_band (clearance half a spacing) reaches the samples set back from the
+// protruding ones, so its rim lies deeper and depends less on h: calibrated (evaluate --suite
+// holes --no-specimen --spacings 0.1,0.125,0.15,0.175,0.2,0.25,0.3 --sigmas 0.02
+// --hole-diameters 4,8,12 --seed 1) f = 0.417 + 0.183 h / alpha over 21 plates, residual RMS
+// 0.018; checked on seed 7 with 4-16 mm holes (issue 4's note has the figures).
+constexpr double kBandA = 0.417, kBandB = 0.183;
+constexpr double kDefaultBiasFraction = kBandA;  // the default method's, at h -> 0
 
 struct UnionFind {
   std::vector<int> parent;
@@ -196,10 +202,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>
     hole.axis = axis;
     hole.spacing = std::sqrt(area_out / static_cast<double>(annulus.size()));
     hole.diameter_uncorrected = 2 * f2.circle.radius;
-    const double f = options.bias_fraction >= 0 ? options.bias_fraction
-                     : options.boundary == "pcl_angle"
-                         ? kBiasPclAngle
-                         : kBiasA + kBiasB * hole.spacing / options.boundary_options.alpha;
+    const double h_alpha = hole.spacing / options.boundary_options.alpha;
+    const double f = options.bias_fraction >= 0                 ? options.bias_fraction
+                     : options.boundary == "pcl_angle"          ? kBiasPclAngle
+                     : options.boundary == "sweep_rolling_band" ? kBandA + kBandB * h_alpha
+                                                                : kBiasA + kBiasB * h_alpha;
     hole.diameter = hole.diameter_uncorrected - (options.correct_bias ? 2 * f * hole.spacing : 0);
     hole.rms = f2.summary.rms;
     hole.coverage = coverage;

@@ -24,9 +24,13 @@
 // side of the true edge, so the plain fit overestimates the radius. The correction subtracts
 // f x h_local from the radius, h_local = sqrt(annulus area / annulus points) (the local
 // spacing), f = bias_fraction if set, else the calibration measured on generated plates
-// (holes.cc): f(h) = 0.19 + 0.52 h / alpha for the rolling-circle methods (sweep, paper,
-// cgal), f = 0.564 for pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the
-// plain fit.
+// (holes.cc): f(h) = 0.417 + 0.183 h / alpha for sweep_rolling_band (the default), 0.19 +
+// 0.52 h / alpha for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for
+// pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the plain fit.
+//
+// The default boundary method is sweep_rolling_band, not the rolling circle: on holes of 4 mm
+// at spacing >= 0.15 mm the rolling circle touches too few rim samples (about one in three of
+// the outermost row) for a rim of min_rim_points, and finds none of them.
 #pragma once
 
 #include <cstdint>
@@ -45,7 +49,7 @@ double DefaultBiasFraction();  // f at h -> 0 (the calibration's intercept)
 
 struct Options {
   std::string filter = "grid_radius";
-  std::string boundary = "sweep_rolling_circle";
+  std::string boundary = "sweep_rolling_band";
   std::string circle = "geometric";  // the 2D circle method for the rim fit
   filter::Options filter_options;
   boundary::Options boundary_options;  // alpha = 1 mm
