@@ -30,11 +30,13 @@ PointCloud ReadPointCloud(const std::string& path) {
     out.width = static_cast<int>(out.points.size());
     return out;
   }
-  const CloudData c = ReadCloudData(path);
+  CloudData c = ReadCloudData(path);
   out.width = c.width;
   out.height = c.height;
   const bool labels_s = !c.surface.empty(), labels_b = !c.boundary.empty();
-  out.points.reserve(c.xyz.size());
+  // Compacted in place (the invalid pixels of an organised cloud dropped): no second copy of
+  // a scan of millions of points.
+  std::size_t k = 0;
   for (std::size_t i = 0; i < c.xyz.size(); ++i) {
     const auto& p = c.xyz[i];
     const int nans = std::isnan(p.x()) + std::isnan(p.y()) + std::isnan(p.z());
@@ -49,10 +51,23 @@ PointCloud ReadPointCloud(const std::string& path) {
     if (nans > 0 || !p.allFinite()) {
       throw FormatError(path, 0, "point " + std::to_string(i) + " has a non-finite coordinate");
     }
-    out.points.push_back(p);
-    if (labels_s) out.surface.push_back(c.surface[i]);
-    if (labels_b) out.boundary.push_back(c.boundary[i]);
+    if (k != i) {
+      c.xyz[k] = p;
+      if (labels_s) c.surface[k] = c.surface[i];
+      if (labels_b) c.boundary[k] = c.boundary[i];
+    }
     if (c.organised()) out.pixel.push_back(i);
+    ++k;
+  }
+  c.xyz.resize(k);
+  out.points = std::move(c.xyz);
+  if (labels_s) {
+    c.surface.resize(k);
+    out.surface.assign(c.surface.begin(), c.surface.end());
+  }
+  if (labels_b) {
+    c.boundary.resize(k);
+    out.boundary.assign(c.boundary.begin(), c.boundary.end());
   }
   if (out.points.empty()) throw FormatError(path, 0, "no valid points in file");
   return out;

@@ -46,6 +46,9 @@ struct CloudData {
   bool organised() const { return height > 1; }
 };
 CloudData ReadCloudData(const std::string& path);
+// PLY through PCL's parser always (ReadCloudData reads binary little-endian vertex-only files
+// directly); for comparing the two paths.
+CloudData ReadPlyDataPcl(const std::string& path);
 
 // What the feature methods consume: the finite points of any supported file, with labels
 // when the file has them.

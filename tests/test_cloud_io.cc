@@ -66,6 +66,57 @@ void ExpectSame(const CloudFile& a, const CloudFile& b, double tol) {
   }
 }
 
+void ExpectIdentical(const CloudData& a, const CloudData& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  ASSERT_EQ(a.xyz.size(), b.xyz.size());
+  for (std::size_t i = 0; i < a.xyz.size(); ++i) ASSERT_EQ(a.xyz[i], b.xyz[i]) << i;
+  EXPECT_EQ(a.surface, b.surface);
+  EXPECT_EQ(a.boundary, b.boundary);
+}
+
+// Binary little-endian vertex-only PLY files are read directly, not by PCL: both paths must
+// give the same cloud, for our own files and for other property types and orders.
+TEST(CloudIo, DirectPlyReaderEqualsPcl) {
+  const auto scans = generators::GenerateScene(
+      generators::BuildScene("paper-specimen",
+                             generators::ResolveParams(*generators::FindScene("paper-specimen"),
+                                                       {{"width", "160"}, {"height", "120"}})),
+      3);
+  const auto sp = generators::Splice(scans);
+  CloudFile c;
+  c.width = static_cast<int>(sp.points.size());
+  for (const auto& q : sp.points) c.xyz.push_back(q.cast<float>());
+  c.surface = sp.surface;
+  c.boundary = sp.boundary;
+  const std::string ply = TempPath("direct.ply");
+  WritePly(ply, c, Encoding::kBinary);
+  ExpectIdentical(ReadCloudData(ply), ReadPlyDataPcl(ply));
+  // double coordinates, a short label, properties in another order, an extra property.
+  std::string body;
+  auto put = [&body](const auto& v) { body.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  for (int i = 0; i < 3; ++i) {
+    put(static_cast<std::uint8_t>(i % 2));
+    put(0.1 * i + 1e-9);
+    put(static_cast<float>(7 * i));
+    put(-2.5 * i);
+    put(static_cast<double>(i + 100));
+    put(static_cast<std::int16_t>(i - 1));
+  }
+  const std::string mixed = TempPath("mixed.ply");
+  Spit(mixed,
+       "ply\nformat binary_little_endian 1.0\ncomment hand-made\nelement vertex 3\n"
+       "property uchar boundary\nproperty double x\nproperty float intensity\n"
+       "property double y\nproperty double z\nproperty short surface\nend_header\n" +
+           body);
+  const CloudData d = ReadCloudData(mixed);
+  ExpectIdentical(d, ReadPlyDataPcl(mixed));
+  ASSERT_EQ(d.xyz.size(), 3u);
+  EXPECT_EQ(d.xyz[2], Vec3(0.2 + 1e-9, -5.0, 102.0));
+  EXPECT_EQ(d.surface, (std::vector<std::int32_t>{-1, 0, 1}));
+  EXPECT_EQ(d.boundary, (std::vector<std::uint8_t>{0, 1, 0}));
+}
+
 TEST(CloudIo, PlyAndPcdRoundTrips) {
   const CloudFile c = Organised();
   for (const auto enc : {Encoding::kBinary, Encoding::kAscii}) {
