@@ -26,41 +26,100 @@ inline int Octant(double x, double y) {
 // Centres at distance rho >= alpha from p: c(theta) = p + rho (cos theta, sin theta). A
 // neighbour q at distance d, angle phi, lies within alpha of c(theta) iff
 // cos(theta - phi) >= (rho^2 + d^2 - alpha^2) / (2 rho d): the closed interval
-// [phi - w, phi + w], w = acos of that (rho = alpha: acos(d / 2 alpha)). Returns
-// true if the intervals leave a gap on the circle of centres (an empty disc exists).
-bool HasGap(const std::vector<Vec2>& Q, double alpha, double rho,
-            std::vector<std::pair<double, double>>* iv) {
-  if (Q.empty()) return false;  // no p1: not a boundary point (paper step 4)
+// [phi - w, phi + w], w = acos of that (rho = alpha: acos(d / 2 alpha)); k = rho^2 - alpha^2.
+// p is marked iff the intervals leave a gap on the circle of centres (an empty disc exists).
+
+// q's closed interval of blocked centre directions [lo, lo + 2w], lo in [0, 2 pi); false if q
+// blocks none (rho > alpha only).
+inline bool BlockedInterval(const Vec2& q, double alpha, double rho, double k, double* lo,
+                            double* hi) {
+  const double d2 = q.squaredNorm();
+  const double d = std::sqrt(d2);
+  double c;
+  if (k == 0) {
+    c = std::min(1.0, d / (2 * alpha));
+  } else {
+    c = (k + d2) / (2 * rho * d);
+    if (c > 1) return false;
+  }
+  const double w = std::acos(c);
+  double a = std::atan2(q.y(), q.x()) - w;
+  if (a < 0) a += kTwoPi;
+  if (a < 0) a += kTwoPi;
+  *lo = a;
+  *hi = a + 2 * w;
+  return true;
+}
+
+// The open arcs of centre directions no interval of Q covers (the complement of the union of
+// closed intervals), as (x, y) with x < y inside [a0, a0 + 2 pi).
+void FreeArcs(const std::vector<Vec2>& Q, double alpha, double rho,
+              std::vector<std::pair<double, double>>* iv,
+              std::vector<std::pair<double, double>>* arcs) {
   iv->clear();
+  arcs->clear();
   const double k = rho * rho - alpha * alpha;
   for (const Vec2& q : Q) {
-    const double d2 = q.squaredNorm();
-    const double d = std::sqrt(d2);
-    double c;
-    if (k == 0) {
-      c = std::min(1.0, d / (2 * alpha));
-    } else {
-      c = (k + d2) / (2 * rho * d);
-      if (c > 1) continue;  // q too near p or too far to touch any of these discs
-    }
-    const double w = std::acos(c);
-    double phi = std::atan2(q.y(), q.x());
-    double a = phi - w;
-    if (a < 0) a += kTwoPi;
-    if (a < 0) a += kTwoPi;
-    iv->emplace_back(a, a + 2 * w);
+    double lo, hi;
+    if (BlockedInterval(q, alpha, rho, k, &lo, &hi)) iv->emplace_back(lo, hi);
   }
-  if (iv->empty()) return true;
+  if (iv->empty()) {
+    arcs->emplace_back(0.0, kTwoPi);
+    return;
+  }
   std::sort(iv->begin(), iv->end());
   const double a0 = (*iv)[0].first;
   double cur = (*iv)[0].second;
   for (const auto& [a, b] : *iv)  // wrapped parts cover [a0, b - 2 pi]
     if (b - kTwoPi > cur) cur = b - kTwoPi;
   for (std::size_t j = 1; j < iv->size(); ++j) {
-    if ((*iv)[j].first > cur) return true;
+    if ((*iv)[j].first > cur) arcs->emplace_back(cur, (*iv)[j].first);
     cur = std::max(cur, (*iv)[j].second);
   }
-  return cur < a0 + kTwoPi;
+  if (cur < a0 + kTwoPi) arcs->emplace_back(cur, a0 + kTwoPi);
+}
+
+// Removes q's blocked interval from the arcs (each shifted copy by -2 pi, 0, 2 pi).
+void Subtract(const Vec2& q, double alpha, double rho, double k,
+              std::vector<std::pair<double, double>>* arcs,
+              std::vector<std::pair<double, double>>* tmp) {
+  double lo, hi;
+  bool have = false;
+  for (const auto& [x, y] : *arcs) {
+    // The centres of an arc lie within rho * half-width of its middle centre (chord <= arc).
+    const double mid = (x + y) / 2, half = (y - x) / 2;
+    const Vec2 cm(rho * std::cos(mid), rho * std::sin(mid));
+    const double reach = alpha + rho * half;
+    if ((q - cm).squaredNorm() <= reach * reach) {
+      have = true;
+      break;
+    }
+  }
+  if (!have || !BlockedInterval(q, alpha, rho, k, &lo, &hi)) return;
+  tmp->clear();
+  for (const auto& arc : *arcs) {
+    std::pair<double, double> pieces[4];
+    int np = 1;
+    pieces[0] = arc;
+    for (double shift : {-kTwoPi, 0.0, kTwoPi}) {
+      const double l = lo + shift, h = hi + shift;
+      int nn = 0;
+      std::pair<double, double> next[4];
+      for (int t = 0; t < np; ++t) {
+        const auto [x, y] = pieces[t];
+        if (h < x || l > y) {  // closed [l, h] misses the open (x, y)... or touches an end
+          next[nn++] = pieces[t];
+          continue;
+        }
+        if (l > x) next[nn++] = {x, l};
+        if (h < y) next[nn++] = {h, y};
+      }
+      np = nn;
+      for (int t = 0; t < np; ++t) pieces[t] = next[t];
+    }
+    for (int t = 0; t < np; ++t) tmp->push_back(pieces[t]);
+  }
+  arcs->swap(*tmp);
 }
 
 // The sweep over every point for the circles of centres at distances `rhos` (each >= alpha):
@@ -79,8 +138,9 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
   for (std::size_t t = 0; t < m; ++t) k[t] = rhos[t] * rhos[t] - a * a;
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
-    std::vector<Vec2> Q, Q1;
-    std::vector<std::pair<double, double>> iv;
+    std::vector<Vec2> Q1;
+    std::vector<std::pair<Vec2, double>> Far;  // projection, squared 3D distance
+    std::vector<std::pair<double, double>> iv, arcs, tmp;
     std::size_t local_tested = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       if (N[i].squaredNorm() == 0) continue;
@@ -97,40 +157,61 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
         const double x = u.dot(d), y = v.dot(d);
         const double s2 = x * x + y * y;
         if (s2 <= internal::kCoincident2 || d.squaredNorm() > 0.75 * a * a) return true;
-        const double s = std::sqrt(s2);
         const unsigned bit = 1u << Octant(x, y);
         full = 1;
         for (std::size_t t = 0; t < m; ++t) {
-          if (k[t] + s2 < 1.4142135623730951 * rhos[t] * s) mask[t] |= bit;
+          const double lhs = k[t] + s2;  // > 0: compare squares
+          if (lhs * lhs < 2 * rhos[t] * rhos[t] * s2) mask[t] |= bit;
           full &= mask[t] == 0xFFu ? 1u : 0u;
         }
         return full == 0;
       });
       if (full) continue;  // every circle covered: interior
       ++local_tested;
-      // Cascade, exact: the points of Q near p (the cells overlapping the box of half-edge
-      // alpha) often cover the circle already, and a covering subset of Q means Q covers it.
-      // The cells reach beyond the box, so membership of Q (3D distance <= rho + alpha) is
-      // tested.
+      // Exact, in two steps. Q1, the points of Q in the box of half-edge alpha (3D distance
+      // <= 2 alpha), block the widest intervals: their free arcs are often empty already. The
+      // rest of Q (3D distance <= rho + alpha) is then subtracted from the arcs that remain,
+      // skipping points too far from an arc to block any of it.
+      auto in_box = [a](const Vec3& d) {
+        return std::abs(d.x()) <= a && std::abs(d.y()) <= a && std::abs(d.z()) <= a &&
+               d.squaredNorm() <= 4 * a * a;
+      };
       Q1.clear();
       grid.ForEachInBox(p, a, [&](int j) {
         if (static_cast<std::size_t>(j) == i) return true;
         const Vec3 d = P[j] - p;
-        if (d.squaredNorm() > 4 * a * a) return true;
+        if (!in_box(d)) return true;
         const Vec2 q(u.dot(d), v.dot(d));
         if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
         return true;
       });
       bool found = false;
-      bool have_q = false;
+      bool have_far = false;
       for (std::size_t t = 0; t < m && !found; ++t) {
         if (mask[t] == 0xFFu) continue;
-        if (!Q1.empty() && !HasGap(Q1, a, rhos[t], &iv)) continue;
-        if (!have_q) {
-          internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, reach, &Q);
-          have_q = true;
+        FreeArcs(Q1, a, rhos[t], &iv, &arcs);
+        if (arcs.empty()) continue;
+        if (!have_far) {
+          Far.clear();
+          const double r2 = reach * reach;
+          grid.ForEachInBox(p, reach, [&](int j) {
+            if (static_cast<std::size_t>(j) == i) return true;
+            const Vec3 d = P[j] - p;
+            if (d.squaredNorm() > r2 || in_box(d)) return true;
+            const Vec2 q(u.dot(d), v.dot(d));
+            if (q.squaredNorm() > internal::kCoincident2) Far.push_back({q, d.squaredNorm()});
+            return true;
+          });
+          have_far = true;
         }
-        found = HasGap(Q, a, rhos[t], &iv);
+        bool any = !Q1.empty();
+        for (std::size_t f = 0; f < Far.size() && !any; ++f)
+          any = Far[f].second <= (rhos[t] + a) * (rhos[t] + a);
+        if (!any) continue;  // Q empty: no p1, not a boundary point (paper step 4)
+        const double member2 = (rhos[t] + a) * (rhos[t] + a);  // Q: 3D distance <= rho + alpha
+        for (std::size_t f = 0; f < Far.size() && !arcs.empty(); ++f)
+          if (Far[f].second <= member2) Subtract(Far[f].first, a, rhos[t], k[t], &arcs, &tmp);
+        found = !arcs.empty();
       }
       r.boundary[i] = found ? 1 : 0;
     }

@@ -258,6 +258,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;
   bo.threads = options.threads;
+  if (!(bo.band > 0)) bo.band = bo.band_spacings * h;  // the spacing is known here
   const boundary::Result br = det.Detect(F, N, bo);
   r.summary.seconds_boundary = w.Seconds();
   if (!IsUsable(br.summary.termination)) {

@@ -1,9 +1,12 @@
 // Deterministic data parallelism over an index range with std::thread: [0, n) is cut into
-// `threads` contiguous blocks, each written by one thread, so results indexed by point never
-// depend on the thread count.
+// contiguous chunks (about 32 per thread) that the threads take in turn from a shared counter,
+// so uneven work (border points cost far more than interior ones, and they cluster) is
+// balanced. fn must write only results indexed by its own range: then nothing depends on
+// which thread ran which chunk, nor on the thread count.
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <thread>
 #include <vector>
@@ -24,13 +27,15 @@ void ParallelFor(std::size_t n, int threads, F&& fn) {
     fn(std::size_t{0}, n);
     return;
   }
+  const std::size_t chunk = std::max<std::size_t>(1024, n / (32 * t));
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t lo = next.fetch_add(chunk); lo < n; lo = next.fetch_add(chunk))
+      fn(lo, std::min(n, lo + chunk));
+  };
   std::vector<std::thread> pool;
-  const std::size_t block = (n + t - 1) / t;
-  for (std::size_t b = 0; b < t; ++b) {
-    const std::size_t lo = b * block, hi = std::min(n, lo + block);
-    if (lo >= hi) break;
-    pool.emplace_back([&fn, lo, hi] { fn(lo, hi); });
-  }
+  for (std::size_t b = 1; b < t; ++b) pool.emplace_back(worker);
+  worker();
   for (auto& th : pool) th.join();
 }
 
