@@ -40,10 +40,21 @@ PlateScan GeneratePlate(const PlateSpec& spec) {
   out.points = sp.points;
   out.surface.assign(sp.surface.begin(), sp.surface.end());
   out.boundary.assign(sp.boundary.begin(), sp.boundary.end());
+  out.scored = ScoredForBoundary(sp.surface, sp.frame, spec.spacing);
   for (const auto& h : scans.setup.part.holes())
     out.truth.push_back({h.center, h.axis, h.diameter});
   out.camera = scans.setup.views.at(0).T_base_camera.translation();
   return out;
+}
+
+std::vector<std::uint8_t> ScoredForBoundary(const std::vector<std::int32_t>& surface,
+                                            const std::vector<std::int32_t>& frame, double spacing,
+                                            double alpha) {
+  const int margin = static_cast<int>(std::ceil(2 * alpha / spacing)) + 1;
+  std::vector<std::uint8_t> s(surface.size(), 0);
+  for (std::size_t i = 0; i < s.size() && i < frame.size(); ++i)
+    s[i] = surface[i] >= 0 && frame[i] >= margin ? 1 : 0;
+  return s;
 }
 
 PlateSpec SweepPlate(double spacing, double noise, double outliers, std::uint64_t seed) {
@@ -149,7 +160,7 @@ HoleEvaluation EvaluateHoles(const PlateScan& scan, const holes::Result& result)
   e.precision = bm.precision;
   e.recall = bm.recall;
   e.f1 = bm.f1;
-  const boundary::Metrics pm = boundary::Evaluate(det, scan.boundary, &scan.surface);
+  const boundary::Metrics pm = boundary::Evaluate(det, scan.boundary, &scan.scored);
   e.precision_part = pm.precision;
   e.recall_part = pm.recall;
   e.f1_part = pm.f1;

@@ -13,8 +13,9 @@
 //                            directions and their measured radial scatter; ratio_* = error /
 //                            bound, mean over the holes
 //   boundary_precision/recall/f1   against the `boundary` labels, every point scored (the
-//                            table's borders count as false);  boundary_*_part  the part's
-//                            points only (boundary.h, Evaluate);  boundary_points
+//                            table's and the image edge's borders count as false);
+//                            boundary_*_part  the ScoredForBoundary points only;
+//                            boundary_points
 //   seconds_*                stage times
 #pragma once
 
@@ -45,12 +46,22 @@ struct TruthHole {
 struct PlateScan {
   Points3 points;
   std::vector<int> surface, boundary;
+  std::vector<std::uint8_t> scored;  // ScoredForBoundary
   std::vector<TruthHole> truth;
   Vec3 camera = Vec3::Zero();  // camera position, base coordinates
 };
 
 // The paper-specimen scene with these parameters, spliced (base coordinates, with labels).
 PlateScan GeneratePlate(const PlateSpec& spec);
+
+// Where the boundary labels mean something: points of the part (surface >= 0) at least
+// 2 alpha / spacing + 1 pixels from their image's edge. The labels mark the part's face borders
+// (hole rims, plate edges); they say nothing of where the sampled patch ends at the image's
+// edge (the sweep plates are cut by it), nor of the background's patch (the table seen through
+// a hole or beside the plate) or artefacts, and every method marks those borders.
+std::vector<std::uint8_t> ScoredForBoundary(const std::vector<std::int32_t>& surface,
+                                            const std::vector<std::int32_t>& frame, double spacing,
+                                            double alpha = 1.0);
 
 // The image size covering the 3 x 3 hole pattern (about 112 x 88 mm) at `spacing`.
 PlateSpec SweepPlate(double spacing, double noise, double outliers, std::uint64_t seed);

@@ -28,7 +28,8 @@ struct Specimen {
   std::string ply;
   PlateScan scan;
   Points3 filtered;
-  std::vector<int> filtered_labels, filtered_surface;
+  std::vector<int> filtered_labels;
+  std::vector<std::uint8_t> filtered_scored;
   Normals3 normals;
 };
 
@@ -55,9 +56,10 @@ const Specimen& GetSpecimen() {
     const auto fr = filter::Filters().Get("grid_radius").Apply(cloud.points, filter::Options{});
     std::vector<std::size_t> index;
     sp->filtered = filter::Select(cloud.points, fr.keep, &index);
+    sp->scan.scored = ScoredForBoundary(spliced.surface, spliced.frame, params.at("spacing"));
     for (auto i : index) {
       sp->filtered_labels.push_back(cloud.boundary[i]);
-      sp->filtered_surface.push_back(cloud.surface[i]);
+      sp->filtered_scored.push_back(sp->scan.scored[i]);
     }
     const double h = spatial::EstimateSpacing(sp->filtered);
     sp->normals = boundary::EstimateTangentNormals(sp->filtered, 3 * h);
@@ -102,7 +104,7 @@ void BM_Boundary(benchmark::State& state, const std::string& method) {
   state.counters["precision"] = m.precision;
   state.counters["recall"] = m.recall;
   state.counters["f1"] = m.f1;
-  const auto mp = boundary::Evaluate(r.boundary, s.filtered_labels, &s.filtered_surface);
+  const auto mp = boundary::Evaluate(r.boundary, s.filtered_labels, &s.filtered_scored);
   state.counters["precision_part"] = mp.precision;
   state.counters["recall_part"] = mp.recall;
   state.counters["f1_part"] = mp.f1;

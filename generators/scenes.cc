@@ -339,12 +339,16 @@ Spliced Splice(const SceneScans& s) {
   out.points.reserve(n);
   out.surface.reserve(n);
   out.boundary.reserve(n);
+  out.frame.reserve(n);
   for (const auto& sc : s.scans) {
     for (std::size_t i = 0; i < sc.xyz.size(); ++i) {
       if (!std::isfinite(sc.xyz[i].z())) continue;
       out.points.push_back(sc.T_base_camera * sc.xyz[i].cast<double>());
       out.surface.push_back(sc.surface[i]);
       out.boundary.push_back(sc.boundary[i]);
+      const int col = static_cast<int>(i % static_cast<std::size_t>(sc.width));
+      const int row = static_cast<int>(i / static_cast<std::size_t>(sc.width));
+      out.frame.push_back(std::min({col, row, sc.width - 1 - col, sc.height - 1 - row}));
     }
   }
   return out;

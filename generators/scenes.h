@@ -75,6 +75,7 @@ struct Spliced {
   Points3 points;
   std::vector<std::int32_t> surface;
   std::vector<std::uint8_t> boundary;
+  std::vector<std::int32_t> frame;  // pixels from the point's pixel to its image's edge
 };
 Spliced Splice(const SceneScans& s);
 

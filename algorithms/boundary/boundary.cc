@@ -56,10 +56,10 @@ void Finish(Result* r) {
 }
 
 Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<int>& labels,
-                 const std::vector<int>* surface) {
+                 const std::vector<std::uint8_t>* scored) {
   Metrics m;
   for (std::size_t i = 0; i < detected.size() && i < labels.size(); ++i) {
-    if (surface && (i >= surface->size() || (*surface)[i] < 0)) continue;
+    if (scored && (i >= scored->size() || !(*scored)[i])) continue;
     const bool d = detected[i] != 0, l = labels[i] != 0;
     m.detected += d;
     m.labelled += l;

@@ -6,7 +6,7 @@
 //   sweep_rolling_circle  ours: the same answer, by an exact octant prefilter and an angular
 //                         sweep of blocked circle-centre intervals, O(k log k), threads
 //   sweep_rolling_band    ours: the rolling circle's points plus those an empty alpha-disc
-//                         passes within a clearance of (half a spacing): the border band
+//                         passes within a clearance of (0.75 spacing): the border band
 //   pcl_angle             pcl::BoundaryEstimation (largest angular gap > threshold)
 //   cgal_alpha_shape      CGAL Alpha_shape_2 (alpha = squared radius) per 10 mm tile
 #pragma once
@@ -30,7 +30,10 @@ struct Options {
   double tile = 10;                                 // cgal_alpha_shape: tile edge, mm
   double tile_normal_deg = 30;  // cgal_alpha_shape: normal cone of one projection
   double band = 0;              // sweep_rolling_band: clearance, mm (<= 0: band_spacings h)
-  double band_spacings = 0.5;   // sweep_rolling_band: clearance in point spacings
+  // sweep_rolling_band: clearance in point spacings. 0.75 maximised the mean F1 (part, away
+  // from the image edge) over the specimen and nine sweep plates of seed 1 among 0.5, 0.6,
+  // 0.75, 0.9, 1 (0.927 0.943 0.955 0.906 0.828; pcl_angle 0.926), and again on seed 7.
+  double band_spacings = 0.75;
   bool IsValid(std::string* why) const;
 };
 
@@ -70,15 +73,14 @@ bool CheckInput(const Points3& points, const Normals3& normals, const Options& o
                 Result* failed);
 void Finish(Result* r);
 
-// Against the generator's boundary labels. With `surface` (the generator's surface label per
-// point), only points of the part (surface >= 0) are scored: the labels mark the part's face
-// borders and say nothing of where the background's visible patch ends (the table seen
-// through a hole or beside the plate has borders every method marks), nor of artefacts.
+// Against the generator's boundary labels; with `scored`, only the points where it is non-zero
+// count (see ScoredForBoundary in benchmarks/holes_accuracy.h: the part's points away from
+// the image edge, where the labels mean something).
 struct Metrics {
   double precision = 0, recall = 0, f1 = 0;
   std::size_t true_positive = 0, detected = 0, labelled = 0;
 };
 Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<int>& labels,
-                 const std::vector<int>* surface = nullptr);
+                 const std::vector<std::uint8_t>* scored = nullptr);
 
 }  // namespace castbench::boundary

@@ -12,7 +12,7 @@ const Registry<Detector>& Detectors() {
           "ours: the rolling circle's exact answer by octant prefilter + angular sweep, threads",
           std::make_unique<SweepRollingCircle>());
     r.Add("sweep_rolling_band",
-          "ours: the rolling circle's points plus those an empty disc passes within half a "
+          "ours: the rolling circle's points plus those an empty disc passes within 0.75 "
           "spacing of",
           std::make_unique<SweepRollingBand>());
     r.Add("paper_rolling_circle",

@@ -28,12 +28,13 @@ constexpr double kBiasA = 0.19, kBiasB = 0.52;
 // neighbours): f measured 0.562-0.571 over the same nine sweep plates and the specimen, with
 // no trend in h: a constant.
 constexpr double kBiasPclAngle = 0.564;
-// sweep_rolling_band (clearance half a spacing) reaches the samples set back from the
-// protruding ones, so its rim lies deeper and depends less on h: calibrated (evaluate --suite
+// sweep_rolling_band (clearance 0.75 spacing) reaches the samples set back from the
+// protruding ones, so its rim lies deeper and hardly depends on h: calibrated (evaluate --suite
 // holes --no-specimen --spacings 0.1,0.125,0.15,0.175,0.2,0.25,0.3 --sigmas 0.02
-// --hole-diameters 4,8,12 --seed 1) f = 0.417 + 0.183 h / alpha over 21 plates, residual RMS
-// 0.018; checked on seed 7 with 4-16 mm holes (issue 4's note has the figures).
-constexpr double kBandA = 0.417, kBandB = 0.183;
+// --hole-diameters 4,8,12 --seed 1) f = 0.522 + 0.031 h / alpha over 21 plates, residual RMS
+// 0.014; on seed 7 with 4-16 mm holes within 0.03 of the line (0.06 for a single 16 mm hole
+// at 0.3 mm).
+constexpr double kBandA = 0.522, kBandB = 0.031;
 constexpr double kDefaultBiasFraction = kBandA;  // the default method's, at h -> 0
 
 struct UnionFind {

@@ -24,7 +24,7 @@
 // side of the true edge, so the plain fit overestimates the radius. The correction subtracts
 // f x h_local from the radius, h_local = sqrt(annulus area / annulus points) (the local
 // spacing), f = bias_fraction if set, else the calibration measured on generated plates
-// (holes.cc): f(h) = 0.417 + 0.183 h / alpha for sweep_rolling_band (the default), 0.19 +
+// (holes.cc): f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default), 0.19 +
 // 0.52 h / alpha for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for
 // pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the plain fit.
 //
