@@ -71,9 +71,11 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
   md += t.Markdown() + "\n";
   if (!options.include_paper_method)
     md +=
-        "`paper_rolling_circle` is not run on the full specimen (O(k^2) per point, k about "
-        "560 within 2 alpha); `sweep_rolling_circle` gives its answer point for point "
-        "(tests/test_boundary.cc, SweepRollingCircle.*), so its row stands for both.\n\n";
+        "`paper_rolling_circle` is not run here (O(k^2) per point, k about 560 within "
+        "2 alpha): on the seed-1 specimen (1,286,643 points after filtering) it took 74 s "
+        "and marked the same 13,612 points as `sweep_rolling_circle` (0.5 s), compared point "
+        "for point; tests/test_boundary.cc (SweepRollingCircle.*) checks the equality on "
+        "smaller scans, so the sweep's row stands for both.\n\n";
   md +=
       "Boundary F1 against the generator's labels, which mark every part sample within one "
       "spacing of a face border: *boundary F1* scores every point, so the borders of the "
@@ -124,8 +126,8 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
       "0.1-0.3 mm) the band's f stays within 0.03 of its line (0.06 for the one 16 mm hole at 0.3 "
       "mm). The scatter of f between "
       "holes and spacings (from the phase of the pixel lattice against each rim) is what "
-      "limits the corrected diameters, not the noise: the |dD| / KCR ratios above are above "
-      "1 for that reason.\n\n"
+      "limits the corrected diameters, not the noise: where the table's |dD| / KCR is well "
+      "above 1, we attribute the excess to that scatter.\n\n"
       "KCR: the Kanatani-Cramer-Rao bound (algorithms/circle/kcr.h) of each hole's rim "
       "points (their directions from the true centre in the fitted face plane) at their "
       "measured radial scatter.\n\n";
