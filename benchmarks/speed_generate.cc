@@ -54,21 +54,26 @@ void BM_WriteSpecimenPly(benchmark::State& state) {
 void RegisterGenerateBenchmarks() {
   benchmark::RegisterBenchmark("generate/paper-specimen", BM_Generate, "paper-specimen", 0, 1)
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("generate/paper-specimen/threads:1", BM_Generate, "paper-specimen",
                                1, 1)
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("generate/paper-cylinders/1view", BM_Generate, "paper-cylinders", 0,
                                1)
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("generate/casting/1view", BM_Generate, "casting", 0, 1)
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("write/paper-specimen/ply_binary", BM_WriteSpecimenPly)
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
 }
 
 }  // namespace castbench::bench

@@ -121,11 +121,13 @@ void RegisterHolesBenchmarks() {
                                  std::string(m))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
+        ->MeasureProcessCPUTime()
         ->Iterations(fast ? 3 : 1);
     benchmark::RegisterBenchmark((std::string("holes/boundary/") + m).c_str(), BM_Boundary,
                                  std::string(m))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
+        ->MeasureProcessCPUTime()
         ->Iterations(fast ? 3 : 1);
   }
 }
