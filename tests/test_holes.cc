@@ -61,9 +61,10 @@ TEST(Holes, NanPointsAreDropped) {
   EXPECT_EQ(r.keep[0], 0);
 }
 
-// The target configuration: 0.2 mm spacing, 0.03 mm noise, 0.3 % outliers.
-TEST(Holes, GeneratedPlateMeetsTargets) {
-  const auto scan = bench::GeneratePlate(bench::SweepPlate(0.2, 0.03, 0.003, 5));
+// The default pipeline on a generated plate: all nine holes, nothing else, within the issue's
+// targets (mean centre and diameter error <= 0.02 mm, axis within 0.1 degrees).
+void ExpectPlateTargets(const bench::PlateSpec& spec) {
+  const auto scan = bench::GeneratePlate(spec);
   const auto r = holes::DetectHoles(scan.points);
   ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
   const auto e = bench::EvaluateHoles(scan, r);
@@ -77,22 +78,18 @@ TEST(Holes, GeneratedPlateMeetsTargets) {
   for (const auto& m : e.matches) EXPECT_GT(m.kcr_center, 0);
 }
 
+// The target configuration: 0.2 mm spacing, 0.03 mm noise, 0.3 % outliers.
+TEST(Holes, GeneratedPlateMeetsTargets) {
+  ExpectPlateTargets(bench::SweepPlate(0.2, 0.03, 0.003, 5));
+}
+
 // Small holes (4 mm, alpha = 1 mm) at 0.2 mm spacing: the rolling circle touches about one
 // rim sample in three, too few for a rim; the default (sweep_rolling_band) finds all nine,
 // within the same targets. Seed 11 is not one the bias calibration used.
 TEST(Holes, SmallHolesFoundByTheDefault) {
   bench::PlateSpec spec = bench::SweepPlate(0.2, 0.03, 0.003, 11);
   spec.hole_diameter = 4;
-  const auto scan = bench::GeneratePlate(spec);
-  const auto r = holes::DetectHoles(scan.points);
-  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-  const auto e = bench::EvaluateHoles(scan, r);
-  EXPECT_EQ(e.expected, 9);
-  EXPECT_EQ(e.matched, 9);
-  EXPECT_EQ(e.false_holes, 0);
-  EXPECT_LE(e.center_err_mean, 0.02);
-  EXPECT_LE(e.diam_err_mean, 0.02);
-  EXPECT_LE(e.axis_deg_max, 0.1);
+  ExpectPlateTargets(spec);
 }
 
 }  // namespace
