@@ -19,15 +19,16 @@ inline int ResolveThreads(int threads) {
   return hw == 0 ? 1 : static_cast<int>(std::min(hw, 8u));
 }
 
-// Calls fn(begin, end) on disjoint blocks covering [0, n).
+// Calls fn(begin, end) on disjoint blocks covering [0, n); single-threaded below `min_items`
+// (cheap items: points), so pass a small one for expensive items (tiles).
 template <typename F>
-void ParallelFor(std::size_t n, int threads, F&& fn) {
+void ParallelFor(std::size_t n, int threads, F&& fn, std::size_t min_items = 4096) {
   const std::size_t t = static_cast<std::size_t>(ResolveThreads(threads));
-  if (t <= 1 || n < 4096) {
+  if (t <= 1 || n < std::max<std::size_t>(min_items, 2)) {
     fn(std::size_t{0}, n);
     return;
   }
-  const std::size_t chunk = std::max<std::size_t>(1024, n / (32 * t));
+  const std::size_t chunk = std::max<std::size_t>(1, n / (32 * t));
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t lo = next.fetch_add(chunk); lo < n; lo = next.fetch_add(chunk))
