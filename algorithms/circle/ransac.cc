@@ -6,6 +6,7 @@
 
 #include "algorithms/circle/geometric.h"
 #include "algorithms/circle/hyper.h"
+#include "algorithms/core/msac.h"
 #include "algorithms/core/rng.h"
 
 namespace castbench::circle {
@@ -52,55 +53,22 @@ Result Ransac::Fit(const Points2& points, const Options& options) const {
   Normalized f;
   Result failed;
   if (!CheckInput(points, options, &f, &failed)) return failed;
-  const std::size_t n = f.points.size();
   const double t = options.ransac_threshold / f.scale;  // in the normalised frame
   Rng rng(DeriveSeed(options.seed, "circle_ransac"));
-  int best_count = -1;
-  double best_cost = std::numeric_limits<double>::infinity();
-  Circle2 best;
-  long needed = options.ransac_max_trials;
-  int trials = 0;
-  for (; trials < needed; ++trials) {
-    const std::size_t i = rng.Below(n);
-    std::size_t j = rng.Below(n - 1);
-    if (j >= i) ++j;
-    std::size_t k = rng.Below(n - 2);
-    if (k >= std::min(i, j)) ++k;
-    if (k >= std::max(i, j)) ++k;
-    Circle2 cand;
-    if (!Circumcircle(f.points[i], f.points[j], f.points[k], &cand)) continue;
-    int count = 0;
-    double cost = 0;
-    for (const auto& p : f.points) {
-      const double d = std::abs((p - cand.center).norm() - cand.radius);
-      if (d <= t) {
-        ++count;
-        cost += d * d;
-      } else {
-        cost += t * t;
-      }
-    }
-    if (count > best_count || (count == best_count && cost < best_cost)) {
-      best_count = count;
-      best_cost = cost;
-      best = cand;
-      const double w = static_cast<double>(count) / static_cast<double>(n);
-      const double all_in = w * w * w;
-      if (all_in >= 1.0) {
-        needed = trials + 1;
-      } else if (all_in > 0) {
-        const double m = std::log(1 - options.ransac_confidence) / std::log1p(-all_in);
-        needed = std::min<long>(options.ransac_max_trials, static_cast<long>(std::ceil(m)));
-      }
-    }
-  }
-  if (best_count < 3) {
+  const MsacBest<Circle2> best = Msac3<Circle2>(
+      f.points, t, options.ransac_max_trials, options.ransac_confidence, rng,
+      [&](std::size_t i, std::size_t j, std::size_t k, Circle2* c) {
+        return Circumcircle(f.points[i], f.points[j], f.points[k], c);
+      },
+      [](const Vec2& p, const Circle2& c) { return std::abs((p - c.center).norm() - c.radius); });
+  const int trials = best.trials;
+  if (best.inliers < 3) {
     Result r = Failure(Termination::kDegenerate,
                        "no sample of 3 points gives a circle with at least 3 inliers");
     r.summary.iterations = trials;
     return r;
   }
-  const Circle2 sample = f.ToOriginal(best);
+  const Circle2 sample = f.ToOriginal(best.model);
   std::vector<int> in = Inliers(points, sample, options.ransac_threshold);
   Result r = Refit(Subset(points, in), sample, options);
   if (IsUsable(r.summary.termination)) {
