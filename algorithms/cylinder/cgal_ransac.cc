@@ -12,7 +12,6 @@
 
 #include "algorithms/core/rng.h"
 #include "algorithms/core/timer.h"
-#include "algorithms/normals/normals.h"
 
 namespace castbench::cylinder {
 
@@ -35,12 +34,7 @@ Result CgalRansac::Fit(const Points3& P, const Normals3* N, const Options& optio
   Stopwatch watch;
   if (!CheckInput(P, N, options, 6, &r)) return r;
   Normals3 estimated;
-  if (N == nullptr) {
-    normals::Options no;
-    no.k = options.normals_k;
-    estimated = normals::EstimateNormals(P, no).normals;
-    N = &estimated;
-  }
+  N = &NormalsOrEstimate(P, N, options, &estimated);
   const Vec3 c = Centroid(P);
   PwnVector pts;
   pts.reserve(P.size());

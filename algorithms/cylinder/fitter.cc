@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "algorithms/normals/normals.h"
+
 namespace castbench::cylinder {
 
 bool Options::IsValid(std::string* why) const {
@@ -59,6 +61,15 @@ double AxisAngle(const Vec3& a, const Vec3& b) {
 
 double DistanceToAxis(const Cylinder& c, const Vec3& x) {
   return (x - c.point).cross(c.axis.normalized()).norm();
+}
+
+const Normals3& NormalsOrEstimate(const Points3& P, const Normals3* N, const Options& options,
+                                  Normals3* storage) {
+  if (N) return *N;
+  normals::Options no;
+  no.k = options.normals_k;
+  *storage = normals::EstimateNormals(P, no).normals;
+  return *storage;
 }
 
 bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int min_points,

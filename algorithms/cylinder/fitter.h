@@ -94,6 +94,11 @@ double DistanceToAxis(const Cylinder& c, const Vec3& x);
 bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int min_points,
                 Result* failed);
 
+// The normals to use: N if given, else PCA normals over options.normals_k neighbours, kept in
+// *storage.
+const Normals3& NormalsOrEstimate(const Points3& P, const Normals3* N, const Options& options,
+                                  Normals3* storage);
+
 // Fills the summary of a finished fit: canonical point, rms and inliers over `used`, and a
 // final sanity check: a non-finite or non-positive radius becomes kFailed; kDegenerate when
 // the points are a plane within their noise (the median absolute residual of the best plane

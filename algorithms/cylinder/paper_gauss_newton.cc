@@ -5,7 +5,6 @@
 
 #include "algorithms/core/timer.h"
 #include "algorithms/cylinder/least_squares.h"
-#include "algorithms/normals/normals.h"
 
 namespace castbench::cylinder {
 
@@ -14,12 +13,7 @@ Result PaperGaussNewton::Fit(const Points3& P, const Normals3* N, const Options&
   Stopwatch watch;
   if (!CheckInput(P, N, options, 6, &r)) return r;
   Normals3 estimated;
-  if (N == nullptr) {
-    normals::Options no;
-    no.k = options.normals_k;
-    estimated = normals::EstimateNormals(P, no).normals;
-    N = &estimated;
-  }
+  N = &NormalsOrEstimate(P, N, options, &estimated);
   // (1) Plane through the normals-as-points: smallest principal component.
   Vec3 mean = Vec3::Zero();
   int count = 0;

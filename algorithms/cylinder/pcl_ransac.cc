@@ -9,7 +9,6 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "algorithms/core/timer.h"
-#include "algorithms/normals/normals.h"
 
 namespace castbench::cylinder {
 
@@ -18,12 +17,7 @@ Result PclRansac::Fit(const Points3& P, const Normals3* N, const Options& option
   Stopwatch watch;
   if (!CheckInput(P, N, options, 6, &r)) return r;
   Normals3 estimated;
-  if (N == nullptr) {
-    normals::Options no;
-    no.k = options.normals_k;
-    estimated = normals::EstimateNormals(P, no).normals;
-    N = &estimated;
-  }
+  N = &NormalsOrEstimate(P, N, options, &estimated);
   const Vec3 c = Centroid(P);
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
