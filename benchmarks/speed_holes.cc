@@ -3,7 +3,7 @@
 //   holes/pipeline/<boundary>   read the PLY, filter, normals, boundary, holes (wall clock)
 //   holes/boundary/<boundary>   the boundary stage alone, on the filtered cloud and its normals
 // Counters: points, boundary points, holes found, boundary F1 against the labels (every point,
-// and the part's points only: f1_part).
+// and f1_part: the ScoredForBoundary points, the part's away from the image edge).
 // Targets (issue 4): pipeline < 1.5 s on 2 cores; the default boundary stage
 // (sweep_rolling_band) >= 5x faster than pcl_angle with a higher F1.
 #include <benchmark/benchmark.h>

@@ -107,7 +107,8 @@ void Subtract(const Vec2& q, double alpha, double rho, double k,
       std::pair<double, double> next[4];
       for (int t = 0; t < np; ++t) {
         const auto [x, y] = pieces[t];
-        if (h < x || l > y) {  // closed [l, h] misses the open (x, y)... or touches an end
+        if (h < x || l > y) {  // closed [l, h] misses the open (x, y); touching an end
+                               // (h == x or l == y) leaves it whole below
           next[nn++] = pieces[t];
           continue;
         }
