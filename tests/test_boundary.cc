@@ -155,7 +155,9 @@ TEST(SweepRollingBand, ContainsTheRollingCircle) {
     const auto b = band.Detect(s.points, N, {});
     std::size_t extra = 0, deep = 0;
     for (std::size_t i = 0; i < s.points.size(); ++i) {
-      if (circle.boundary[i]) EXPECT_TRUE(b.boundary[i]) << i;
+      if (circle.boundary[i]) {
+        EXPECT_TRUE(b.boundary[i]) << i;
+      }
       extra += b.boundary[i] && !circle.boundary[i];
       deep += b.boundary[i] && !s.near_edge[i];
     }

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "algorithms/filter/filter.h"
+#include "algorithms/spatial/grid.h"
+#include "generators/scenes.h"
 #include "tests/plate_sampler.h"
 
 namespace castbench {
@@ -79,6 +81,28 @@ TEST(Filter, GridRadiusAgreesWithPclRadius) {
   std::size_t diff = 0;
   for (std::size_t i = 0; i < a.keep.size(); ++i) diff += a.keep[i] != b.keep[i];
   EXPECT_LE(diff, a.keep.size() / 1000) << "float ties only";
+}
+
+// Four overlapping views of the casting, spliced: the samples of different views interleave,
+// so the median nearest-neighbour distance falls well below one view's spacing. grid_radius
+// must still keep the part (its radius comes from the upper quartile, see grid_radius.cc).
+TEST(Filter, GridRadiusKeepsSplicedOverlappingViews) {
+  const auto* info = generators::FindScene("casting");
+  const auto params = generators::ResolveParams(*info, {});
+  const auto sp = generators::Splice(
+      generators::GenerateScene(generators::BuildScene("casting", params, 3), 3));
+  const auto r = filter::Filters().Get("grid_radius").Apply(sp.points, filter::Options{});
+  std::size_t part = 0, kept = 0;
+  for (std::size_t i = 0; i < sp.points.size(); ++i)
+    if (sp.surface[i] >= 0) {
+      ++part;
+      kept += r.keep[i];
+    }
+  ASSERT_GT(part, 10000u);
+  // With the median it kept about 75 %; 99.3 % now (the rest: sparse grazing-angle samples).
+  EXPECT_GE(static_cast<double>(kept), 0.98 * static_cast<double>(part));
+  // The median would have been too small here (what the test guards against).
+  EXPECT_LT(spatial::EstimateSpacing(sp.points), 0.8 * r.summary.spacing);
 }
 
 TEST(Filter, PaperRadiusCountAsWritten) {

@@ -21,11 +21,12 @@
 namespace castbench::filter {
 
 struct Options {
-  int threads = 0;                // 0: hardware concurrency (results do not depend on it)
-  double spacing = 0;             // mm; 0: estimated (median nearest-neighbour distance)
-  double radius_factor = 3;       // grid_radius, pcl_radius: R = factor x spacing
-  int min_neighbors = 6;          // grid_radius, pcl_radius
-  int paper_min_count = 50;       // paper_radius_count: D_rmin
+  int threads = 0;           // 0: hardware concurrency (results do not depend on it)
+  double spacing = 0;        // mm; 0: estimated (median nearest-neighbour distance; upper quartile
+                             // for grid_radius, see grid_radius.cc)
+  double radius_factor = 3;  // grid_radius, pcl_radius: R = factor x spacing
+  int min_neighbors = 6;     // grid_radius, pcl_radius
+  int paper_min_count = 50;  // paper_radius_count: D_rmin
   double paper_sigma_factor = 5;  // paper_radius_count: R = factor x sigma_d
   int sor_k = 50;                 // pcl_statistical: neighbours (PCL tutorial value)
   double sor_stddev = 1.0;        // pcl_statistical: multiplier (PCL tutorial value)

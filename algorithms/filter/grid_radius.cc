@@ -8,7 +8,15 @@ Result GridRadius::Apply(const Points3& points, const Options& options) const {
   Result r;
   if (!CheckInput(points, options, &r)) return r;
   r.keep = FiniteMask(points);
-  const double h = options.spacing > 0 ? options.spacing : spatial::EstimateSpacing(points);
+  // The upper quartile of the nearest-neighbour distances, not the median: where overlapping
+  // views are spliced their samples interleave and the median falls to the overlap's spacing
+  // (0.085 mm on the 4-view casting, 0.15 mm per view), which made R too small for the parts
+  // one view covers and dropped 25 % of the casting's points; the upper quartile (0.17 mm)
+  // stays near one view's spacing. On one view it is 1 % above the median on the flat
+  // specimen and about 20 % above on an oblique view of the casting (a slightly more lenient
+  // filter there).
+  const double h =
+      options.spacing > 0 ? options.spacing : spatial::EstimateSpacing(points, 4096, 0.75);
   r.summary.spacing = h;
   if (!(h > 0)) {
     Finish(&r);

@@ -74,7 +74,7 @@ Grid::Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* 
   }
 }
 
-double EstimateSpacing(const Points3& points, int samples) {
+double EstimateSpacing(const Points3& points, int samples, double quantile) {
   std::vector<std::size_t> finite;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].allFinite()) finite.push_back(i);
@@ -106,8 +106,11 @@ double EstimateSpacing(const Points3& points, int samples) {
     if (std::isfinite(best)) nn.push_back(best);
   }
   if (nn.empty()) return 0;
-  std::nth_element(nn.begin(), nn.begin() + nn.size() / 2, nn.end());
-  return nn[nn.size() / 2];
+  const std::size_t q = std::min(
+      nn.size() - 1,
+      static_cast<std::size_t>(std::clamp(quantile, 0.0, 1.0) * static_cast<double>(nn.size())));
+  std::nth_element(nn.begin(), nn.begin() + q, nn.end());
+  return nn[q];
 }
 
 }  // namespace castbench::spatial

@@ -93,8 +93,8 @@ class Grid {
   std::vector<int> order_;
 };
 
-// Median nearest-neighbour distance over up to `samples` evenly strided finite points (the
-// point spacing); 0 for fewer than 2 finite points.
-double EstimateSpacing(const Points3& points, int samples = 4096);
+// Median (or the `quantile`) of the nearest-neighbour distances over up to `samples` evenly
+// strided finite points (the point spacing); 0 for fewer than 2 finite points.
+double EstimateSpacing(const Points3& points, int samples = 4096, double quantile = 0.5);
 
 }  // namespace castbench::spatial
