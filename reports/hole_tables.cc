@@ -72,9 +72,11 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
   if (!options.include_paper_method)
     md +=
         "`paper_rolling_circle` is not run here (O(k^2) per point, k about 560 within "
-        "2 alpha): on the seed-1 specimen (1,286,643 points after filtering) it took 74 s "
-        "and marked the same 13,612 points as `sweep_rolling_circle` (0.5 s), compared point "
-        "for point; tests/test_boundary.cc (SweepRollingCircle.*) checks the equality on "
+        "2 alpha): on the seed-1 specimen (1,286,692 points after filtering) it took 122 s on a "
+        "loaded machine (74 s idle, on the 1,286,643 points an earlier filter kept) and marked "
+        "the same 13,600 points as `sweep_rolling_circle` (0.5 s), compared point for point; "
+        "tests/test_boundary.cc "
+        "(SweepRollingCircle.*) checks the equality on "
         "smaller scans, so the sweep's row stands for both.\n\n";
   md +=
       "Boundary F1 against the generator's labels, which mark every part sample within one "

@@ -6,6 +6,7 @@
 #include <pcl/search/kdtree.h>
 
 #include "algorithms/boundary/methods.h"
+#include "algorithms/core/pcl_convert.h"
 
 namespace castbench::boundary {
 
@@ -16,20 +17,10 @@ Result PclAngle::Detect(const Points3& P, const Normals3& N, const Options& opti
   Vec3 c = Vec3::Zero();
   for (const auto& p : P) c += p;
   c /= static_cast<double>(P.size());
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
-  cloud->resize(P.size());
-  normals->resize(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const Vec3 q = P[i] - c;
-    (*cloud)[i] = pcl::PointXYZ(static_cast<float>(q.x()), static_cast<float>(q.y()),
-                                static_cast<float>(q.z()));
-    (*normals)[i] = pcl::Normal(static_cast<float>(N[i].x()), static_cast<float>(N[i].y()),
-                                static_cast<float>(N[i].z()));
-  }
+  const PclCloudWithNormals pc = ToPclWithNormals(P, N, c);
   pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary> est;
-  est.setInputCloud(cloud);
-  est.setInputNormals(normals);
+  est.setInputCloud(pc.points);
+  est.setInputNormals(pc.normals);
   est.setSearchMethod(
       pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
   est.setKSearch(std::min<int>(options.pcl_k, static_cast<int>(P.size())));

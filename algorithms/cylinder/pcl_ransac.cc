@@ -8,6 +8,7 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include "algorithms/core/pcl_convert.h"
 #include "algorithms/core/timer.h"
 
 namespace castbench::cylinder {
@@ -19,18 +20,7 @@ Result PclRansac::Fit(const Points3& P, const Normals3* N, const Options& option
   Normals3 estimated;
   N = &NormalsOrEstimate(P, N, options, &estimated);
   const Vec3 c = Centroid(P);
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
-  cloud->resize(P.size());
-  normals->resize(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const Vec3 q = P[i] - c;
-    (*cloud)[i] = pcl::PointXYZ(static_cast<float>(q.x()), static_cast<float>(q.y()),
-                                static_cast<float>(q.z()));
-    const Vec3& v = (*N)[i];
-    (*normals)[i] = pcl::Normal(static_cast<float>(v.x()), static_cast<float>(v.y()),
-                                static_cast<float>(v.z()));
-  }
+  const PclCloudWithNormals pc = ToPclWithNormals(P, *N, c);
   pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> seg;
   seg.setOptimizeCoefficients(true);
   seg.setModelType(pcl::SACMODEL_CYLINDER);
@@ -40,8 +30,8 @@ Result PclRansac::Fit(const Points3& P, const Normals3* N, const Options& option
   seg.setDistanceThreshold(options.inlier_threshold);
   seg.setRadiusLimits(options.min_radius, options.max_radius);
   seg.setProbability(0.999);
-  seg.setInputCloud(cloud);
-  seg.setInputNormals(normals);
+  seg.setInputCloud(pc.points);
+  seg.setInputNormals(pc.normals);
   pcl::ModelCoefficients coef;
   pcl::PointIndices inliers;
   seg.segment(inliers, coef);
