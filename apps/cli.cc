@@ -54,4 +54,13 @@ std::string SharedDataDir() {
   throw UsageError("cannot find shared/data (set CASTBENCH_DATA to its path)");
 }
 
+CLI::App& CalibrateVerb(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == "calibrate") return *sub;
+  }
+  CLI::App* c = app.add_subcommand("calibrate", "Camera intrinsics, hand-eye and tool-point calibration");
+  c->require_subcommand(1);
+  return *c;
+}
+
 }  // namespace castbench::cli
