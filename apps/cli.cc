@@ -55,8 +55,9 @@ std::string SharedDataDir() {
 }
 
 CLI::App& CalibrateVerb(CLI::App& app) {
-  for (CLI::App* sub : app.get_subcommands({})) {
-    if (sub->get_name() == "calibrate") return *sub;
+  try {
+    return *app.get_subcommand("calibrate");
+  } catch (const CLI::OptionNotFound&) {
   }
   CLI::App* c = app.add_subcommand("calibrate", "Camera intrinsics, hand-eye and tool-point calibration");
   c->require_subcommand(1);
