@@ -36,6 +36,15 @@ find_package(CGAL REQUIRED)
 find_package(MPI COMPONENTS C REQUIRED)   # before PCL: VTK's targets reference MPI
 find_package(PCL 1.12 REQUIRED COMPONENTS common io search kdtree features filters
              sample_consensus segmentation)
+# OpenCV 4.6, the calibration peer: Debian's libopencv-calib3d-dev ships no CMake config (that
+# comes with the much larger libopencv-dev), so the target is made here. Link it only from the
+# .cc files that wrap OpenCV (castbench_opencv is PRIVATE everywhere).
+find_path(OPENCV_INCLUDE_DIR opencv2/calib3d.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CALIB3D_LIBRARY opencv_calib3d REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+add_library(castbench_opencv INTERFACE)
+target_include_directories(castbench_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(castbench_opencv INTERFACE ${OPENCV_CALIB3D_LIBRARY} ${OPENCV_CORE_LIBRARY})
 
 add_subdirectory(algorithms)
 add_subdirectory(datasets)
