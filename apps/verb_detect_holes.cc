@@ -7,6 +7,7 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/holes/holes.h"
 #include "apps/cli.h"
+#include "apps/holes_json.h"
 #include "datasets/point_cloud.h"
 
 namespace castbench::cli {
@@ -15,6 +16,7 @@ namespace {
 
 struct DetectHolesArgs {
   std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint;
+  std::string pipeline = "castbench";
   double alpha = 1.0;
   int threads = 0;
   bool json = false, no_bias = false;
@@ -30,6 +32,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   if (!a.viewpoint.empty()) opt.viewpoint = ParseVec3(a.viewpoint, "--viewpoint");
   std::string why;
   if (!opt.IsValid(&why)) throw UsageError(why);
+  const holes::Pipeline& pipeline = holes::Pipelines().Get(a.pipeline);
   boundary::Detectors().Get(a.method);  // unknown names: exit 2 before reading
   filter::Filters().Get(a.filter);
   const Stopwatch watch;
@@ -37,7 +40,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   const double read_seconds = watch.Seconds();
   if (cloud.points.empty()) throw UsageError(a.input + ": no finite points");
   if (cloud.dims != 3) throw UsageError(a.input + ": 3D points expected, found 2 columns");
-  const holes::Result r = holes::DetectHoles(cloud.points, opt);
+  const holes::Result r = pipeline.Detect(cloud.points, opt);
   const double seconds = watch.Seconds();
   if (!IsUsable(r.summary.termination)) {
     throw UsageError(a.input + ": " + std::string(ToString(r.summary.termination)) + ": " +
@@ -45,25 +48,21 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   }
   if (a.json) {
     Json j;
+    j["pipeline"] = a.pipeline;
     j["method"] = a.method;
     j["filter"] = a.filter;
-    Json hs = Json::array();
-    for (const auto& h : r.holes) {
-      Json o;
-      o["center"] = ToJson(h.center);
-      o["axis"] = ToJson(h.axis);
-      o["diameter"] = h.diameter;
-      o["diameter_uncorrected"] = h.diameter_uncorrected;
-      o["rim_points"] = h.rim.size();
-      o["rms"] = h.rms;
-      hs.push_back(o);
-    }
-    j["holes"] = hs;
+    j["holes"] = HolesJson(r.holes);
     j["boundary_points"] = r.summary.boundary_points;
     j["points"] = cloud.points.size();
     j["kept_points"] = r.summary.kept_points;
     j["spacing"] = r.summary.spacing;
+    j["noise"] = r.summary.noise;
     if (r.holes.empty()) j["reason"] = r.summary.message;
+    j["rims"] = r.summary.rims;
+    j["rejected"] = {{"small", r.summary.rejected_small},
+                     {"not_circular", r.summary.rejected_fit},
+                     {"open", r.summary.rejected_open},
+                     {"without_material", r.summary.rejected_material}};
     j["seconds"] = seconds;
     j["stage_seconds"] = {{"read", read_seconds},
                           {"filter", r.summary.seconds_filter},
@@ -78,7 +77,8 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   if (r.holes.empty()) std::cout << "reason: " << r.summary.message << "\n";
   for (const auto& h : r.holes)
     std::cout << "center " << h.center.transpose() << "  axis " << h.axis.transpose()
-              << "  diameter " << h.diameter << "\n";
+              << "  diameter " << h.diameter << "  " << holes::ToString(h.kind) << "  axis from "
+              << h.axis_source << "\n";
 }
 
 }  // namespace
@@ -87,6 +87,10 @@ void AddDetectHolesVerb(CLI::App& app) {
   auto a = std::make_shared<DetectHolesArgs>();
   auto* cmd = app.add_subcommand("detect-holes", "Find the holes in a scanned point cloud");
   cmd->add_option("--input", a->input, "Point file (.ply .pcd .xyz .txt .csv)")->required();
+  cmd->add_option("--pipeline", a->pipeline,
+                  "Hole pipeline: castbench (ours) or pcl_peer (PCL alone; ignores --method, "
+                  "--filter)")
+      ->default_val("castbench");
   cmd->add_option("--method", a->method, "Boundary method (castbench list)")
       ->default_val(holes::Options{}.boundary);
   cmd->add_option("--filter", a->filter, "Filter method (castbench list)")

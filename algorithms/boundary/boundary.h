@@ -34,6 +34,15 @@ struct Options {
   // from the image edge) over the specimen and nine sweep plates of seed 1 among 0.5, 0.6,
   // 0.75, 0.9, 1 (0.927 0.943 0.955 0.906 0.828; pcl_angle 0.926), and again on seed 7.
   double band_spacings = 0.75;
+  // Same-surface test (paper_rolling_circle, sweep_rolling_circle, sweep_rolling_band): a
+  // neighbour q of p counts only if it lies near p's tangent plane, |n.(q - p)| <=
+  // tan(same_surface_deg) t + same_surface_tolerance, t its tangential distance. Across a
+  // crease (a face and the bore wall below its rim, seen in an oblique view) the wall's
+  // samples project onto the rim and would block every disc there. 0 (the default here): off,
+  // every neighbour counts, as in the paper. The hole pipeline turns it on (20 degrees, 4
+  // noise sigmas): a curved face of radius R rises only t / 2R over t.
+  double same_surface_deg = 0;
+  double same_surface_tolerance = 0;  // mm
   bool IsValid(std::string* why) const;
 };
 

@@ -13,13 +13,14 @@ Result PaperRollingCircle::Detect(const Points3& P, const Normals3& N,
   r.boundary.assign(P.size(), 0);
   const double a = options.alpha, a2 = a * a;
   const spatial::Grid grid(P, a / 2);
+  const internal::SameSurface same(options.same_surface_deg, options.same_surface_tolerance);
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<Vec2> Q;
     for (std::size_t i = lo; i < hi; ++i) {
       if (N[i].squaredNorm() == 0) continue;
       Vec3 u, v;
       internal::Basis(N[i], &u, &v);
-      internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, 2 * a, &Q);
+      internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, 2 * a, &Q, same);
       bool is_boundary = false;
       for (std::size_t j = 0; j < Q.size() && !is_boundary; ++j) {
         const Vec2 d = Q[j];  // p1 - p, with p at the origin

@@ -134,6 +134,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
   const double reach = rhos.back() + a;  // farthest neighbour that can block (3D)
   const double pre_r = a / 2;            // prefilter box: every point in it is within 0.87 alpha
   const spatial::Grid grid(P, a / 2);
+  const internal::SameSurface same(options.same_surface_deg, options.same_surface_tolerance);
   const std::size_t m = std::min<std::size_t>(rhos.size(), 2);
   std::vector<double> k(m);
   for (std::size_t t = 0; t < m; ++t) k[t] = rhos[t] * rhos[t] - a * a;
@@ -158,6 +159,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
         const double x = u.dot(d), y = v.dot(d);
         const double s2 = x * x + y * y;
         if (s2 <= internal::kCoincident2 || d.squaredNorm() > 0.75 * a * a) return true;
+        if (!same(N[i], d)) return true;
         const unsigned bit = 1u << Octant(x, y);
         full = 1;
         for (std::size_t t = 0; t < m; ++t) {
@@ -181,7 +183,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
       grid.ForEachInBox(p, a, [&](int j) {
         if (static_cast<std::size_t>(j) == i) return true;
         const Vec3 d = P[j] - p;
-        if (!in_box(d)) return true;
+        if (!in_box(d) || !same(N[i], d)) return true;
         const Vec2 q(u.dot(d), v.dot(d));
         if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
         return true;
@@ -198,7 +200,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
           grid.ForEachInBox(p, reach, [&](int j) {
             if (static_cast<std::size_t>(j) == i) return true;
             const Vec3 d = P[j] - p;
-            if (d.squaredNorm() > r2 || in_box(d)) return true;
+            if (d.squaredNorm() > r2 || in_box(d) || !same(N[i], d)) return true;
             const Vec2 q(u.dot(d), v.dot(d));
             if (q.squaredNorm() > internal::kCoincident2) Far.push_back({q, d.squaredNorm()});
             return true;

@@ -1,15 +1,19 @@
 #include "algorithms/holes/holes.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
 #include "algorithms/circle/fit3d.h"
 #include "algorithms/circle/fitter.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/holes/geometry.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/spatial/grid.h"
+#include "algorithms/spatial/parallel.h"
 
 namespace castbench::holes {
 
@@ -65,32 +69,125 @@ bool Options::IsValid(std::string* why) const {
   if (!(min_diameter > 0 && max_diameter > min_diameter)) return fail("bad diameter range");
   if (!(max_rms_spacings > 0)) return fail("max_rms_spacings must be > 0");
   if (!(min_coverage > 0 && min_coverage <= 1)) return fail("min_coverage in (0, 1]");
+  if (!(link_normal_deg > 0 && link_normal_deg <= 90)) return fail("link_normal_deg in (0, 90]");
+  if (!(face_normal_deg > 0 && face_normal_deg < 90)) return fail("face_normal_deg in (0, 90)");
+  if (!(rim_normal_deg > 0 && rim_normal_deg < 90)) return fail("rim_normal_deg in (0, 90)");
+  if (!(same_surface_deg >= 0 && same_surface_deg < 90)) return fail("same_surface_deg in [0, 90)");
+  if (!(same_surface_sigmas >= 0 && std::isfinite(same_surface_sigmas)))
+    return fail("same_surface_sigmas must be finite and >= 0");
+  if (!(min_face_radius > 0 && std::isfinite(min_face_radius))) return fail("min_face_radius > 0");
+  if (!(min_density > 0 && std::isfinite(min_density))) return fail("min_density > 0");
+  if (!(max_depth >= 0 && std::isfinite(max_depth))) return fail("max_depth >= 0");
+  if (min_wall_points < 12) return fail("min_wall_points >= 12");
+  if (!(min_wall_arc_deg > 0 && min_wall_arc_deg <= 360)) return fail("min_wall_arc_deg in (0, 360]");
+  if (!(max_wall_tilt_deg > 0 && max_wall_tilt_deg < 90)) return fail("max_wall_tilt_deg in (0, 90)");
   if (!filter_options.IsValid(why)) return false;
   if (!boundary_options.IsValid(why)) return false;
   return true;
 }
 
-std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>& boundary,
-                               double h, const Options& options, Summary* summary) {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180;
+
+double MedianOf(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const std::size_t k = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+// Fraction of 36 angular bins about (c, axis) occupied by `pts`.
+double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins = 36) {
+  Vec3 u, v;
+  circle::PlaneBasis(axis, &u, &v);
+  std::vector<char> bins(static_cast<std::size_t>(nbins), 0);
+  for (const auto& p : pts) {
+    const Vec3 d = p - c;
+    const double ang = std::atan2(v.dot(d), u.dot(d)) + kPi;
+    const int b = static_cast<int>(ang / (2 * kPi) * nbins);
+    bins[static_cast<std::size_t>(std::clamp(b, 0, nbins - 1))] = 1;
+  }
+  return static_cast<double>(std::count(bins.begin(), bins.end(), 1)) / nbins;
+}
+
+// The largest angular extent (degrees) covered by `pts` about (c, axis), from the largest gap
+// between occupied 5-degree bins.
+double ArcDegrees(const Points3& pts, const Vec3& c, const Vec3& axis) {
+  const int nb = 72;
+  Vec3 u, v;
+  circle::PlaneBasis(axis, &u, &v);
+  std::vector<char> bins(nb, 0);
+  for (const auto& p : pts) {
+    const Vec3 d = p - c;
+    const double ang = std::atan2(v.dot(d), u.dot(d)) + kPi;
+    bins[static_cast<std::size_t>(std::clamp(static_cast<int>(ang / (2 * kPi) * nb), 0, nb - 1))] = 1;
+  }
+  int occupied = static_cast<int>(std::count(bins.begin(), bins.end(), 1));
+  if (occupied == 0) return 0;
+  if (occupied == nb) return 360;
+  int best = 0;
+  for (int s = 0; s < nb; ++s) {
+    if (bins[static_cast<std::size_t>(s)]) continue;
+    int len = 0;
+    while (len < nb && !bins[static_cast<std::size_t>((s + len) % nb)]) ++len;
+    best = std::max(best, len);
+  }
+  return 360.0 * (nb - best) / nb;
+}
+
+double BiasFraction(const Options& options, double h_alpha) {
+  if (options.bias_fraction >= 0) return options.bias_fraction;
+  if (options.boundary == "pcl_angle") return kBiasPclAngle;
+  if (options.boundary == "sweep_rolling_band") return kBandA + kBandB * h_alpha;
+  return kBiasA + kBiasB * h_alpha;
+}
+
+}  // namespace
+
+const char* ToString(HoleKind k) {
+  switch (k) {
+    case HoleKind::kThrough:
+      return "through";
+    case HoleKind::kBlind:
+      return "blind";
+    default:
+      return "unknown";
+  }
+}
+
+std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
+                               const std::vector<std::uint8_t>& boundary, double h,
+                               const Options& options, Summary* summary) {
   std::vector<Hole> holes;
-  // The rolling circle marks only the points a disc of radius alpha can touch: on a grid
-  // these are sparse along a rim, but two consecutive ones lie on one empty disc, so at most
-  // 2 alpha apart: the link is at least 2 alpha.
+  const double sigma = std::max(summary->noise, 1e-4);
+  // Consecutive rolling-circle points share an empty disc, so lie within 2 alpha.
   const double link = std::max(options.link_factor * h, 2 * options.boundary_options.alpha);
+  const double cos_link = std::cos(options.link_normal_deg * kDegToRad);
+  const double cos_face = std::cos(options.face_normal_deg * kDegToRad);
+  const double cos_rim = std::cos(options.rim_normal_deg * kDegToRad);
+  std::vector<std::uint8_t> usable(P.size(), 0);
   std::vector<int> B;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (boundary[i]) B.push_back(static_cast<int>(i));
+    if (boundary[i] && N[i].squaredNorm() > 0) {
+      usable[i] = 1;
+      B.push_back(static_cast<int>(i));
+    }
   if (B.empty()) return holes;
-  // Rims: connected components of the boundary points at `link`.
-  const spatial::Grid gb(P, link, &boundary);
+  // Rims: boundary points linked within `link` whose normals agree (a face rim is not linked
+  // to the edges of the bore wall below it, nor to the background's).
+  const spatial::Grid gb(P, link, &usable);
   std::vector<int> slot(P.size(), -1);
   for (std::size_t k = 0; k < B.size(); ++k) slot[B[k]] = static_cast<int>(k);
   UnionFind uf(B.size());
   const double link2 = link * link;
   for (std::size_t k = 0; k < B.size(); ++k) {
     const Vec3& p = P[B[k]];
+    const Vec3& np = N[B[k]];
     gb.ForEachInBox(p, link, [&](int j) {
-      if (slot[j] > static_cast<int>(k) && (P[j] - p).squaredNorm() <= link2)
+      if (slot[j] > static_cast<int>(k) && (P[j] - p).squaredNorm() <= link2 &&
+          std::abs(np.dot(N[j])) >= cos_link)
         uf.Unite(static_cast<int>(k), slot[j]);
       return true;
     });
@@ -110,111 +207,326 @@ std::vector<Hole> ExtractHoles(const Points3& P, const std::vector<std::uint8_t>
   const circle::Fitter& fitter2 = circle::Fitters().Get(options.circle);
   const circle::Fitter& geometric = circle::Fitters().Get("geometric");
   const plane::Fitter& plane_ls = plane::Fitters().Get("least_squares");
-  const double slab = std::max(4 * h, 0.5);
-  for (const auto& rim : rims) {
+  for (auto& rim : rims) {
     if (static_cast<int>(rim.size()) < options.min_rim_points) {
       ++summary->rejected_small;
       continue;
     }
     Points3 pts;
     for (int i : rim) pts.push_back(P[i]);
-    const circle::Result3 fit = circle::Fit3D(geometric, plane_ls, pts, circle::Options{});
+    // The rim circle, robustly: a component may also hold edge points of the bore wall below
+    // the rim (an oblique view shows it). RANSAC circle in space (plane, then circle), then
+    // the geometric fit of the points within the inlier band.
+    const double band = std::max(2 * h, 4 * sigma);
+    circle::Options ro;
+    ro.ransac_threshold = band;
+    circle::Result3 fit = circle::Fit3D("ransac", pts, ro);
     if (!IsUsable(fit.summary.termination)) {
       ++summary->rejected_fit;
       continue;
     }
+    for (int round = 0; round < 2; ++round) {
+      std::vector<int> kept;
+      Points3 in;
+      for (std::size_t t = 0; t < pts.size(); ++t) {
+        const Vec3 d = pts[t] - fit.circle.center;
+        const double hn = fit.circle.normal.dot(d);
+        const double e = (d - hn * fit.circle.normal).norm() - fit.circle.radius;
+        if (hn * hn + e * e <= band * band) {
+          kept.push_back(rim[t]);
+          in.push_back(pts[t]);
+        }
+      }
+      if (static_cast<int>(in.size()) < options.min_rim_points) break;
+      const circle::Result3 f = circle::Fit3D(geometric, plane_ls, in, circle::Options{});
+      if (!IsUsable(f.summary.termination)) break;
+      fit = f;
+      rim.swap(kept);
+      pts.swap(in);
+    }
+    if (static_cast<int>(rim.size()) < options.min_rim_points) {
+      ++summary->rejected_small;
+      continue;
+    }
     const double r = fit.circle.radius;
-    const Vec3 c = fit.circle.center, n = fit.circle.normal;
+    const Vec3 c = fit.circle.center;
+    Vec3 n = fit.circle.normal;
+    // In-plane radial RMS (the rim of a hole in a curved face is a saddle: out of plane, but a
+    // circle seen along the axis) and the rim points' normals along the rim's axis.
+    double ss = 0, along = 0, along_abs = 0;
+    for (std::size_t t = 0; t < pts.size(); ++t) {
+      const Vec3 d = pts[t] - c;
+      const double e = (d - n * n.dot(d)).norm() - r;
+      ss += e * e;
+      along += n.dot(N[rim[t]]);
+      along_abs += std::abs(n.dot(N[rim[t]]));
+    }
+    const double radial_rms = std::sqrt(ss / static_cast<double>(pts.size()));
+    if (along < 0) n = -n;  // orient like the rim's normals
     if (!(2 * r >= options.min_diameter && 2 * r <= options.max_diameter) ||
-        !(fit.summary.rms <= options.max_rms_spacings * h)) {
+        !(radial_rms <= options.max_rms_spacings * h + 3 * sigma) ||
+        !(along_abs / static_cast<double>(pts.size()) >= cos_rim)) {
       ++summary->rejected_fit;
       continue;
     }
-    // Closed: angular bins about the centre.
-    Vec3 u, v;
-    circle::PlaneBasis(n, &u, &v);
-    std::vector<char> bins(36, 0);
-    for (const auto& p : pts) {
-      const Vec3 d = p - c;
-      double ang = std::atan2(v.dot(d), u.dot(d)) + 3.14159265358979323846;
-      int b = static_cast<int>(ang / (2 * 3.14159265358979323846) * 36);
-      bins[std::clamp(b, 0, 35)] = 1;
-    }
-    const double coverage = static_cast<double>(std::count(bins.begin(), bins.end(), 1)) / 36.0;
+    const double coverage = Coverage(pts, c, n);
     if (coverage < options.min_coverage) {
       ++summary->rejected_open;
       continue;
     }
-    // Material outside, none inside, in the rim's plane.
+    // The face around the rim: points in the annulus r + 2h .. r + 2h + w about the rim's
+    // axis whose normals agree with it, within a slab wide enough for a curved face
+    // (radius >= options.min_face_radius rises (r + 2h + w)^2 / 2R over the annulus).
     const double ann_in = r + 2 * h, ann_w = std::min(std::max(r, 1.0), 3.0);
-    const double ann_out = ann_in + ann_w, disc = 0.7 * r;
+    const double ann_out = ann_in + ann_w;
+    const double slab = std::max(4 * h, 0.5) + ann_out * ann_out / (2 * options.min_face_radius);
     Points3 annulus;
-    std::size_t inside = 0, behind = 0, front = 0;
-    std::vector<std::pair<double, Vec3>> through;  // (height, point) within the rim cylinder
-    grid.ForEachInBox(c, ann_out, [&](int j) {
+    grid.ForEachInBox(c, std::max(ann_out, slab), [&](int j) {
       const Vec3 d = P[j] - c;
       const double hn = n.dot(d);
+      if (std::abs(hn) > slab) return true;
       const double rho = (d - hn * n).norm();
-      if (std::abs(hn) <= slab) {
-        if (rho < disc)
-          ++inside;
-        else if (rho > ann_in && rho < ann_out)
-          annulus.push_back(P[j]);
-      }
-      if (rho < r && std::abs(hn) > slab) through.emplace_back(hn, P[j]);
+      if (rho > ann_in && rho < ann_out && N[j].squaredNorm() > 0 &&
+          std::abs(N[j].dot(n)) >= cos_face)
+        annulus.push_back(P[j]);
       return true;
     });
-    const double pi = 3.14159265358979323846;
-    const double area_out = pi * (ann_out * ann_out - ann_in * ann_in), area_in = pi * disc * disc;
-    const double dens_out = static_cast<double>(annulus.size()) / area_out;
-    const double dens_in = static_cast<double>(inside) / area_in;
-    if (annulus.size() < 10 || dens_out < 0.3 / (h * h) || dens_in > 0.05 * dens_out) {
+    internal::Face face;
+    if (annulus.size() < 10 ||
+        !internal::FitFace(annulus, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &face)) {
       ++summary->rejected_material;
       continue;
     }
-    // The face plane from the annulus; rim refit in it.
-    const plane::Result face = plane_ls.Fit(annulus, plane::Options{});
-    if (!IsUsable(face.summary.termination)) {
-      ++summary->rejected_fit;
+    // Refine the face on the points near it (drops the slab's strays), once.
+    {
+      const double tol = std::max({4 * face.rms, 4 * sigma, 0.05});
+      Points3 near;
+      for (const auto& q : annulus)
+        if (std::abs(face.Offset(q)) <= tol) near.push_back(q);
+      if (near.size() >= 10 && near.size() < annulus.size()) {
+        internal::Face f2;
+        if (internal::FitFace(near, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &f2)) {
+          face = f2;
+          annulus.swap(near);
+        }
+      }
+    }
+    // Material outside and none inside, on the face.
+    const double area_out = kPi * (ann_out * ann_out - ann_in * ann_in);
+    const double disc = 0.7 * r, area_in = kPi * disc * disc;
+    const double face_tol = std::max({6 * face.rms, 4 * sigma, 0.25});
+    std::size_t inside = 0;
+    grid.ForEachInBox(c, disc + face_tol, [&](int j) {
+      const Vec3 d = P[j] - c;
+      const double hn = n.dot(d);
+      if ((d - hn * n).norm() < disc && std::abs(face.Offset(P[j])) <= face_tol) ++inside;
+      return true;
+    });
+    const double dens_out = static_cast<double>(annulus.size()) / area_out;
+    const double dens_in = static_cast<double>(inside) / area_in;
+    if (dens_out < options.min_density / (h * h) || dens_in > 0.05 * dens_out) {
+      ++summary->rejected_material;
       continue;
     }
-    Vec3 axis = face.plane.normal;
-    for (const auto& [hn, q] : through) {
-      const double s = axis.dot(q - c);
-      (s < 0 ? behind : front) += 1;
+    // The cutter on the face, fitted to the rim samples (circle on a plane, saddle on a
+    // cylinder).
+    internal::Cutter cut;
+    if (face.type == internal::FaceType::kPlane) {
+      Vec3 fu, fv;
+      circle::PlaneBasis(face.normal, &fu, &fv);
+      const Vec3 o = face.point;
+      Points2 q2;
+      for (const auto& p : pts) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
+      const circle::Result f2 = fitter2.Fit(q2, circle::Options{});
+      if (IsUsable(f2.summary.termination)) {
+        cut.center = o + fu * f2.circle.center.x() + fv * f2.circle.center.y();
+        cut.axis = face.normal;
+        cut.radius = f2.circle.radius;
+        cut.rms = f2.summary.rms;
+        cut.ok = true;
+      }
+    } else {
+      cut = internal::FitCutter(face, pts, c, r);
     }
-    if (options.viewpoint) {
-      if (axis.dot(*options.viewpoint - c) < 0) axis = -axis;
-    } else if (behind != front) {
-      if (front > behind) axis = -axis;  // the see-through side is behind the face
-    }
-    Vec3 fu, fv;
-    circle::PlaneBasis(axis, &fu, &fv);
-    const Vec3 o = face.plane.point;
-    Points2 q2;
-    for (const auto& p : pts) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
-    const circle::Result f2 = fitter2.Fit(q2, circle::Options{});
-    if (!IsUsable(f2.summary.termination)) {
+    if (!cut.ok || !(2 * cut.radius >= options.min_diameter && 2 * cut.radius <= options.max_diameter) ||
+        !(cut.rms <= options.max_rms_spacings * h + 3 * sigma)) {
       ++summary->rejected_fit;
       continue;
     }
     Hole hole;
-    hole.center = o + fu * f2.circle.center.x() + fv * f2.circle.center.y();
-    hole.axis = axis;
+    hole.face = face.type == internal::FaceType::kPlane ? FaceKind::kPlane : FaceKind::kCylinder;
+    hole.face_point = face.type == internal::FaceType::kPlane ? face.point : face.body.point;
+    hole.face_normal = face.type == internal::FaceType::kPlane ? face.normal : face.body.axis;
+    hole.face_radius = face.type == internal::FaceType::kPlane ? 0 : face.body.radius;
+    hole.face_rms = face.rms;
     hole.spacing = std::sqrt(area_out / static_cast<double>(annulus.size()));
-    hole.diameter_uncorrected = 2 * f2.circle.radius;
-    const double h_alpha = hole.spacing / options.boundary_options.alpha;
-    const double f = options.bias_fraction >= 0                 ? options.bias_fraction
-                     : options.boundary == "pcl_angle"          ? kBiasPclAngle
-                     : options.boundary == "sweep_rolling_band" ? kBandA + kBandB * h_alpha
-                                                                : kBiasA + kBiasB * h_alpha;
-    hole.diameter = hole.diameter_uncorrected - (options.correct_bias ? 2 * f * hole.spacing : 0);
-    hole.rms = f2.summary.rms;
+    hole.diameter_uncorrected = 2 * cut.radius;
+    const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
+    const double r_rim = cut.radius - (options.correct_bias ? f * hole.spacing : 0);
+    Vec3 axis = cut.axis, center = cut.center;
+    // Behind the face within the cutter: the bore wall (normals across the axis, at the
+    // radius), the bottom (normals along it) or what is seen through the hole.
+    const double margin = std::max(3 * h, 0.1 * cut.radius);
+    const double min_depth = std::max(3 * h, 4 * sigma) + face_tol;
+    struct Behind {
+      Vec3 p;
+      double t, rho;
+      int kind;  // 0 wall, 1 along the axis (bottom / background), 2 other
+    };
+    std::vector<Behind> behind;
+    const double reach = 2 * cut.radius + margin;  // the background beyond the cutter too
+    const double depth_reach = std::max(options.max_depth, 0.0);
+    // Along the axis in slices of length `reach`, each from a box that holds its cylinder
+    // slice; a point is taken by the slice its axial coordinate falls in.
+    const int slices = static_cast<int>(std::ceil(depth_reach / reach));
+    for (int k = -slices; k <= slices; ++k) {
+      const double t0 = (k - 0.5) * reach, t1 = (k + 0.5) * reach;
+      grid.ForEachInBox(center + axis * (k * reach), reach * 1.12, [&](int j) {
+        const Vec3 d = P[j] - center;
+        const double t = axis.dot(d);
+        if (t < t0 || t >= t1) return true;
+        if (std::abs(t) < min_depth || std::abs(t) > depth_reach) return true;
+        const double rho = (d - t * axis).norm();
+        if (rho > reach) return true;
+        const double na = N[j].squaredNorm() > 0 ? std::abs(N[j].dot(axis)) : 0.5;
+        int kind = 2;
+        if (na <= std::cos(70 * kDegToRad) && rho >= 0.8 * cut.radius)
+          kind = 0;
+        else if (na >= 0.9)
+          kind = 1;
+        behind.push_back({P[j], t, rho, kind});
+        return true;
+      });
+    }
+    // Out of the material: away from the wall; else away from what is seen through; else
+    // toward the viewpoint; else, on a cylinder, away from its axis (an outer face).
+    std::size_t wall_pos = 0, wall_neg = 0, any_pos = 0, any_neg = 0;
+    for (const auto& b : behind) {
+      if (b.kind == 0) (b.t > 0 ? wall_pos : wall_neg) += 1;
+      if (b.rho < 0.8 * cut.radius) (b.t > 0 ? any_pos : any_neg) += 1;
+    }
+    double s = 0;  // +1: axis as is points out of the material
+    if (wall_pos + wall_neg >= 20 && (wall_pos > 3 * wall_neg || wall_neg > 3 * wall_pos))
+      s = wall_neg > wall_pos ? 1 : -1;
+    else if (any_pos + any_neg >= 10 && (any_pos > 3 * any_neg || any_neg > 3 * any_pos))
+      s = any_neg > any_pos ? 1 : -1;
+    else if (options.viewpoint)
+      s = axis.dot(*options.viewpoint - center) >= 0 ? 1 : -1;
+    else if (face.type == internal::FaceType::kCylinder)
+      s = face.sign;  // the oriented normal points away from the body's axis iff sign > 0
+    else
+      s = 1;
+    if (s < 0) axis = -axis;
+    // Depth into the material, positive.
+    Points3 wall;
+    std::vector<double> wall_depth;
+    std::vector<std::pair<double, double>> along_axis;  // (depth, rho)
+    for (const auto& b : behind) {
+      const double depth = -s * b.t;
+      if (depth <= 0) continue;
+      if (b.kind == 0 && b.rho <= cut.radius + margin) {
+        wall.push_back(b.p);
+        wall_depth.push_back(depth);
+      } else if (b.kind == 1) {
+        along_axis.emplace_back(depth, b.rho);
+      }
+    }
+    hole.wall_points = wall.size();
+    hole.axis_source = "face";
+    hole.diameter = 2 * r_rim;
+    if (wall.size() >= static_cast<std::size_t>(options.min_wall_points)) {
+      const double arc = ArcDegrees(wall, center, axis);
+      std::vector<double> wd = wall_depth;
+      std::sort(wd.begin(), wd.end());
+      const double extent = wd[wd.size() * 95 / 100] - wd[wd.size() * 5 / 100];
+      if (arc >= options.min_wall_arc_deg && extent >= std::max(0.5, 0.1 * cut.radius)) {
+        const internal::Wall w = internal::FitWall(wall, center, axis, r_rim);
+        const double ang = std::acos(std::clamp(std::abs(w.axis.dot(axis)), 0.0, 1.0)) / kDegToRad;
+        Vec3 pierce;
+        if (w.ok && ang <= options.max_wall_tilt_deg &&
+            std::abs(w.radius - r_rim) <= std::max(0.1 * r_rim, 5 * h) &&
+            face.Pierce(w.point, w.axis, &pierce) && (pierce - center).norm() <= 0.25 * r_rim) {
+          axis = w.axis.dot(axis) < 0 ? -w.axis : w.axis;
+          center = pierce;
+          hole.diameter = 2 * w.radius;
+          hole.axis_source = "wall";
+          hole.wall_rms = w.rms;
+          hole.wall_points = w.used;
+          hole.wall_arc_deg = arc;
+        }
+      }
+    }
+    // Through or blind: a bottom is a dense layer along the axis inside the cutter at one
+    // depth; if the same layer also reaches beyond the cutter, it is a background seen
+    // through the hole.
+    hole.kind = HoleKind::kUnknown;
+    std::vector<double> inner;
+    for (const auto& [depth, rho] : along_axis)
+      if (rho < 0.8 * cut.radius) inner.push_back(depth);
+    if (inner.size() >= 20) {
+      const double zb = MedianOf(inner);
+      const double tol = std::max({4 * sigma, 2 * h, 0.1});
+      std::size_t at = 0, beyond = 0;
+      for (double z : inner) at += std::abs(z - zb) <= tol;
+      for (const auto& [depth, rho] : along_axis)
+        if (std::abs(depth - zb) <= tol && rho > 1.1 * cut.radius) ++beyond;
+      if (static_cast<double>(at) >= 0.6 * static_cast<double>(inner.size())) {
+        double wall_max = 0;
+        for (double z : wall_depth) wall_max = std::max(wall_max, z);
+        if (beyond >= 10) {
+          hole.kind = HoleKind::kThrough;
+        } else if (wall_max >= zb - std::max(1.0, 0.25 * cut.radius)) {
+          hole.kind = HoleKind::kBlind;
+          hole.depth = zb;
+        }
+        hole.bottom_depth = zb;
+      }
+    } else if (!along_axis.empty()) {
+      std::size_t far = 0;
+      for (const auto& [depth, rho] : along_axis) far += rho > 1.1 * cut.radius;
+      if (far >= 10) hole.kind = HoleKind::kThrough;
+    }
+    hole.center = center;
+    hole.axis = axis;
+    hole.rms = cut.rms;
     hole.coverage = coverage;
     for (int i : rim) hole.rim.push_back(static_cast<std::size_t>(i));
     holes.push_back(std::move(hole));
   }
   return holes;
+}
+
+double EstimateNoise(const Points3& P, double h, int samples) {
+  if (P.size() < 10 || !(h > 0)) return 0;
+  const double rad = 3 * h;
+  const spatial::Grid grid(P, rad);
+  const std::size_t n = P.size();
+  const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(samples));
+  std::vector<double> rms;
+  for (std::size_t i = 0; i < n; i += stride) {
+    const Vec3& p = P[i];
+    if (!p.allFinite()) continue;
+    double m = 0;
+    Vec3 sum = Vec3::Zero();
+    Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+    grid.ForEachInBox(p, rad, [&](int j) {
+      const Vec3 d = P[j] - p;
+      if (d.squaredNorm() > rad * rad) return true;
+      m += 1;
+      sum += d;
+      ss += d * d.transpose();
+      return true;
+    });
+    if (m < 8) continue;
+    const Vec3 mean = sum / m;
+    const Eigen::Matrix3d C = ss / m - mean * mean.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    // lambda_min is the mean squared distance from the plane: sigma^2 (m - 3) / m for a
+    // least-squares plane of m points.
+    const double l0 = std::max(0.0, es.eigenvalues()(0));
+    rms.push_back(std::sqrt(l0 * m / (m - 3)));
+  }
+  return MedianOf(rms);
 }
 
 Result DetectHoles(const Points3& points, const Options& options) {
@@ -256,10 +568,15 @@ Result DetectHoles(const Points3& points, const Options& options) {
   w = Stopwatch();
   const Normals3 N = boundary::EstimateTangentNormals(F, 3 * h, options.threads, options.viewpoint);
   r.summary.seconds_normals = w.Seconds();
+  r.summary.noise = EstimateNoise(F, h);
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;
   bo.threads = options.threads;
   if (!(bo.band > 0)) bo.band = bo.band_spacings * h;  // the spacing is known here
+  if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
+    bo.same_surface_deg = options.same_surface_deg;
+    bo.same_surface_tolerance = options.same_surface_sigmas * r.summary.noise;
+  }
   const boundary::Result br = det.Detect(F, N, bo);
   r.summary.seconds_boundary = w.Seconds();
   if (!IsUsable(br.summary.termination)) {
@@ -270,7 +587,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   for (std::size_t k = 0; k < F.size(); ++k) r.boundary[index[k]] = br.boundary[k];
   r.summary.boundary_points = br.summary.boundary;
   w = Stopwatch();
-  r.holes = ExtractHoles(F, br.boundary, h, options, &r.summary);
+  r.holes = ExtractHoles(F, N, br.boundary, h, options, &r.summary);
   for (auto& hole : r.holes)
     for (auto& i : hole.rim) i = index[i];
   r.summary.seconds_holes = w.Seconds();
@@ -286,6 +603,36 @@ Result DetectHoles(const Points3& points, const Options& options) {
                           std::to_string(r.summary.rejected_material) + " without material around";
   }
   return r;
+}
+
+namespace {
+
+class Castbench : public Pipeline {
+ public:
+  Result Detect(const Points3& points, const Options& options) const override {
+    return DetectHoles(points, options);
+  }
+};
+
+class PclPeer : public Pipeline {
+ public:
+  Result Detect(const Points3& points, const Options& options) const override {
+    return PclPeerDetect(points, options);
+  }
+};
+
+}  // namespace
+
+const Registry<Pipeline>& Pipelines() {
+  static const Registry<Pipeline> registry = [] {
+    Registry<Pipeline> r("hole pipeline");
+    r.Add("castbench", "ours: filter, normals, boundary, rims, face / cutter / wall fits",
+          std::make_unique<Castbench>());
+    r.Add("pcl_peer", "PCL alone: statistical filter, normals, boundary, clusters, circles",
+          std::make_unique<PclPeer>());
+    return r;
+  }();
+  return registry;
 }
 
 }  // namespace castbench::holes

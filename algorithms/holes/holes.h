@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/core/registry.h"
 #include "algorithms/core/termination.h"
 #include "algorithms/core/types.h"
 #include "algorithms/filter/filter.h"
@@ -62,14 +63,45 @@ struct Options {
   double min_coverage = 0.9;
   bool correct_bias = true;
   double bias_fraction = -1;  // < 0: the calibrated f(h)
+  // Same-surface tests across creases (a face and the bore wall below its rim):
+  double link_normal_deg = 30;  // rim points link only if their normals agree this well
+  double face_normal_deg = 30;  // face points: normal within this of the rim's axis
+  // rim: the mean |cos| of its points' normals to its axis at least cos(rim_normal_deg) (a
+  // face rim, not the edge of a bore wall, whose normals are across the axis)
+  double rim_normal_deg = 45;
+  // boundary test: neighbours off p's tangent plane by more than tan(deg) t + sigmas x the
+  // estimated noise are another surface (boundary::Options::same_surface_*); 0: off
+  double same_surface_deg = 20, same_surface_sigmas = 4;
+  double min_face_radius = 20;  // mm: the most curved face the annulus slab allows for
+  double min_density = 0.15;    // material around the rim: points per h^2 at least
+  double max_depth = 50;        // mm: how far behind the face to look for wall and bottom
+  int min_wall_points = 60;     // bore wall used for axis and diameter if seen over
+  double min_wall_arc_deg = 90;    // this arc,
+  double max_wall_tilt_deg = 15;   // and its axis within this of the face normal
   bool IsValid(std::string* why) const;
 };
 
+enum class HoleKind { kUnknown, kThrough, kBlind };
+const char* ToString(HoleKind k);
+enum class FaceKind { kPlane, kCylinder };
+
 struct Hole {
-  Vec3 center = Vec3::Zero();  // on the entry face
+  Vec3 center = Vec3::Zero();  // where the axis pierces the undrilled face
   Vec3 axis = Vec3::UnitZ();   // unit, out of the material
-  double diameter = 0;         // bias-corrected
-  double diameter_uncorrected = 0;
+  double diameter = 0;         // from the wall if seen (axis_source "wall"), else the rim
+                               // fit, bias-corrected
+  double diameter_uncorrected = 0;  // the plain rim fit
+  HoleKind kind = HoleKind::kUnknown;
+  double depth = -1;         // blind: depth of the bottom below the face (mm); -1 unseen
+  double bottom_depth = -1;  // depth of a layer seen along the axis (bottom or background)
+  FaceKind face = FaceKind::kPlane;
+  Vec3 face_point = Vec3::Zero();   // plane: a point; cylinder: a point on its axis
+  Vec3 face_normal = Vec3::UnitZ();  // plane: unit normal; cylinder: its axis
+  double face_radius = 0;            // cylinder face radius
+  double face_rms = 0;
+  std::string axis_source = "face";  // "wall" or "face"
+  std::size_t wall_points = 0;
+  double wall_rms = 0, wall_arc_deg = 0;
   double rms = 0;                // rim points' radial RMS about the fitted circle (mm)
   double spacing = 0;            // local spacing h_local (mm)
   double coverage = 0;           // fraction of angular bins occupied
@@ -83,6 +115,7 @@ struct Summary {
   std::size_t input_points = 0, kept_points = 0, boundary_points = 0, rims = 0;
   std::size_t rejected_small = 0, rejected_fit = 0, rejected_open = 0, rejected_material = 0;
   double spacing = 0;  // estimated global spacing (mm)
+  double noise = 0;    // estimated noise sigma normal to the surface (mm)
 };
 
 struct Result {
@@ -97,8 +130,30 @@ struct Result {
 // method name and std::invalid_argument for invalid options.
 Result DetectHoles(const Points3& points, const Options& options = {});
 
-// The last stage alone: rims from given boundary flags over `points` (finite), spacing h.
-std::vector<Hole> ExtractHoles(const Points3& points, const std::vector<std::uint8_t>& boundary,
-                               double h, const Options& options, Summary* summary);
+// The PCL-only peer pipeline (pcl_peer.cc): PCL's statistical filter, normals, boundary
+// estimation, Euclidean clustering and a RANSAC circle per cluster. Uses options.viewpoint,
+// threads, min/max_diameter, min_rim_points and min_coverage.
+Result PclPeerDetect(const Points3& points, const Options& options);
+
+// Whole pipelines by name, so benchmarks and the CLI run them side by side:
+//   castbench  DetectHoles (filter, normals, boundary method, rims, face/cutter/wall fits)
+//   pcl_peer   PclPeerDetect
+class Pipeline {
+ public:
+  virtual ~Pipeline() = default;
+  [[nodiscard]] virtual Result Detect(const Points3& points, const Options& options) const = 0;
+};
+const Registry<Pipeline>& Pipelines();
+
+// The last stage alone: rims from given boundary flags over `points` (finite) with unit
+// normals `normals` (zero: none), spacing h; summary->noise is the noise sigma.
+std::vector<Hole> ExtractHoles(const Points3& points, const Normals3& normals,
+                               const std::vector<std::uint8_t>& boundary, double h,
+                               const Options& options, Summary* summary);
+
+// Noise sigma normal to the surface: the median over up to `samples` strided points of the
+// RMS distance of their neighbours within 3h from their least-squares plane, times the
+// small-sample factor; 0 if nothing can be estimated.
+double EstimateNoise(const Points3& points, double h, int samples = 2048);
 
 }  // namespace castbench::holes

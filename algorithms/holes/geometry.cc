@@ -1,0 +1,232 @@
+#include "algorithms/holes/geometry.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/circle/fit3d.h"
+#include "algorithms/plane/fitter.h"
+
+namespace castbench::holes::internal {
+
+namespace {
+
+Vec3 AxisFoot(const cylinder::Cylinder& c, const Vec3& x) {
+  return c.point + c.axis * c.axis.dot(x - c.point);
+}
+
+// An orthonormal pair perpendicular to a.
+void Perp(const Vec3& a, Vec3* u, Vec3* v) { circle::PlaneBasis(a, u, v); }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const std::size_t k = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+Vec3 Face::NormalAt(const Vec3& x) const {
+  if (type == FaceType::kPlane) return normal;
+  Vec3 d = x - AxisFoot(body, x);
+  const double n = d.norm();
+  if (!(n > 0)) return normal;
+  return sign * d / n;
+}
+
+double Face::Offset(const Vec3& x) const {
+  if (type == FaceType::kPlane) return normal.dot(x - point);
+  return sign * ((x - AxisFoot(body, x)).norm() - body.radius);
+}
+
+Vec3 Face::Project(const Vec3& x) const { return x - Offset(x) * NormalAt(x); }
+
+bool Face::Pierce(const Vec3& o, const Vec3& d, Vec3* x) const {
+  if (type == FaceType::kPlane) {
+    const double den = normal.dot(d);
+    if (std::abs(den) < 1e-12) return false;
+    *x = o + d * (normal.dot(point - o) / den);
+    return true;
+  }
+  // |((o + t d) - p) x a|^2 = R^2, the root nearest t = 0.
+  const Vec3 a = body.axis;
+  const Vec3 w = (o - body.point) - a * a.dot(o - body.point);
+  const Vec3 e = d - a * a.dot(d);
+  const double A = e.squaredNorm(), B = 2 * w.dot(e), C = w.squaredNorm() - body.radius * body.radius;
+  if (A < 1e-18) return false;
+  const double disc = B * B - 4 * A * C;
+  if (disc < 0) return false;
+  const double s = std::sqrt(disc);
+  const double t1 = (-B - s) / (2 * A), t2 = (-B + s) / (2 * A);
+  *x = o + d * (std::abs(t1) < std::abs(t2) ? t1 : t2);
+  return true;
+}
+
+bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, double max_radius,
+             Face* face, double cylinder_gain) {
+  if (pts.size() < 10) return false;
+  const plane::Result pl = plane::Fitters().Get("least_squares").Fit(pts, plane::Options{});
+  if (!IsUsable(pl.summary.termination)) return false;
+  Face f;
+  f.type = FaceType::kPlane;
+  f.point = pl.plane.point;
+  f.normal = pl.plane.normal.dot(reference) < 0 ? -pl.plane.normal : pl.plane.normal;
+  f.rms = pl.summary.rms;
+  f.points = pts.size();
+  *face = f;
+  if (pts.size() < 30) return true;
+  cylinder::Options co;
+  co.max_radius = max_radius;
+  const cylinder::Result cr = cylinder::Fitters().Get("robust_least_squares").Fit(pts, nullptr, co);
+  if (!IsUsable(cr.summary.termination) || !(cr.cylinder.radius > min_radius) ||
+      !(cr.cylinder.radius < max_radius) || !(cr.summary.rms < cylinder_gain * pl.summary.rms))
+    return true;
+  Face c;
+  c.type = FaceType::kCylinder;
+  c.body = cr.cylinder;
+  c.rms = cr.summary.rms;
+  c.points = pts.size();
+  // Orient: the normal at the points' centroid agrees with the reference.
+  Vec3 m = Vec3::Zero();
+  for (const auto& p : pts) m += p;
+  m /= static_cast<double>(pts.size());
+  const Vec3 radial = (m - AxisFoot(c.body, m)).normalized();
+  c.sign = radial.dot(reference) >= 0 ? 1 : -1;
+  c.normal = c.sign * radial;
+  c.point = c.Project(m);
+  *face = c;
+  return true;
+}
+
+int LevenbergMarquardt(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd*)>& fn,
+                       int m, Eigen::VectorXd* x, int max_iterations) {
+  const int n = static_cast<int>(x->size());
+  Eigen::VectorXd r(m), r2(m);
+  fn(*x, &r);
+  if (!r.allFinite()) return -1;
+  double cost = r.squaredNorm(), lambda = 1e-3;
+  Eigen::MatrixXd J(m, n);
+  int it = 0;
+  for (; it < max_iterations; ++it) {
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd xp = *x;
+      const double step = 1e-7 * std::max(1.0, std::abs((*x)(j)));
+      xp(j) += step;
+      fn(xp, &r2);
+      J.col(j) = (r2 - r) / step;
+    }
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    bool improved = false;
+    for (int tries = 0; tries < 12 && !improved; ++tries) {
+      Eigen::MatrixXd A = JtJ;
+      A.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
+      const Eigen::VectorXd dx = A.ldlt().solve(-g);
+      if (!dx.allFinite()) return -1;
+      Eigen::VectorXd xn = *x + dx;
+      fn(xn, &r2);
+      const double c2 = r2.allFinite() ? r2.squaredNorm() : INFINITY;
+      if (c2 < cost) {
+        const bool small = dx.norm() <= 1e-12 * (1 + x->norm()) || cost - c2 <= 1e-15 * cost;
+        *x = xn;
+        r = r2;
+        cost = c2;
+        lambda = std::max(lambda / 10, 1e-12);
+        improved = true;
+        if (small) return it + 1;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;  // no descent: at a minimum within precision
+  }
+  return it;
+}
+
+Cutter FitCutter(const Face& face, const Points3& rim, const Vec3& c0, double r0) {
+  Cutter out;
+  if (rim.size() < 5) return out;
+  // Parameters: the pierce point as a 2D offset in the tangent plane at the start (then
+  // projected onto the face), and the radius.
+  const Vec3 s0 = face.Project(c0);
+  const Vec3 n0 = face.NormalAt(s0);
+  Vec3 u, v;
+  Perp(n0, &u, &v);
+  auto pierce = [&](const Eigen::VectorXd& x, Vec3* c, Vec3* n) {
+    *c = face.Project(s0 + x(0) * u + x(1) * v);
+    *n = face.NormalAt(*c);
+  };
+  auto fn = [&](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+    Vec3 c, n;
+    pierce(x, &c, &n);
+    for (std::size_t i = 0; i < rim.size(); ++i)
+      (*r)(static_cast<long>(i)) = (rim[i] - c).cross(n).norm() - x(2);
+  };
+  Eigen::VectorXd x(3);
+  x << 0, 0, r0;
+  if (LevenbergMarquardt(fn, static_cast<int>(rim.size()), &x) < 0) return out;
+  Eigen::VectorXd r(rim.size());
+  fn(x, &r);
+  if (!x.allFinite() || !(x(2) > 0)) return out;
+  pierce(x, &out.center, &out.axis);
+  out.radius = x(2);
+  out.rms = std::sqrt(r.squaredNorm() / static_cast<double>(rim.size()));
+  out.ok = true;
+  return out;
+}
+
+Wall FitWall(const Points3& all, const Vec3& p0, const Vec3& a0, double r0, double cutoff) {
+  Wall w;
+  Points3 pts = all;
+  Vec3 p = p0, a = a0.normalized();
+  double rad = r0;
+  for (int round = 0; round < 4; ++round) {
+    if (pts.size() < 12) return w;
+    Vec3 u, v;
+    Perp(a, &u, &v);
+    const Vec3 pc = p, ac = a;
+    auto model = [&](const Eigen::VectorXd& x, Vec3* pp, Vec3* aa) {
+      *aa = (ac + x(0) * u + x(1) * v).normalized();
+      *pp = pc + x(2) * u + x(3) * v;
+    };
+    auto fn = [&](const Eigen::VectorXd& x, Eigen::VectorXd* r) {
+      Vec3 pp, aa;
+      model(x, &pp, &aa);
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        (*r)(static_cast<long>(i)) = (pts[i] - pp).cross(aa).norm() - x(4);
+    };
+    Eigen::VectorXd x(5);
+    x << 0, 0, 0, 0, rad;
+    if (LevenbergMarquardt(fn, static_cast<int>(pts.size()), &x) < 0 || !x.allFinite()) return w;
+    model(x, &p, &a);
+    rad = x(4);
+    if (!(rad > 0)) return w;
+    // Robust scale over every candidate; keep those within cutoff scales.
+    std::vector<double> res(all.size()), absdev(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) res[i] = (all[i] - p).cross(a).norm() - rad;
+    const double med = Median(res);
+    for (std::size_t i = 0; i < all.size(); ++i) absdev[i] = std::abs(res[i] - med);
+    const double scale = std::max(1.4826 * Median(absdev), 1e-6);
+    Points3 next;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (std::abs(res[i] - med) <= cutoff * scale) next.push_back(all[i]);
+    const bool same = next.size() == pts.size();
+    pts.swap(next);
+    if (same) break;
+  }
+  double ss = 0;
+  for (const auto& q : pts) {
+    const double e = (q - p).cross(a).norm() - rad;
+    ss += e * e;
+  }
+  w.point = p;
+  w.axis = a.dot(a0) < 0 ? -a : a;
+  w.radius = rad;
+  w.used = pts.size();
+  w.rms = pts.empty() ? 0 : std::sqrt(ss / static_cast<double>(pts.size()));
+  w.ok = std::isfinite(w.rms) && pts.size() >= 12;
+  return w;
+}
+
+}  // namespace castbench::holes::internal

@@ -1,0 +1,70 @@
+// Internal to the hole family: the local face a hole is drilled into (plane or cylinder, chosen
+// by residual), the cutter cylinder fitted to rim samples on that face (the rim of a radial
+// hole in a cylinder is a saddle curve, not a circle: the cutter is the cylinder along the
+// face normal at the pierce point), and the free cylinder fitted to bore-wall samples.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "algorithms/core/types.h"
+#include "algorithms/cylinder/fitter.h"
+
+namespace castbench::holes::internal {
+
+enum class FaceType { kPlane, kCylinder };
+
+struct Face {
+  FaceType type = FaceType::kPlane;
+  Vec3 point = Vec3::Zero();     // plane: a point on it; cylinder: unused
+  Vec3 normal = Vec3::UnitZ();   // plane: unit normal, oriented like the reference
+  cylinder::Cylinder body;       // cylinder face: its axis and radius
+  double sign = 1;               // cylinder: +1 if the oriented normal points away from the axis
+  double rms = 0;                // residual RMS of the fit (mm)
+  std::size_t points = 0;
+
+  // Unit normal of the face at (the foot of) x, oriented like the reference normal.
+  Vec3 NormalAt(const Vec3& x) const;
+  // Signed distance from the face along the oriented normal.
+  double Offset(const Vec3& x) const;
+  // The point of the face nearest x.
+  Vec3 Project(const Vec3& x) const;
+  // Where the line (o, d) pierces the face nearest o; false if it misses.
+  bool Pierce(const Vec3& o, const Vec3& d, Vec3* x) const;
+};
+
+// Plane (least squares) and cylinder (robust_least_squares) through `points`; the cylinder
+// is taken when its RMS is below `cylinder_gain` times the plane's and its radius exceeds
+// `min_radius`. The normal is oriented to agree with `reference`. False if no plane fits.
+bool FitFace(const Points3& points, const Vec3& reference, double min_radius,
+             double max_radius, Face* face, double cylinder_gain = 0.7);
+
+// Dense Levenberg-Marquardt with forward-difference Jacobian: minimises |r(x)|^2,
+// residuals(x, r) fills r (size m). Returns the iterations used, -1 on failure.
+int LevenbergMarquardt(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd*)>& r,
+                       int m, Eigen::VectorXd* x, int max_iterations = 50);
+
+// The cutter on the face: the line through the face point c along the face normal there, and
+// its radius, fitted to rim samples by least squares of | |(x - c) x n| - r |. Start: c0 near
+// the face, r0. On a plane this is the in-plane circle fit.
+struct Cutter {
+  Vec3 center = Vec3::Zero();  // on the face
+  Vec3 axis = Vec3::UnitZ();   // the face normal at center (oriented like the face)
+  double radius = 0;
+  double rms = 0;
+  bool ok = false;
+};
+Cutter FitCutter(const Face& face, const Points3& rim, const Vec3& c0, double r0);
+
+// A free cylinder (axis through p along a, radius r) fitted to bore-wall samples, started at
+// (p0, a0, r0), with residuals beyond `cutoff` robust scales (1.4826 MAD) dropped between
+// rounds. rms over the kept points; ok false if it diverges.
+struct Wall {
+  Vec3 point = Vec3::Zero(), axis = Vec3::UnitZ();
+  double radius = 0, rms = 0;
+  std::size_t used = 0;
+  bool ok = false;
+};
+Wall FitWall(const Points3& pts, const Vec3& p0, const Vec3& a0, double r0, double cutoff = 3.5);
+
+}  // namespace castbench::holes::internal
