@@ -63,8 +63,8 @@ bool Face::Pierce(const Vec3& o, const Vec3& d, Vec3* x) const {
   return true;
 }
 
-bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, double max_radius,
-             Face* face, double cylinder_gain) {
+bool FitFace(const Points3& pts, const Vec3& reference, double noise, double min_radius,
+             double max_radius, Face* face, double cylinder_gain) {
   if (pts.size() < 10) return false;
   const plane::Result pl = plane::Fitters().Get("least_squares").Fit(pts, plane::Options{});
   if (!IsUsable(pl.summary.termination)) return false;
@@ -75,7 +75,7 @@ bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, doubl
   f.rms = pl.summary.rms;
   f.points = pts.size();
   *face = f;
-  if (pts.size() < 30) return true;
+  if (pts.size() < 30 || !(pl.summary.rms > 2 * noise)) return true;
   cylinder::Options co;
   co.max_radius = max_radius;
   const cylinder::Result cr = cylinder::Fitters().Get("robust_least_squares").Fit(pts, nullptr, co);

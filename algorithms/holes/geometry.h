@@ -33,10 +33,12 @@ struct Face {
   bool Pierce(const Vec3& o, const Vec3& d, Vec3* x) const;
 };
 
-// Plane (least squares) and cylinder (robust_least_squares) through `points`; the cylinder
-// is taken when its RMS is below `cylinder_gain` times the plane's and its radius exceeds
-// `min_radius`. The normal is oriented to agree with `reference`. False if no plane fits.
-bool FitFace(const Points3& points, const Vec3& reference, double min_radius,
+// Plane (least squares) and, when the plane's RMS exceeds 2 `noise` sigmas (a flat face's
+// is about one), a cylinder (robust_least_squares) through `points`; the cylinder is taken when
+// its RMS is below `cylinder_gain` times the plane's and its radius is within
+// [min_radius, max_radius]. The normal is oriented to agree with `reference`. False if no
+// plane fits.
+bool FitFace(const Points3& points, const Vec3& reference, double noise, double min_radius,
              double max_radius, Face* face, double cylinder_gain = 0.7);
 
 // Dense Levenberg-Marquardt with forward-difference Jacobian: minimises |r(x)|^2,

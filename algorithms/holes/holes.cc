@@ -293,7 +293,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     });
     internal::Face face;
     if (annulus.size() < 10 ||
-        !internal::FitFace(annulus, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &face)) {
+        !internal::FitFace(annulus, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4, &face)) {
       ++summary->rejected_material;
       continue;
     }
@@ -305,7 +305,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         if (std::abs(face.Offset(q)) <= tol) near.push_back(q);
       if (near.size() >= 10 && near.size() < annulus.size()) {
         internal::Face f2;
-        if (internal::FitFace(near, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &f2)) {
+        if (internal::FitFace(near, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4, &f2)) {
           face = f2;
           annulus.swap(near);
         }
