@@ -14,7 +14,8 @@ namespace castbench::cli {
 namespace {
 
 struct DetectHolesArgs {
-  std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint;
+  std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint,
+              normals = holes::Options{}.normals;
   double alpha = 1.0;
   int threads = 0;
   bool json = false, no_bias = false;
@@ -24,6 +25,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   holes::Options opt;
   opt.boundary = a.method;
   opt.filter = a.filter;
+  opt.normals = a.normals;
   opt.threads = a.threads;
   opt.boundary_options.alpha = a.alpha;
   opt.correct_bias = !a.no_bias;
@@ -32,6 +34,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   if (!opt.IsValid(&why)) throw UsageError(why);
   boundary::Detectors().Get(a.method);  // unknown names: exit 2 before reading
   filter::Filters().Get(a.filter);
+  normals::Estimators().Get(a.normals);
   const Stopwatch watch;
   const datasets::PointCloud cloud = datasets::ReadPointCloud(a.input);
   const double read_seconds = watch.Seconds();
@@ -47,6 +50,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
     Json j;
     j["method"] = a.method;
     j["filter"] = a.filter;
+    j["normals"] = a.normals;
     Json hs = Json::array();
     for (const auto& h : r.holes) {
       Json o;
@@ -91,6 +95,8 @@ void AddDetectHolesVerb(CLI::App& app) {
       ->default_val(holes::Options{}.boundary);
   cmd->add_option("--filter", a->filter, "Filter method (castbench list)")
       ->default_val("grid_radius");
+  cmd->add_option("--normals", a->normals, "Normals method (castbench list)")
+      ->default_val(holes::Options{}.normals);
   cmd->add_option("--alpha", a->alpha, "Rolling-circle radius, mm")->default_val(1.0);
   cmd->add_option("--viewpoint", a->viewpoint, "Camera position x,y,z (orients the axes)");
   cmd->add_option("--threads", a->threads, "Threads (0: all cores)")->default_val(0);

@@ -2,9 +2,11 @@
 #include <iostream>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/normals/normals.h"
 #include "apps/cli.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/holes_accuracy.h"
+#include "benchmarks/normals_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
 namespace castbench::cli {
@@ -17,14 +19,14 @@ struct EvalArgs {
   double time_limit = 2.0;
   int instances = 2;
   int points = 5000;
-  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters;
+  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters, tilts, radii;
   bool no_specimen = false, instances_set = false;
   std::vector<int> sizes;
   std::vector<std::string> methods, datasets, tsplib;
   bool quiet = false;
 };
 
-const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes";
+const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes, normals";
 
 void RunEvaluate(const EvalArgs& a) {
   std::filesystem::create_directories(a.out);
@@ -85,6 +87,25 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunHolesSuite(o, progress);
+  } else if (a.suite == "normals") {
+    bench::NormalsSuiteOptions o;
+    if (!a.spacings.empty()) o.spacings = a.spacings;
+    if (!a.sigmas.empty()) o.noises = a.sigmas;
+    if (!a.tilts.empty()) o.tilts = o.curved_tilts = a.tilts;
+    if (!a.radii.empty()) o.radii = a.radii;
+    for (double v : o.spacings)
+      if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
+    for (double v : o.noises)
+      if (!(v >= 0 && v <= 0.5)) throw UsageError("--sigmas must be in [0, 0.5] mm");
+    for (double v : o.tilts)
+      if (!(v >= 0 && v <= 70)) throw UsageError("--tilts must be in [0, 70] degrees");
+    for (double v : o.radii)
+      if (!(v >= 20 && v <= 500)) throw UsageError("--radii must be in [20, 500] mm");
+    for (const auto& m : a.methods) normals::Estimators().Get(m);
+    o.methods = a.methods;
+    o.instances = a.instances_set ? a.instances : 1;
+    o.seed = a.seed;
+    recs = bench::RunNormalsSuite(o, progress);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }
@@ -113,9 +134,11 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
-  cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes)")->delimiter(',');
+  cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes, normals)")->delimiter(',');
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
+  cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals)")->delimiter(',');
+  cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {

@@ -4,6 +4,7 @@
 #include "algorithms/circle/fitter.h"
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/filter/filter.h"
+#include "algorithms/normals/normals.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
@@ -33,7 +34,8 @@ void AddListVerb(CLI::App& app) {
   cmd->callback([json] {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
-                                 FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors())});
+                                 FamilyJson(filter::Filters()), FamilyJson(normals::Estimators()),
+                                 FamilyJson(boundary::Detectors())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

@@ -5,6 +5,7 @@
 #include "apps/cli.h"
 #include "benchmarks/records.h"
 #include "reports/cylinder_tables.h"
+#include "reports/normals_tables.h"
 #include "reports/paper.h"
 #include "reports/tour_tables.h"
 
@@ -62,7 +63,16 @@ void RunReport(const ReportArgs& a) {
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
-  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour, cylinder)");
+  if (a.kind == "normals") {
+    const std::vector<bench::Record> recs = LoadRecords(a);
+    const std::string path = OutputPath(a, "normals.md");
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    out << "# Normal estimators compared\n\n" << reports::NormalsSection(recs);
+    std::cerr << "castbench: wrote " << path << "\n";
+    return;
+  }
+  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour, cylinder, normals)");
 }
 
 }  // namespace
@@ -72,7 +82,7 @@ void AddReportVerb(CLI::App& app) {
   auto* cmd = app.add_subcommand("report",
                                  "Turn records into Markdown tables; 'paper' "
                                  "regenerates the paper's tables");
-  cmd->add_option("kind", a->kind, "paper | tour | cylinder")->required();
+  cmd->add_option("kind", a->kind, "paper | tour | cylinder | normals")->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");
   cmd->callback([a] { RunReport(*a); });

@@ -1,10 +1,8 @@
 #include "algorithms/boundary/boundary.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "algorithms/spatial/grid.h"
-#include "algorithms/spatial/parallel.h"
+#include "algorithms/normals/normals.h"
 
 namespace castbench::boundary {
 
@@ -20,6 +18,10 @@ bool Options::IsValid(std::string* why) const {
   if (!(tile_normal_deg > 0 && tile_normal_deg < 90)) return fail("tile_normal_deg in (0, 90)");
   if (!std::isfinite(band) || band >= alpha) return fail("band must be finite and < alpha");
   if (!(band_spacings >= 0 && band_spacings < 10)) return fail("band_spacings in [0, 10)");
+  if (!castbench::normals::Estimators().Contains(normals)) {
+    if (why) *why = "unknown normals method '" + normals + "'";
+    return false;
+  }
   return true;
 }
 
@@ -75,67 +77,17 @@ Metrics Evaluate(const std::vector<std::uint8_t>& detected, const std::vector<in
 
 Normals3 EstimateTangentNormals(const Points3& points, double cell, int threads,
                                 std::optional<Vec3> viewpoint) {
-  Normals3 normals(points.size(), Vec3::Zero());
-  if (points.size() < 3) return normals;
-  if (!(cell > 0)) cell = 3 * spatial::EstimateSpacing(points);
-  if (!(cell > 0)) return normals;
-  const spatial::Grid grid(points, cell);
-  const auto& order = grid.order();
-  const auto& runs = grid.runs();
-  // Per-cell (run) moments about a common reference point: the first stored point.
-  struct Moments {
-    double n = 0;
-    Vec3 s = Vec3::Zero();
-    Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-  };
-  std::vector<Moments> mom(runs.size());
-  if (order.empty()) return normals;
-  const Vec3 ref = points[order[0]];
-  spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t k = lo; k < hi; ++k) {
-      Moments& m = mom[k];
-      for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {
-        const Vec3 q = points[order[t]] - ref;
-        m.n += 1;
-        m.s += q;
-        m.ss += q * q.transpose();
-      }
-    }
-  });
-  spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t k = lo; k < hi; ++k) {
-      double n = 0;
-      Vec3 s = Vec3::Zero();
-      Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-      grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
-        const Moments& m = mom[&run - runs.data()];
-        n += m.n;
-        s += m.s;
-        ss += m.ss;
-      });
-      if (n < 3) continue;
-      const Vec3 mean = s / n;
-      const Eigen::Matrix3d C = ss / n - mean * mean.transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-      const Vec3 ev = es.eigenvalues();
-      if (!(ev(2) > 0) || !(ev(1) > 1e-10 * ev(2))) continue;
-      const Vec3 nrm = es.eigenvectors().col(0).normalized();
-      for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {
-        const int i = order[t];
-        Vec3 ni = nrm;
-        if (viewpoint) {
-          if (ni.dot(*viewpoint - points[i]) < 0) ni = -ni;
-        } else {
-          int a = 0;
-          for (int j = 1; j < 3; ++j)
-            if (std::abs(ni(j)) > std::abs(ni(a))) a = j;
-          if (ni(a) < 0) ni = -ni;
-        }
-        normals[i] = ni;
-      }
-    }
-  });
-  return normals;
+  return normals::CellNormals(points, cell, threads, viewpoint);
+}
+
+Normals3 TangentNormals(const Points3& points, const Options& options,
+                        std::optional<Vec3> viewpoint, Termination* termination) {
+  normals::Options no;
+  no.threads = options.threads;
+  no.viewpoint = viewpoint;
+  const normals::Result r = normals::Estimators().Get(options.normals).Estimate(points, no);
+  if (termination) *termination = r.summary.termination;
+  return r.normals;
 }
 
 }  // namespace castbench::boundary

@@ -34,6 +34,8 @@ struct Options {
   // from the image edge) over the specimen and nine sweep plates of seed 1 among 0.5, 0.6,
   // 0.75, 0.9, 1 (0.927 0.943 0.955 0.906 0.828; pcl_angle 0.926), and again on seed 7.
   double band_spacings = 0.75;
+  // The normals method (algorithms/normals) for TangentNormals(); the detectors take normals.
+  std::string normals = "pca_cells";
   bool IsValid(std::string* why) const;
 };
 
@@ -60,13 +62,18 @@ class Detector {
 
 const Registry<Detector>& Detectors();
 
-// Tangent-plane normals for the boundary test: PCA of the points in the 3 x 3 x 3 block of
-// grid cells (edge `cell`, default 3 point spacings) around each point's cell; all points of a
-// cell share the block's normal, so the cost is per cell, not per point. Unit, sign toward
-// `viewpoint` if given, else the largest component positive; zero for a degenerate block
-// (fewer than 3 points or collinear). Multi-threaded, deterministic.
+// Tangent-plane normals for the boundary test: the normals family's pca_cells (PCA of the
+// points in the 3 x 3 x 3 block of grid cells, edge `cell`, default 3 point spacings, around
+// each point's cell), with its old sign rule: toward `viewpoint` if given, else the largest
+// component positive; zero for a degenerate block. Same as normals::CellNormals.
 Normals3 EstimateTangentNormals(const Points3& points, double cell = 0, int threads = 0,
                                 std::optional<Vec3> viewpoint = std::nullopt);
+// The normals of the method named by options.normals (default cell and k), on options.threads,
+// oriented toward `viewpoint` if given; zero where a point has none. Throws UnknownNameError
+// for an unknown name; the normals method's termination in *termination if given.
+Normals3 TangentNormals(const Points3& points, const Options& options,
+                        std::optional<Vec3> viewpoint = std::nullopt,
+                        Termination* termination = nullptr);
 
 // Checks options, sizes and finiteness; on failure fills `failed`.
 bool CheckInput(const Points3& points, const Normals3& normals, const Options& options,

@@ -17,6 +17,10 @@ bool Options::IsValid(std::string* why) const {
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(tolerance > 0) || !std::isfinite(tolerance)) return fail("tolerance must be > 0");
   if (normals_k < 3) return fail("normals_k must be >= 3");
+  if (!castbench::normals::Estimators().Contains(normals)) {
+    if (why) *why = "unknown normals method '" + normals + "'";
+    return false;
+  }
   if (!(inlier_threshold > 0) || !std::isfinite(inlier_threshold))
     return fail("inlier_threshold must be > 0 (mm)");
   if (!(min_radius >= 0) || !(max_radius > min_radius) || !std::isfinite(max_radius))
@@ -68,7 +72,7 @@ const Normals3& NormalsOrEstimate(const Points3& P, const Normals3* N, const Opt
   if (N) return *N;
   normals::Options no;
   no.k = options.normals_k;
-  *storage = normals::EstimateNormals(P, no).normals;
+  *storage = normals::Estimators().Get(options.normals).Estimate(P, no).normals;
   return *storage;
 }
 

@@ -34,7 +34,8 @@ struct Options {
   int max_iterations = 100;  // iterations of the iterative refinements
   double tolerance = 1e-12;  // relative step / cost tolerance of the refinements
   std::uint64_t seed = 0;    // randomised steps (subsamples, RANSAC) derive from this
-  int normals_k = 16;        // neighbours of the PCA normal estimate (when N is null)
+  int normals_k = 16;        // neighbours of the normal estimate (when N is null)
+  std::string normals = "pca_knn";  // the normals method (algorithms/normals) when N is null
   // RANSAC (pcl_ransac, cgal_ransac): inlier band half-width in mm, and the radius range.
   double inlier_threshold = 0.25;
   double min_radius = 0.5, max_radius = 5000;
@@ -94,8 +95,8 @@ double DistanceToAxis(const Cylinder& c, const Vec3& x);
 bool CheckInput(const Points3& P, const Normals3* N, const Options& options, int min_points,
                 Result* failed);
 
-// The normals to use: N if given, else PCA normals over options.normals_k neighbours, kept in
-// *storage.
+// The normals to use: N if given, else those of the normals method options.normals over
+// options.normals_k neighbours (zero where a point has none), kept in *storage.
 const Normals3& NormalsOrEstimate(const Points3& P, const Normals3* N, const Options& options,
                                   Normals3* storage);
 

@@ -1,3 +1,4 @@
 add_library(castbench_holes holes.cc)
 target_link_libraries(castbench_holes PUBLIC castbench_core castbench_filter castbench_boundary
+  castbench_normals
   PRIVATE castbench_circle castbench_plane castbench_spatial castbench_warnings)

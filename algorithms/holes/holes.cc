@@ -223,6 +223,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   const filter::Filter& filt = filter::Filters().Get(options.filter);
   const boundary::Detector& det = boundary::Detectors().Get(options.boundary);
   circle::Fitters().Get(options.circle);
+  const normals::Estimator& est = normals::Estimators().Get(options.normals);
   Result r;
   r.summary.input_points = points.size();
   r.boundary.assign(points.size(), 0);
@@ -254,7 +255,18 @@ Result DetectHoles(const Points3& points, const Options& options) {
     return r;
   }
   w = Stopwatch();
-  const Normals3 N = boundary::EstimateTangentNormals(F, 3 * h, options.threads, options.viewpoint);
+  normals::Options no = options.normals_options;
+  no.threads = options.threads;
+  if (!(no.cell > 0)) no.cell = 3 * h;
+  if (options.viewpoint) no.viewpoint = options.viewpoint;
+  const normals::Result nr = est.Estimate(F, no);
+  // kDegenerate (no point has a normal): zero normals, so no boundary points, as before.
+  if (!IsUsable(nr.summary.termination) && nr.summary.termination != Termination::kDegenerate) {
+    r.summary.termination = nr.summary.termination;
+    r.summary.message = "normals " + options.normals + ": " + nr.summary.message;
+    return r;
+  }
+  const Normals3& N = nr.normals;
   r.summary.seconds_normals = w.Seconds();
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;

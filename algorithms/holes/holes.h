@@ -42,6 +42,7 @@
 #include "algorithms/core/termination.h"
 #include "algorithms/core/types.h"
 #include "algorithms/filter/filter.h"
+#include "algorithms/normals/normals.h"
 
 namespace castbench::holes {
 
@@ -51,6 +52,10 @@ struct Options {
   std::string filter = "grid_radius";
   std::string boundary = "sweep_rolling_band";
   std::string circle = "geometric";  // the 2D circle method for the rim fit
+  // The normals method (algorithms/normals) and its options (cell 0: 3 x the spacing;
+  // threads and viewpoint are set from the fields below).
+  std::string normals = castbench::normals::kDefaultHoles;
+  castbench::normals::Options normals_options;
   filter::Options filter_options;
   boundary::Options boundary_options;  // alpha = 1 mm
   int threads = 0;

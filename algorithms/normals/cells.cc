@@ -1,0 +1,119 @@
+#include <Eigen/Eigenvalues>
+#include <functional>
+#include <queue>
+
+#include "algorithms/normals/internal.h"
+#include "algorithms/spatial/parallel.h"
+
+namespace castbench::normals::internal {
+
+std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int threads,
+                                      double* spacing) {
+  if (points.size() < 3) return std::nullopt;
+  if (!(cell > 0)) {
+    const double h = spatial::EstimateSpacing(points);
+    if (spacing) *spacing = h;
+    cell = 3 * h;
+  }
+  if (!(cell > 0) || !std::isfinite(cell)) return std::nullopt;
+  std::optional<CellPca> out(std::in_place, points, cell);
+  CellPca& c = *out;
+  const auto& order = c.grid.order();
+  const auto& runs = c.grid.runs();
+  if (order.empty()) return std::nullopt;
+  // Per-cell (run) moments about a common reference point: the first stored point.
+  struct Moments {
+    double n = 0;
+    Vec3 s = Vec3::Zero();
+    Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  };
+  std::vector<Moments> mom(runs.size());
+  const Vec3 ref = points[order[0]];
+  spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t k = lo; k < hi; ++k) {
+      Moments& m = mom[k];
+      for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {
+        const Vec3 q = points[order[t]] - ref;
+        m.n += 1;
+        m.s += q;
+        m.ss += q * q.transpose();
+      }
+    }
+  });
+  c.normal.assign(runs.size(), Vec3::Zero());
+  c.curvature.assign(runs.size(), 0.0);
+  c.count.assign(runs.size(), 0.0);
+  c.mean.assign(runs.size(), Vec3::Zero());
+  c.ok.assign(runs.size(), 0);
+  spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t k = lo; k < hi; ++k) {
+      double n = 0;
+      Vec3 s = Vec3::Zero();
+      Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+      c.grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
+        const Moments& m = mom[&run - runs.data()];
+        n += m.n;
+        s += m.s;
+        ss += m.ss;
+      });
+      c.count[k] = runs[k].end - runs[k].begin;
+      if (n < 3) continue;
+      const Vec3 mean = s / n;
+      c.mean[k] = ref + mean;
+      const Eigen::Matrix3d C = ss / n - mean * mean.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+      const Vec3 ev = es.eigenvalues();
+      if (!(ev(2) > 0) || !(ev(1) > 1e-10 * ev(2))) continue;
+      c.normal[k] = es.eigenvectors().col(0).normalized();
+      c.curvature[k] = std::max(ev(0), 0.0) / ev.sum();
+      c.ok[k] = 1;
+    }
+  });
+  return out;
+}
+
+void OrientCells(const Vec3& centroid, CellPca* c) {
+  const auto& runs = c->grid.runs();
+  const std::size_t n = runs.size();
+  Normals3& N = c->normal;
+  std::vector<char> done(n, 0);
+  struct Item {
+    float weight;
+    int node, parent;
+    bool operator>(const Item& o) const {
+      return weight > o.weight || (weight == o.weight && node > o.node);
+    }
+  };
+  std::vector<int> order;
+  for (std::size_t i = 0; i < n; ++i)
+    if (c->ok[i]) order.push_back(static_cast<int>(i));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return c->curvature[a] < c->curvature[b]; });
+  std::vector<int> component;
+  for (int root : order) {
+    if (done[root]) continue;
+    component.clear();
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    pq.push({0.0f, root, -1});
+    while (!pq.empty()) {
+      const Item top = pq.top();
+      pq.pop();
+      const int v = top.node, parent = top.parent;
+      if (done[v]) continue;
+      done[v] = 1;
+      component.push_back(v);
+      if (parent >= 0 && N[v].dot(N[parent]) < 0) N[v] = -N[v];
+      c->grid.ForEachRunInBlock(static_cast<std::size_t>(v), [&](const spatial::Grid::Run& run) {
+        const int u = static_cast<int>(&run - runs.data());
+        if (done[u] || !c->ok[u]) return;
+        pq.push({static_cast<float>(1.0 - std::fabs(N[u].dot(N[v]))), u, v});
+      });
+    }
+    double outward = 0;
+    for (int v : component) outward += c->count[v] * N[v].dot(c->mean[v] - centroid);
+    if (outward < 0)
+      for (int v : component) N[v] = -N[v];
+  }
+}
+
+}  // namespace castbench::normals::internal
