@@ -15,7 +15,8 @@ namespace castbench::cli {
 namespace {
 
 struct DetectHolesArgs {
-  std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint;
+  std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint,
+              normals = holes::Options{}.normals;
   std::string pipeline = "castbench";
   double alpha = 1.0;
   int threads = 0;
@@ -26,6 +27,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   holes::Options opt;
   opt.boundary = a.method;
   opt.filter = a.filter;
+  opt.normals = a.normals;
   opt.threads = a.threads;
   opt.boundary_options.alpha = a.alpha;
   opt.correct_bias = !a.no_bias;
@@ -35,6 +37,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   const holes::Pipeline& pipeline = holes::Pipelines().Get(a.pipeline);
   boundary::Detectors().Get(a.method);  // unknown names: exit 2 before reading
   filter::Filters().Get(a.filter);
+  normals::Estimators().Get(a.normals);
   const Stopwatch watch;
   const datasets::PointCloud cloud = datasets::ReadPointCloud(a.input);
   const double read_seconds = watch.Seconds();
@@ -51,6 +54,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
     j["pipeline"] = a.pipeline;
     j["method"] = a.method;
     j["filter"] = a.filter;
+    j["normals"] = a.normals;
     j["holes"] = HolesJson(r.holes);
     j["boundary_points"] = r.summary.boundary_points;
     j["points"] = cloud.points.size();
@@ -95,6 +99,8 @@ void AddDetectHolesVerb(CLI::App& app) {
       ->default_val(holes::Options{}.boundary);
   cmd->add_option("--filter", a->filter, "Filter method (castbench list)")
       ->default_val("grid_radius");
+  cmd->add_option("--normals", a->normals, "Normals method (castbench list)")
+      ->default_val(holes::Options{}.normals);
   cmd->add_option("--alpha", a->alpha, "Rolling-circle radius, mm")->default_val(1.0);
   cmd->add_option("--viewpoint", a->viewpoint, "Camera position x,y,z (orients the axes)");
   cmd->add_option("--threads", a->threads, "Threads (0: all cores)")->default_val(0);
