@@ -14,9 +14,11 @@ namespace castbench::bench {
 
 namespace {
 
-void BM_Generate(benchmark::State& state, const std::string& scene, int threads, int views) {
+void BM_Generate(benchmark::State& state, const std::string& scene, int threads, int views,
+                 int sampling) {
   auto params = generators::ResolveParams(*generators::FindScene(scene), {});
   params["views"] = views;
+  params["sampling"] = sampling;
   const generators::SceneSetup setup = generators::BuildScene(scene, params);
   generators::SceneScans s;
   for (auto _ : state) {
@@ -52,24 +54,35 @@ void BM_WriteSpecimenPly(benchmark::State& state) {
 }  // namespace
 
 void RegisterGenerateBenchmarks() {
-  benchmark::RegisterBenchmark("generate/paper-specimen", BM_Generate, "paper-specimen", 0, 1)
+  benchmark::RegisterBenchmark("generate/paper-specimen", BM_Generate, "paper-specimen", 0, 1, 0)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("generate/paper-specimen/threads:1", BM_Generate, "paper-specimen",
-                               1, 1)
+                               1, 1, 0)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("generate/paper-cylinders/1view", BM_Generate, "paper-cylinders", 0,
-                               1)
+                               1, 0)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->MeasureProcessCPUTime();
-  benchmark::RegisterBenchmark("generate/casting/1view", BM_Generate, "casting", 0, 1)
+  benchmark::RegisterBenchmark("generate/casting/1view", BM_Generate, "casting", 0, 1, 0)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->MeasureProcessCPUTime();
+  // Issue 9's scenes, one view each, on every sampling (0 lattice, 1 jittered, 2 line scanner).
+  for (const std::string scene : {"tilted-plate", "curved-holes"}) {
+    for (int sampling : {0, 1, 2}) {
+      static const char* kNames[] = {"lattice", "jittered", "line_scanner"};
+      const std::string name = "generate/" + scene + "/" + kNames[sampling];
+      benchmark::RegisterBenchmark(name.c_str(), BM_Generate, scene, 0, 1, sampling)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->MeasureProcessCPUTime();
+    }
+  }
   benchmark::RegisterBenchmark("write/paper-specimen/ply_binary", BM_WriteSpecimenPly)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()

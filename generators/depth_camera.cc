@@ -36,19 +36,26 @@ void ScanRow(const RowContext& c, int row) {
   const CameraModel& cam = *c.cam;
   const Part& part = *c.part;
   Rng rng(DeriveSeed(c.seed, "row", static_cast<std::uint64_t>(row)));
-  const Vec3 o = c.T.translation();
+  const bool line = cam.sampling == Sampling::kLineScanner;
+  const bool jittered = cam.sampling == Sampling::kJittered;
+  // The line scanner's laser origin for this profile (sweep frame) and its camera.
+  const Vec3 laser(0, (row + 0.5 - cam.K.height / 2.0) * cam.profile_spacing, 0);
+  const Vec3 o = line ? Vec3(c.T * laser) : Vec3(c.T.translation());
+  const Vec3 checker = line ? Vec3(c.T * Vec3(laser + Vec3(0, cam.baseline, 0))) : c.projector;
   const Eigen::Matrix3d R = c.T.linear();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const double footprint = 1.0 / cam.K.fx;  // point spacing per mm of depth
   for (int col = 0; col < cam.K.width; ++col) {
     const std::size_t idx = static_cast<std::size_t>(row) * cam.K.width + col;
-    const Vec3 dir_cam((col + 0.5 - cam.K.cx) / cam.K.fx, (row + 0.5 - cam.K.cy) / cam.K.fy, 1.0);
-    const double dir_len = dir_cam.norm();
-    const Vec3 d = R * (dir_cam / dir_len);
     // Every pixel draws the same number of variates, so streams never depend on geometry.
     const double u_drop = rng.Uniform(), u_drop_p = rng.Uniform(), u_out = rng.Uniform();
     const double u_out_t = rng.Uniform(), u_mp = rng.Uniform(), u_mp_t = rng.Uniform();
     const double gauss = rng.Normal();
+    double px = col + 0.5, py = row + 0.5;
+    if (jittered) px = col + rng.Uniform(), py = row + rng.Uniform();
+    const Vec3 dir_cam((px - cam.K.cx) / cam.K.fx, line ? 0.0 : (py - cam.K.cy) / cam.K.fy, 1.0);
+    const double dir_len = dir_cam.norm();
+    const Vec3 d = R * (dir_cam / dir_len);
     const double tmax = cam.z_far * dir_len * 1.5;
     Hit hit;
     double t = std::numeric_limits<double>::infinity();
@@ -78,20 +85,23 @@ void ScanRow(const RowContext& c, int row) {
     if (valid && on_part) n = part.Normal(hit, p);
     if (valid) valid = u_drop >= GrazingDrop(cam, -d.dot(n));
     if (valid) {
-      // The projector must light the point: not shadowed, not grazing.
-      const Vec3 q = p - c.projector;
+      // The projector must light the point (the line scanner's camera must see it): not
+      // shadowed, not grazing.
+      const Vec3 q = p - checker;
       const double L = q.norm();
       const Vec3 dp = q / L;
       valid = u_drop_p >= GrazingDrop(cam, -dp.dot(n));
       Hit block;
-      if (valid && part.RayCast(c.projector, dp, 0.0, L - 1e-3, &block)) valid = false;
+      if (valid && part.RayCast(checker, dp, 0.0, L - 1e-3, &block)) valid = false;
     }
     PointKind kind = PointKind::kInvalid;
     if (valid) {
       kind = on_part ? PointKind::kPart : PointKind::kBackground;
       if (on_part) {
         label = hit.surface;
-        border = part.BorderDistance(hit, p) <= depth * footprint ? 1 : 0;
+        const double spacing =
+            line ? std::max(depth * footprint, cam.profile_spacing) : depth * footprint;
+        border = part.BorderDistance(hit, p) <= spacing ? 1 : 0;
       }
       double zn = depth + DepthSigma(cam, depth) * gauss;
       if (u_out < cam.outlier_rate) {
@@ -100,7 +110,8 @@ void ScanRow(const RowContext& c, int row) {
         border = 0;
         kind = PointKind::kOutlier;
       }
-      const Vec3 pc = dir_cam * zn;
+      Vec3 pc = dir_cam * zn;
+      if (line) pc += laser;
       x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()),
       z = static_cast<float>(pc.z());
     }
@@ -114,7 +125,8 @@ void ScanRow(const RowContext& c, int row) {
       const double half = std::sqrt(m.radius * m.radius - miss2);
       const double tm = tc + (2 * u_mp_t - 1) * half;
       if (tm / dir_len < cam.z_near || tm / dir_len > cam.z_far) break;
-      const Vec3 pc = dir_cam * (tm / dir_len);
+      Vec3 pc = dir_cam * (tm / dir_len);
+      if (line) pc += laser;
       x = static_cast<float>(pc.x()), y = static_cast<float>(pc.y()),
       z = static_cast<float>(pc.z());
       label = -1;
@@ -131,6 +143,23 @@ void ScanRow(const RowContext& c, int row) {
 }
 
 }  // namespace
+
+const char* SamplingName(Sampling s) {
+  switch (s) {
+    case Sampling::kLattice:
+      return "lattice";
+    case Sampling::kJittered:
+      return "jittered";
+    case Sampling::kLineScanner:
+      return "line_scanner";
+  }
+  return "?";
+}
+
+double PointSpacing(const CameraModel& cam, double z) {
+  const double along = z / cam.K.fx;
+  return cam.sampling == Sampling::kLineScanner ? std::max(along, cam.profile_spacing) : along;
+}
 
 double DepthSigma(const CameraModel& cam, double z) {
   const double r = z / cam.working_distance;
@@ -160,6 +189,65 @@ std::vector<MultipathCluster> DrawMultipathClusters(const Part& part, const Came
     }
   }
   return out;
+}
+
+double RimVisibility(const Part& part, const CameraModel& cam, const Isometry3& T, const Hole& h) {
+  const Surface& entry = part.surfaces().at(h.entry_surface);
+  const Eigen::Matrix3d F = FrameFromZ(h.axis);
+  const Isometry3 Tinv = T.inverse();
+  const bool line = cam.sampling == Sampling::kLineScanner;
+  constexpr int kSamples = 64;
+  int seen = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double phi = 2 * 3.14159265358979323846 * k / kSamples;
+    const Vec3 q0 =
+        h.center + (h.diameter / 2 + 0.3) * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
+    // Onto the entry face along the hole's axis.
+    double s = 0;
+    if (entry.type == Surface::Type::kPlane) {
+      const double an = h.axis.dot(entry.normal);
+      if (std::abs(an) < 1e-9) continue;
+      s = -(q0 - entry.point).dot(entry.normal) / an;
+    } else {
+      Vec3 w = q0 - entry.point, a = h.axis;
+      w -= w.dot(entry.axis) * entry.axis;
+      a -= a.dot(entry.axis) * entry.axis;
+      const double A = a.squaredNorm(), B = w.dot(a),
+                   C = w.squaredNorm() - entry.radius * entry.radius;
+      const double disc = B * B - A * C;
+      if (A < 1e-12 || disc < 0) continue;
+      const double s1 = (-B - std::sqrt(disc)) / A, s2 = (-B + std::sqrt(disc)) / A;
+      s = std::abs(s1) < std::abs(s2) ? s1 : s2;
+    }
+    const Vec3 q = q0 + s * h.axis;
+    const Vec3 qc = Tinv * q;
+    if (qc.z() < cam.z_near || qc.z() > cam.z_far) continue;
+    const double u = cam.K.fx * qc.x() / qc.z() + cam.K.cx;
+    if (u < 0 || u >= cam.K.width) continue;
+    Vec3 o_local = Vec3::Zero(), check_local(cam.baseline, 0, 0);
+    if (line) {
+      const double row = qc.y() / cam.profile_spacing + cam.K.height / 2.0;
+      if (row < 0 || row >= cam.K.height) continue;
+      o_local = Vec3(0, qc.y(), 0);
+      check_local = o_local + Vec3(0, cam.baseline, 0);
+    } else {
+      const double v = cam.K.fy * qc.y() / qc.z() + cam.K.cy;
+      if (v < 0 || v >= cam.K.height) continue;
+    }
+    const Vec3 n = part.SurfaceNormal(h.entry_surface, q);
+    bool ok = true;
+    for (const Vec3& from : {Vec3(T * o_local), Vec3(T * check_local)}) {
+      const Vec3 r = q - from;
+      const double L = r.norm();
+      const Vec3 d = r / L;
+      if (std::acos(std::clamp(-d.dot(n), -1.0, 1.0)) / kDeg >= cam.grazing_max) ok = false;
+      Hit hit;
+      if (ok && part.RayCast(from, d, 0.0, L - 0.05, &hit)) ok = false;
+      if (!ok) break;
+    }
+    seen += ok;
+  }
+  return static_cast<double>(seen) / kSamples;
 }
 
 Scan ScanPart(const Part& part, const Background& table, const CameraModel& cam,

@@ -190,4 +190,16 @@ double Part::DistanceToSurface(int surface, const Vec3& p) const {
   return std::abs((v - v.dot(s.axis) * s.axis).norm() - s.radius);
 }
 
+Vec3 Part::SurfaceNormal(int surface, const Vec3& p) const {
+  const Surface& s = surfaces_.at(surface);
+  if (s.type == Surface::Type::kPlane) return s.normal;
+  const Vec3 v = p - s.point;
+  const Vec3 radial = v - v.dot(s.axis) * s.axis;
+  const double r = radial.norm();
+  if (!(r > 1e-12 * std::max(1.0, s.radius))) {
+    throw std::invalid_argument("SurfaceNormal: point on the axis of cylinder '" + s.name + "'");
+  }
+  return s.inner ? Vec3(-radial / r) : Vec3(radial / r);
+}
+
 }  // namespace castbench::generators

@@ -72,6 +72,10 @@ class Part {
   double BorderDistance(const Hit& hit, const Vec3& p) const;
   // Distance of p to the named surface (an unbounded plane or cylinder).
   double DistanceToSurface(int surface, const Vec3& p) const;
+  // The exact unit normal of the named surface at (the point of it nearest to) p, out of the
+  // material: the truth for normal estimators. Throws std::out_of_range for an unknown id and
+  // std::invalid_argument for a point on a cylinder's axis.
+  Vec3 SurfaceNormal(int surface, const Vec3& p) const;
 
   const std::vector<Surface>& surfaces() const { return surfaces_; }
   const std::vector<Hole>& holes() const { return holes_; }

@@ -25,8 +25,23 @@ std::vector<SceneParam> CommonParams(double view_angle, int views) {
       {"view_angle", view_angle, -80, 80, false, "tilt of the viewing direction, degrees"},
       {"views", static_cast<double>(views), 1, 36, true, "number of robot poses (scans)"},
       {"width", 1280, 8, 8192, true, "image width, pixels"},
-      {"height", 1024, 8, 8192, true, "image height, pixels"},
+      {"height", 1024, 8, 8192, true, "image height, pixels (line scanner: profiles)"},
+      {"sampling", 0, 0, 2, true,
+       "0 pixel lattice, 1 jittered (each ray through a random point of its pixel), 2 laser line "
+       "scanner (one profile per row, swept along camera y)"},
+      {"profile_spacing", 0.3, 0.005, 10, false,
+       "line scanner: mm between profiles (along-line spacing is `spacing`)"},
   };
+}
+
+void SetDefault(SceneInfo& info, const std::string& key, double value) {
+  for (auto& p : info.params) {
+    if (p.key == key) {
+      p.value = value;
+      return;
+    }
+  }
+  throw std::logic_error("no parameter " + key);
 }
 
 std::vector<SceneInfo> MakeScenes() {
@@ -39,6 +54,8 @@ std::vector<SceneInfo> MakeScenes() {
     i.params.push_back({"hole_diameter", 8, 0.5, 30, false, "through-hole diameter, mm"});
     i.params.push_back({"holes", 9, 0, 49, true, "number of holes (in a grid)"});
     i.params.push_back({"thickness", 12, 1, 100, false, "plate thickness, mm"});
+    i.params.push_back({"placement", 0, 0, 20, false,
+                        "seeded placement error on the table: up to this many mm and degrees"});
     s.push_back(i);
   }
   {
@@ -71,6 +88,55 @@ std::vector<SceneInfo> MakeScenes() {
         {"jitter", 0.5, 0, 1.5, false, "seeded shift of every hole and bore along its face, mm"});
     s.push_back(i);
   }
+  {
+    SceneInfo i{"tilted-plate",
+                "drilled plate on the table, random through and blind holes of 3-20 mm, seen at a "
+                "tilt (bore walls visible), 0.3 % outliers, random rigid placement",
+                CommonParams(30, 1)};
+    SetDefault(i, "outliers", 0.003);
+    SetDefault(i, "multipath", 0);
+    i.params.push_back({"holes", 8, 0, 40, true, "number of holes"});
+    i.params.push_back({"min_diameter", 3, 0.5, 60, false, "smallest hole diameter, mm"});
+    i.params.push_back({"max_diameter", 20, 0.5, 60, false, "largest hole diameter, mm"});
+    i.params.push_back({"thickness", 10, 1, 100, false, "plate thickness, mm"});
+    i.params.push_back({"plate_size", 100, 20, 1000, false, "plate length, mm (width 0.8 x)"});
+    i.params.push_back({"blind_fraction", 0.5, 0, 1, false, "probability that a hole is blind"});
+    i.params.push_back({"blind_depth", 0, 0, 100, false,
+                        "blind hole depth, mm (0: random in 0.3-0.8 x thickness per hole)"});
+    i.params.push_back({"placement", 1, 0, 1, true,
+                        "1: seeded rigid placement (the rig anywhere in base coordinates, the "
+                        "plate turned under the camera, the view's azimuth and aim point random); "
+                        "0: the drawing's pose"});
+    s.push_back(i);
+  }
+  {
+    SceneInfo i{"curved-holes",
+                "tube of random radius 30-80 mm lying on the table, random radial blind and "
+                "through holes of 4-12 mm in its curved face, seen head-on or off",
+                CommonParams(0, 1)};
+    SetDefault(i, "multipath", 0);
+    i.params.push_back(
+        {"radius", 0, 0, 1000, false, "outer radius, mm (0: random in [radius_min, radius_max])"});
+    i.params.push_back({"radius_min", 30, 5, 1000, false, "smallest random radius, mm"});
+    i.params.push_back({"radius_max", 80, 5, 1000, false, "largest random radius, mm"});
+    i.params.push_back(
+        {"wall", 0, 0, 1000, false, "wall thickness, mm (0: random in 0.2-0.4 x radius)"});
+    i.params.push_back({"length", 140, 20, 2000, false, "tube length, mm"});
+    i.params.push_back({"holes", 6, 0, 40, true, "number of radial holes"});
+    i.params.push_back({"min_diameter", 4, 0.5, 60, false, "smallest hole diameter, mm"});
+    i.params.push_back({"max_diameter", 12, 0.5, 60, false, "largest hole diameter, mm"});
+    i.params.push_back(
+        {"blind_fraction", 0.7, 0, 1, false,
+         "probability that a hole is blind (holes too deep for the wall go through)"});
+    i.params.push_back({"hole_spread", 35, 0, 90, false,
+                        "holes lie within this angle of the tube's top line, degrees"});
+    i.params.push_back({"view_azimuth", 0, -180, 180, false,
+                        "direction of the view tilt: 0 around the tube's axis, 90 along it, deg"});
+    i.params.push_back({"placement", 1, 0, 1, true,
+                        "1: seeded rigid placement of the rig in base coordinates and of the aim "
+                        "point along the tube; 0: the drawing's pose"});
+    s.push_back(i);
+  }
   return s;
 }
 
@@ -95,6 +161,8 @@ CameraModel CameraFrom(const SceneParams& p) {
   cam.outlier_rate = Get(p, "outliers");
   cam.multipath_clusters = Get(p, "multipath");
   cam.baseline = 0.2 * wd;
+  cam.sampling = static_cast<Sampling>(static_cast<int>(Get(p, "sampling")));
+  cam.profile_spacing = Get(p, "profile_spacing");
   return cam;
 }
 
@@ -114,15 +182,26 @@ std::vector<std::string> BoxFaces(const std::string& n) {
   return {n + "/-x", n + "/+x", n + "/-y", n + "/+y", n + "/bottom", n + "/top"};
 }
 
-void BuildSpecimen(SceneSetup& s) {
+void BuildSpecimen(SceneSetup& s, std::uint64_t seed) {
   const auto& p = s.params;
   // The plate: 165 x 128 x 12 mm, top face at z = 680 under Table 1's centroid.
   Vec3 c = kTable1Centroid;
   const double top = c.z(), th = Get(p, "thickness");
   const double hx = 82.5, hy = 64.0;
   c.z() = top - th / 2;
-  s.part.AddSolid(Primitive::Box(c, Eigen::Matrix3d::Identity(), Vec3(hx, hy, th / 2)),
-                  BoxFaces("plate"));
+  // Placed by hand (placement > 0): moved on the table by up to `placement` mm and turned
+  // about the vertical through its centre by up to `placement` degrees. At 0 nothing is drawn
+  // and nothing moves (the paper's geometry, byte for byte).
+  const double place = Get(p, "placement");
+  Eigen::Matrix3d Rz = Eigen::Matrix3d::Identity();
+  Vec3 shift = Vec3::Zero();
+  if (place > 0) {
+    Rng rng(DeriveSeed(seed, "paper-specimen/geometry"));
+    shift = Vec3(rng.Uniform(-place, place), rng.Uniform(-place, place), 0);
+    Rz = Eigen::AngleAxisd(rng.Uniform(-place, place) * kDeg, Vec3::UnitZ()).toRotationMatrix();
+  }
+  auto P = [&](const Vec3& x) { return place > 0 ? Vec3(c + shift + Rz * (x - c)) : x; };
+  s.part.AddSolid(Primitive::Box(P(c), Rz, Vec3(hx, hy, th / 2)), BoxFaces("plate"));
   const int top_face = s.part.SurfaceOf(0, 5);
   const int n = static_cast<int>(Get(p, "holes"));
   const double dia = Get(p, "hole_diameter");
@@ -142,7 +221,7 @@ void BuildSpecimen(SceneSetup& s) {
     }
   }
   for (std::size_t k = 0; k < centers.size(); ++k) {
-    s.part.AddHole("hole" + std::to_string(k + 1), centers[k], Vec3::UnitZ(), dia, th, true,
+    s.part.AddHole("hole" + std::to_string(k + 1), P(centers[k]), Vec3::UnitZ(), dia, th, true,
                    top_face);
   }
   s.table.present = true;
@@ -254,6 +333,229 @@ void BuildCasting(SceneSetup& s, std::uint64_t seed) {
   }
 }
 
+// Uniformly random rotation from a uniformly random unit quaternion (Shoemake 1992,
+// "Uniform random rotations", Graphics Gems III).
+Eigen::Matrix3d RandomRotation(Rng& rng) {
+  const double u1 = rng.Uniform(), u2 = 2 * kPi * rng.Uniform(), u3 = 2 * kPi * rng.Uniform();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  const Eigen::Quaterniond q(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2),
+                             b * std::sin(u3));
+  return q.normalized().toRotationMatrix();
+}
+
+// A scene drawn in its own "rig" frame (part, table, camera poses) and placed rigidly in base
+// coordinates: T_base_rig, identity for the drawing's pose.
+struct Rig {
+  Isometry3 T = Isometry3::Identity();
+  Vec3 P(const Vec3& local) const { return T * local; }
+  Vec3 D(const Vec3& local) const { return T.linear() * local; }
+  Eigen::Matrix3d R(const Eigen::Matrix3d& local) const { return T.linear() * local; }
+};
+
+Rig RandomRig(Rng& rng) {
+  Rig rig;
+  rig.T.linear() = RandomRotation(rng);
+  rig.T.translation() =
+      Vec3(rng.Uniform(-300, 300), rng.Uniform(-300, 300), rng.Uniform(-300, 300));
+  return rig;
+}
+
+// The camera `wd` from `target` along the unit `dir` (rig frame), placed by the rig.
+RobotView RigView(const Rig& rig, const Vec3& target, const Vec3& dir, double wd,
+                  const Isometry3& T_flange_camera) {
+  const Vec3 down = std::abs(dir.z()) > 0.99 ? Vec3(-Vec3::UnitY()) : Vec3(-Vec3::UnitZ());
+  return ViewFromCamera(rig.T * LookAt(target + wd * dir, target, down), T_flange_camera);
+}
+
+// A drilled plate on the machine table (rig frame: top face z = 0, centre at the origin),
+// turned about its normal, with random holes: diameters uniform in [min, max], through or
+// blind (flat bottom), at least 3 mm apart and 4 mm from the plate's edges. The camera looks
+// at the top face at `view_angle` from the normal, so the tilt reveals the bore walls; the
+// table is seen through the through-holes.
+void BuildTiltedPlate(SceneSetup& s, std::uint64_t seed) {
+  const auto& p = s.params;
+  Rng rng(DeriveSeed(seed, "tilted-plate/geometry"));
+  const bool random = Get(p, "placement") > 0;
+  const Rig rig = random ? RandomRig(rng) : Rig{};
+  const double th = Get(p, "thickness"), L = Get(p, "plate_size");
+  const double hx = L / 2, hy = 0.4 * L;
+  const double dmin = Get(p, "min_diameter"), dmax = Get(p, "max_diameter");
+  const double blind_fraction = Get(p, "blind_fraction"), blind_depth = Get(p, "blind_depth");
+  const int n = static_cast<int>(Get(p, "holes"));
+  if (dmin > dmax) {
+    throw std::invalid_argument("min_diameter=" + Fmt(dmin) + " exceeds max_diameter=" + Fmt(dmax));
+  }
+  if (blind_depth > 0 && blind_depth > th - 0.5) {
+    throw std::invalid_argument("blind_depth=" + Fmt(blind_depth) +
+                                " mm leaves less than 0.5 mm under the bottom of a " + Fmt(th) +
+                                " mm plate");
+  }
+  if (n > 0 && (hx - dmax / 2 - 4 <= 0 || hy - dmax / 2 - 4 <= 0)) {
+    throw std::invalid_argument("holes of " + Fmt(dmax) + " mm do not fit on a " + Fmt(2 * hx) +
+                                " x " + Fmt(2 * hy) + " mm plate");
+  }
+  const double yaw = random ? rng.Uniform(0, 2 * kPi) : 0.0;
+  const Eigen::Matrix3d Rp = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  const int plate =
+      s.part.AddSolid(Primitive::Box(rig.P(Vec3(0, 0, -th / 2)), rig.R(Rp), Vec3(hx, hy, th / 2)),
+                      BoxFaces("plate"));
+  const int top = s.part.SurfaceOf(plate, 5);
+  struct Drawn {
+    Eigen::Vector2d c;
+    double d;
+  };
+  std::vector<Drawn> placed;
+  for (int k = 0; k < n; ++k) {
+    bool found = false;
+    Drawn h{};
+    h.d = rng.Uniform(dmin, dmax);  // drawn once: crowding must not bias the diameters
+    for (int attempt = 0; attempt < 5000 && !found; ++attempt) {
+      h.c = Eigen::Vector2d(rng.Uniform(-1, 1) * (hx - h.d / 2 - 4),
+                            rng.Uniform(-1, 1) * (hy - h.d / 2 - 4));
+      found = true;
+      for (const Drawn& q : placed) {
+        if ((q.c - h.c).norm() < (q.d + h.d) / 2 + 3) found = false;
+      }
+    }
+    if (!found) {
+      throw std::invalid_argument(std::to_string(n) + " holes of " + Fmt(dmin) + "-" + Fmt(dmax) +
+                                  " mm do not fit on a " + Fmt(2 * hx) + " x " + Fmt(2 * hy) +
+                                  " mm plate (placed " + std::to_string(k) + ")");
+    }
+    placed.push_back(h);
+    const bool through = rng.Uniform() >= blind_fraction;
+    const double u_depth = rng.Uniform();
+    const double depth = through ? th : blind_depth > 0 ? blind_depth : (0.3 + 0.5 * u_depth) * th;
+    const Vec3 c = rig.P(Rp * Vec3(h.c.x(), h.c.y(), 0));
+    s.part.AddHole("hole" + std::to_string(k + 1), c, rig.D(Vec3::UnitZ()), h.d, depth, through,
+                   top);
+  }
+  s.table.present = true;
+  s.table.point = rig.P(Vec3(0, 0, -th));
+  s.table.normal = rig.D(Vec3::UnitZ());
+  const double wd = Get(p, "working_distance"), a = Get(p, "view_angle") * kDeg;
+  const double az0 = random ? rng.Uniform(0, 2 * kPi) : 0.0;
+  const Vec3 aim =
+      random ? Vec3(rng.Uniform(-0.1, 0.1) * L, rng.Uniform(-0.1, 0.1) * L, 0) : Vec3(Vec3::Zero());
+  const int views = static_cast<int>(Get(p, "views"));
+  for (int k = 0; k < views; ++k) {
+    const double az = az0 + 2 * kPi * k / views;
+    const Vec3 dir(std::sin(a) * std::cos(az), std::sin(a) * std::sin(az), std::cos(a));
+    s.views.push_back(RigView(rig, aim, dir, wd, s.T_flange_camera));
+  }
+}
+
+// A tube lying on the machine table (rig frame: axis along x through the origin, table at
+// z = -radius) with random radial holes in its outer face within `hole_spread` of the top
+// line: blind (flat bottom, depth 0.4-1.2 x diameter, kept inside the wall) or through into
+// the bore where the wall allows. The camera looks at the top line, tilted by `view_angle`
+// towards `view_azimuth` (0: around the axis, 90: along it).
+void BuildCurvedHoles(SceneSetup& s, std::uint64_t seed) {
+  const auto& p = s.params;
+  Rng rng(DeriveSeed(seed, "curved-holes/geometry"));
+  const bool random = Get(p, "placement") > 0;
+  const Rig rig = random ? RandomRig(rng) : Rig{};
+  const double rmin = Get(p, "radius_min"), rmax = Get(p, "radius_max");
+  if (rmin > rmax) {
+    throw std::invalid_argument("radius_min=" + Fmt(rmin) + " exceeds radius_max=" + Fmt(rmax));
+  }
+  const double u_radius = rng.Uniform(), u_wall = rng.Uniform();
+  const double R = Get(p, "radius") > 0 ? Get(p, "radius") : rmin + (rmax - rmin) * u_radius;
+  if (R < 5) throw std::invalid_argument("radius=" + Fmt(R) + " mm is below 5 mm");
+  const double wall = Get(p, "wall") > 0 ? Get(p, "wall") : (0.2 + 0.2 * u_wall) * R;
+  const bool solid = wall >= R;
+  const double r_in = solid ? 0.0 : R - wall;
+  const double L = Get(p, "length");
+  const double dmin = Get(p, "min_diameter"), dmax = Get(p, "max_diameter");
+  const double blind_fraction = Get(p, "blind_fraction"), spread = Get(p, "hole_spread") * kDeg;
+  const int n = static_cast<int>(Get(p, "holes"));
+  if (dmin > dmax) {
+    throw std::invalid_argument("min_diameter=" + Fmt(dmin) + " exceeds max_diameter=" + Fmt(dmax));
+  }
+  if (n > 0 && dmax > R) {
+    throw std::invalid_argument("radial holes of " + Fmt(dmax) + " mm exceed the radius " + Fmt(R) +
+                                " mm");
+  }
+  if (n > 0 && L / 2 - dmax / 2 - 6 <= 0) {
+    throw std::invalid_argument("holes of " + Fmt(dmax) + " mm do not fit on a tube " + Fmt(L) +
+                                " mm long");
+  }
+  Part& part = s.part;
+  const Vec3 x = Vec3::UnitX();
+  const int body = part.AddSolid(Primitive::Cylinder(rig.P(-L / 2 * x), rig.D(x), R, L),
+                                 {"tube/outer", "tube/end0", "tube/end1"});
+  if (!solid) {
+    part.AddCut(Primitive::Cylinder(rig.P(-(L / 2 + 5) * x), rig.D(x), r_in, L + 10),
+                {"tube/inner", "", ""});
+  }
+  const int outer = part.SurfaceOf(body, 0);
+  struct Drawn {
+    Vec3 c, dir;
+    double d;
+    bool through;
+  };
+  std::vector<Drawn> placed;
+  for (int k = 0; k < n; ++k) {
+    bool found = false;
+    Drawn h{};
+    // Diameter, kind and depth are drawn once (crowding must not bias them), the position
+    // until it fits.
+    h.d = rng.Uniform(dmin, dmax);
+    const bool want_through = rng.Uniform() >= blind_fraction;
+    const double u_depth = rng.Uniform();
+    const double r = h.d / 2;
+    // Blind: the flat bottom lies wholly under the saddle-shaped mouth (its sagitta) and at
+    // least 1.5 mm above the bore (1 mm inside a solid body's axis).
+    const double sagitta = R - std::sqrt(R * R - r * r);
+    const double lo = std::max(0.4 * h.d, sagitta + 1);
+    const double hi = std::min(1.2 * h.d, solid ? R - 1 : wall - 1.5);
+    // Through: the cutter (5 mm beyond the bore wall) must end inside the bore's void.
+    const bool can_through = !solid && h.d < r_in && r * r < 10 * r_in - 25;
+    const bool can_blind = lo <= hi;
+    if (!can_through && !can_blind) {
+      throw std::invalid_argument("a radial hole of " + Fmt(h.d) + " mm fits neither blind nor " +
+                                  "through in a wall of " + Fmt(wall) + " mm (radius " + Fmt(R) +
+                                  " mm)");
+    }
+    h.through = want_through ? can_through : !can_blind;
+    const double depth = h.through ? wall : lo + (hi - lo) * u_depth;
+    for (int attempt = 0; attempt < 5000 && !found; ++attempt) {
+      const double theta = rng.Uniform(-spread, spread);
+      const double along = rng.Uniform(-1, 1) * (L / 2 - h.d / 2 - 6);
+      h.dir = Vec3(0, std::sin(theta), std::cos(theta));
+      h.c = along * x + R * h.dir;
+      found = true;
+      for (const Drawn& q : placed) {
+        // Apart by 3 mm on the outer face and, for two through-holes, on the bore too.
+        const double scale = h.through && q.through ? R / r_in : 1.0;
+        if ((q.c - h.c).norm() < ((q.d + h.d) / 2 + 3) * scale) found = false;
+      }
+    }
+    if (!found) {
+      throw std::invalid_argument(std::to_string(n) + " holes of " + Fmt(dmin) + "-" + Fmt(dmax) +
+                                  " mm do not fit within " + Fmt(spread / kDeg) +
+                                  " deg of the top of the tube (placed " + std::to_string(k) + ")");
+    }
+    placed.push_back(h);
+    part.AddHole("radial_hole" + std::to_string(k + 1), rig.P(h.c), rig.D(h.dir), h.d, depth,
+                 h.through, outer);
+  }
+  s.table.present = true;
+  s.table.point = rig.P(Vec3(0, 0, -R));
+  s.table.normal = rig.D(Vec3::UnitZ());
+  const double wd = Get(p, "working_distance"), a = Get(p, "view_angle") * kDeg;
+  const double az = Get(p, "view_azimuth") * kDeg;
+  const double aim = random ? rng.Uniform(-0.1, 0.1) * L : 0.0;
+  const int views = static_cast<int>(Get(p, "views"));
+  for (int k = 0; k < views; ++k) {
+    // Several views: the tilt turns about the tube's axis, views spread evenly in angle.
+    const double ak = views == 1 ? a : a * (2.0 * k / (views - 1) - 1);
+    const Vec3 side = std::cos(az) * Vec3::UnitY() + std::sin(az) * x;
+    const Vec3 dir = std::cos(ak) * Vec3::UnitZ() + std::sin(ak) * side;
+    s.views.push_back(RigView(rig, Vec3(aim, 0, R), dir, wd, s.T_flange_camera));
+  }
+}
+
 }  // namespace
 
 const std::vector<SceneInfo>& Scenes() {
@@ -307,11 +609,15 @@ SceneSetup BuildScene(const std::string& name, const SceneParams& params, std::u
   s.camera = CameraFrom(params);
   s.T_flange_camera = DefaultHandEye();
   if (name == "paper-specimen") {
-    BuildSpecimen(s);
+    BuildSpecimen(s, seed);
   } else if (name == "paper-cylinders") {
     BuildCylinders(s);
   } else if (name == "casting") {
     BuildCasting(s, seed);
+  } else if (name == "tilted-plate") {
+    BuildTiltedPlate(s, seed);
+  } else if (name == "curved-holes") {
+    BuildCurvedHoles(s, seed);
   } else {
     std::string known;
     for (const auto& sc : Scenes()) known += (known.empty() ? "" : ", ") + sc.name;

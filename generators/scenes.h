@@ -6,9 +6,15 @@
 //  casting          an irregular porous casting: flange and cylindrical body with deep narrow
 //                   bores close together (inner cylinders), outer cylindrical faces, and holes
 //                   on planar and curved faces.
+//  tilted-plate     a drilled plate with random through and blind holes of 3-20 mm seen at a
+//                   tilt (bore walls visible, the table through the holes), placed anywhere.
+//  curved-holes     a tube of random radius 30-80 mm with random radial blind and through holes
+//                   of 4-12 mm in its curved face, seen head-on or off.
 // Scenes are parametric (--param key=value) and seeded: the seed drives the camera's noise and
-// artefacts and, for `casting`, where the part lies and where its holes were cast; the paper
-// scenes keep the paper's geometry exactly.
+// artefacts and, for `casting` and the two scenes above (and `paper-specimen` with
+// placement > 0), the geometry and where the part lies; by default the paper scenes keep the
+// paper's geometry exactly. Every scene takes `sampling` (0 pixel lattice, 1 jittered,
+// 2 laser line scanner; depth_camera.h).
 #pragma once
 
 #include <cstdint>
@@ -58,7 +64,8 @@ struct SceneSetup {
 };
 
 // Throws std::invalid_argument for an unknown scene or inconsistent parameters (holes that
-// do not fit, for instance). The geometry of `casting` varies with the seed.
+// do not fit, for instance). The geometry of `casting`, `tilted-plate` and `curved-holes`
+// varies with the seed.
 SceneSetup BuildScene(const std::string& name, const SceneParams& params, std::uint64_t seed = 0);
 
 struct SceneScans {

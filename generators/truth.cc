@@ -51,6 +51,20 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
     }
   }
   for (const Hole& h : part.holes()) {
+    // The undrilled face the hole is drilled into.
+    const Surface& f = part.surfaces().at(h.entry_surface);
+    Json face = {{"surface", f.id}, {"name", f.name}};
+    if (f.type == Surface::Type::kPlane) {
+      face["type"] = "plane";
+      face["point"] = V(f.point);
+      face["normal"] = V(f.normal);
+    } else {
+      face["type"] = "cylinder";
+      face["kind"] = f.inner ? "inner" : "outer";
+      face["point"] = V(f.point);
+      face["axis"] = V(f.axis);
+      face["radius"] = f.radius;
+    }
     holes.push_back({{"id", h.id},
                      {"name", h.name},
                      {"center", V(h.center)},
@@ -58,13 +72,23 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
                      {"diameter", h.diameter},
                      {"depth", h.depth},
                      {"through", h.through},
+                     {"kind", h.through ? "through" : "blind"},
+                     {"bottom", h.through ? Json(nullptr) : Json("flat")},
+                     {"face", face},
                      {"entry_surface", h.entry_surface},
                      {"wall_surface", h.wall_surface},
                      {"bottom_surface", h.bottom_surface}});
   }
   const CameraModel& cam = st.camera;
   Json camera = {
-      {"model", "pinhole, no distortion; structured light with projector at +x baseline"},
+      {"model", cam.sampling == Sampling::kLineScanner
+                    ? "laser line scanner: one profile per row, laser plane y = (row + 0.5 - "
+                      "height / 2) * profile_spacing of the sweep frame, fanned along x like a "
+                      "pinhole row; its camera at +y baseline"
+                    : "pinhole, no distortion; structured light with projector at +x baseline"},
+      {"sampling", SamplingName(cam.sampling)},
+      {"profile_spacing",
+       cam.sampling == Sampling::kLineScanner ? Json(cam.profile_spacing) : Json(nullptr)},
       {"width", cam.K.width},
       {"height", cam.K.height},
       {"fx", cam.K.fx},
@@ -75,6 +99,9 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
       {"depth_range", Json::array({cam.z_near, cam.z_far})},
       {"noise_sigma_at_working_distance", cam.noise},
       {"noise_model", "sigma(z) = noise * (z / working_distance)^2 along the ray"},
+      {"pixel_rays", cam.sampling == Sampling::kJittered
+                         ? "through a uniformly random point of each pixel"
+                         : "through each pixel's centre"},
       {"baseline", cam.baseline},
       {"grazing_dropout_deg", Json::array({cam.grazing_start, cam.grazing_max})},
       {"outlier_rate", cam.outlier_rate},
@@ -83,6 +110,10 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
   Json scans = Json::array();
   for (std::size_t i = 0; i < s.scans.size(); ++i) {
     const Scan& sc = s.scans[i];
+    Json seen = Json::array();
+    for (const Hole& h : part.holes()) {
+      seen.push_back(RimVisibility(part, cam, st.views[i].T_base_camera, h));
+    }
     scans.push_back({{"file", i < files.scans.size() ? files.scans[i] : ""},
                      {"frame", "camera"},
                      {"T_base_camera", M(st.views[i].T_base_camera)},
@@ -91,7 +122,8 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
                      {"valid_points", sc.valid},
                      {"part_points", sc.on_part},
                      {"background_points", sc.background},
-                     {"artefact_points", sc.artefacts}});
+                     {"artefact_points", sc.artefacts},
+                     {"hole_rim_seen", seen}});
   }
   Json table = nullptr;
   if (st.table.present) {
@@ -106,7 +138,12 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
       {"params", params},
       {"labels",
        {{"surface", "id of the surface the ray hit; -1 outliers, artefacts, background"},
-        {"boundary", "1 within one point spacing (depth / fx) of a hole rim or face border"}}},
+        {"boundary",
+         "1 within one point spacing (depth / fx; line scanner: the larger of that and "
+         "profile_spacing) of a hole rim or face border"},
+        {"hole_rim_seen",
+         "per scan and hole id: fraction of 64 points just outside the rim that the scan sees "
+         "(geometry only)"}}},
       {"holes", holes},
       {"cylinders", cylinders},
       {"planes", planes},

@@ -2,7 +2,7 @@ include(GoogleTest)
 
 add_executable(castbench_tests test_core.cc test_tour.cc test_readers.cc test_records.cc
   test_plane.cc test_circle.cc test_generators.cc test_cloud_io.cc test_cylinder.cc
-  test_filter.cc test_boundary.cc test_holes.cc)
+  test_filter.cc test_boundary.cc test_holes.cc test_generators_anywhere.cc)
 target_compile_definitions(castbench_tests PRIVATE
   CASTBENCH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane castbench_circle

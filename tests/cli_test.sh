@@ -147,6 +147,14 @@ expect 1 'differ' -- cmp "$TMP/g1/scan_000.ply" "$TMP/g3/scan_000.ply"
 expect 0 'scan_004.ply' -- "$BIN" generate --scene paper-cylinders --seed 1 --out "$TMP/g4" $SMALL
 expect 0 'scan_000.pcd' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g5" $SMALL --param views=1 --format pcd
 expect 0 'scan_000.ply' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g6" $SMALL --param views=1 --format ply-ascii
+expect 0 '"holes": 8' -- "$BIN" generate --scene tilted-plate --seed 2 --out "$TMP/g8" $SMALL --param sampling=1 --json
+expect 0 '"kind": "blind"' -- cat "$TMP/g8/truth.json"
+expect 0 '"sampling": "jittered"' -- cat "$TMP/g8/truth.json"
+expect 0 '"holes": 6' -- "$BIN" generate --scene curved-holes --seed 2 --out "$TMP/g9" $SMALL --param sampling=2 --json
+expect 0 '"type": "cylinder"' -- cat "$TMP/g9/truth.json"
+expect 2 'castbench: error: .*sampling=3 is outside' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param sampling=3
+expect 2 'castbench: error: .*exceeds max_diameter' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param min_diameter=10 --param max_diameter=5
+expect 2 'castbench: error: .*exceed the radius' -- "$BIN" generate --scene curved-holes --seed 1 --out "$TMP/g7" --param radius=10
 expect 2 'castbench: error: .*unknown scene .nope.*known: paper-specimen' -- "$BIN" generate --scene nope --seed 1 --out "$TMP/g7"
 expect 2 'castbench: error: .*unknown parameter .colour.' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g7" --param colour=3
 expect 2 'castbench: error: .*noise expects a number' -- "$BIN" generate --scene casting --seed 1 --out "$TMP/g7" --param noise=abc
