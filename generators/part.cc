@@ -32,7 +32,22 @@ int Part::Add(const Primitive& p, bool cut, const std::vector<std::string>& name
     s.primitive = index;
     s.face = f;
     const double sign = cut ? -1.0 : 1.0;  // normals out of the material
-    if (p.kind() == Primitive::Kind::kBox) {
+    if (p.kind() == Primitive::Kind::kCone) {
+      if (f == 0) {
+        s.type = Surface::Type::kCone;
+        s.inner = cut;
+        s.point = p.base();
+        s.axis = p.axis();
+        s.radius = p.radius();
+        s.length = p.length();
+        s.half_angle = p.half_angle();
+      } else {
+        s.type = Surface::Type::kPlane;
+        s.normal = sign * p.axis();
+        s.point = p.base() + p.length() * p.axis();
+        s.radius = p.radius();
+      }
+    } else if (p.kind() == Primitive::Kind::kBox) {
       const int a = f / 2;
       const Vec3 n = p.Normal(f, p.center());
       s.type = Surface::Type::kPlane;
@@ -73,13 +88,29 @@ int Part::AddCut(const Primitive& p, const std::vector<std::string>& names) {
 }
 
 int Part::AddHole(const std::string& name, const Vec3& center, const Vec3& axis_out,
-                  double diameter, double depth, bool through, int entry_surface, double margin) {
+                  double diameter, double depth, bool through, int entry_surface, double margin,
+                  double point_angle) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  if (!(point_angle >= 0 && point_angle < 180)) {
+    throw std::invalid_argument("drill point angle outside [0, 180) degrees");
+  }
   const Vec3 a = axis_out.normalized();
+  const bool pointed = !through && point_angle > 0;
   const double length = margin + depth + (through ? margin : 0.0);
   const Vec3 base = center - (depth + (through ? margin : 0.0)) * a;  // the deep end
-  // The cutter's axis points out of the material: cap 1 is the bottom, cap 2 the mouth.
+  // The cutter's axis points out of the material: cap 1 is the bottom, cap 2 the mouth. Under
+  // a drill point the cylinder's bottom cap lies inside the cone (never seen): the cone's base
+  // reaches 0.05 mm above the shoulder so no sliver of material separates them.
   const int prim = AddCut(Primitive::Cylinder(base, a, diameter / 2, length),
-                          {name + "/wall", through ? "" : name + "/bottom", ""});
+                          {name + "/wall", through || pointed ? "" : name + "/bottom", ""});
+  int bottom = face_surface_[prim][1];
+  if (pointed) {
+    const double half = point_angle / 2 * kDeg;
+    const double tip = diameter / 2 / std::tan(half);
+    const int cone = AddCut(Primitive::Cone(center - (depth + tip) * a, a, half, tip + 0.05),
+                            {name + "/bottom", ""});
+    bottom = face_surface_[cone][0];
+  }
   Hole h;
   h.id = static_cast<int>(holes_.size());
   h.name = name;
@@ -88,9 +119,10 @@ int Part::AddHole(const std::string& name, const Vec3& center, const Vec3& axis_
   h.diameter = diameter;
   h.depth = depth;
   h.through = through;
+  h.point_angle = pointed ? point_angle : 0.0;
   h.entry_surface = entry_surface;
   h.wall_surface = face_surface_[prim][0];
-  h.bottom_surface = face_surface_[prim][1];
+  h.bottom_surface = bottom;
   h.primitive = prim;
   holes_.push_back(h);
   return h.id;
@@ -187,6 +219,13 @@ double Part::DistanceToSurface(int surface, const Vec3& p) const {
   const Surface& s = surfaces_.at(surface);
   if (s.type == Surface::Type::kPlane) return std::abs((p - s.point).dot(s.normal));
   const Vec3 v = p - s.point;
+  if (s.type == Surface::Type::kCone) {
+    // The unbounded single cone: distance to the generator in p's half plane, or to the apex.
+    const double z = v.dot(s.axis), rho = (v - z * s.axis).norm();
+    const double c = std::cos(s.half_angle), sn = std::sin(s.half_angle);
+    if (rho * sn + z * c < 0) return v.norm();
+    return std::abs(rho * c - z * sn);
+  }
   return std::abs((v - v.dot(s.axis) * s.axis).norm() - s.radius);
 }
 
@@ -197,9 +236,13 @@ Vec3 Part::SurfaceNormal(int surface, const Vec3& p) const {
   const Vec3 radial = v - v.dot(s.axis) * s.axis;
   const double r = radial.norm();
   if (!(r > 1e-12 * std::max(1.0, s.radius))) {
-    throw std::invalid_argument("SurfaceNormal: point on the axis of cylinder '" + s.name + "'");
+    throw std::invalid_argument("SurfaceNormal: point on the axis of '" + s.name + "'");
   }
-  return s.inner ? Vec3(-radial / r) : Vec3(radial / r);
+  Vec3 n = radial / r;
+  if (s.type == Surface::Type::kCone) {
+    n = std::cos(s.half_angle) * n - std::sin(s.half_angle) * s.axis;
+  }
+  return s.inner ? Vec3(-n) : n;
 }
 
 }  // namespace castbench::generators

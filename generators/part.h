@@ -14,16 +14,18 @@
 namespace castbench::generators {
 
 struct Surface {
-  enum class Type { kPlane, kCylinder };
+  enum class Type { kPlane, kCylinder, kCone };
   int id = -1;
   Type type = Type::kPlane;
-  bool inner = false;  // cylinder: the material is outside (a bore wall)
+  bool inner = false;  // cylinder, cone: the material is outside (a bore wall, a drill point)
   std::string name;
   int primitive = -1, face = -1;
-  Vec3 point = Vec3::Zero();   // plane: face centre; cylinder: a point on the axis (its base)
-  Vec3 normal = Vec3::Zero();  // plane: unit normal out of the material
-  Vec3 axis = Vec3::Zero();    // cylinder: unit axis
-  double radius = 0, length = 0;
+  Vec3 point = Vec3::Zero();      // plane: face centre; cylinder: a point on the axis (its base);
+                                  // cone: the apex
+  Vec3 normal = Vec3::Zero();     // plane: unit normal out of the material
+  Vec3 axis = Vec3::Zero();       // cylinder: unit axis; cone: from the apex into the cone
+  double radius = 0, length = 0;  // cone: base radius and height
+  double half_angle = 0;          // cone: radians
   // Plane faces of boxes: in-plane unit axes and half sizes; caps: radius (disk).
   Vec3 u = Vec3::Zero(), v = Vec3::Zero();
   double half_u = 0, half_v = 0;
@@ -32,9 +34,10 @@ struct Surface {
 struct Hole {
   int id = -1;
   std::string name;
-  Vec3 center = Vec3::Zero();  // where the axis meets the entry face
-  Vec3 axis = Vec3::Zero();    // unit, pointing out of the material
-  double diameter = 0, depth = 0;
+  Vec3 center = Vec3::Zero();      // where the axis meets the entry face
+  Vec3 axis = Vec3::Zero();        // unit, pointing out of the material
+  double diameter = 0, depth = 0;  // depth: to the flat bottom or a drill point's shoulder
+  double point_angle = 0;          // blind: the drill point's included angle, deg (0: flat)
   bool through = false;
   int entry_surface = -1, wall_surface = -1, bottom_surface = -1;
   int primitive = -1;
@@ -57,9 +60,12 @@ class Part {
   // A cylindrical hole entering the material at `center` (on the entry surface) along
   // -axis_out, `depth` deep (blind: flat bottom) or through (depth = material thickness).
   // The cutter starts `margin` outside the entry face and, for a through hole, ends `margin`
-  // beyond the exit.
+  // beyond the exit. A blind hole with point_angle > 0 (deg, e.g. 118) ends in a drill point:
+  // a cone cutter below the shoulder at `depth`, its tip (diameter / 2) / tan(point_angle / 2)
+  // deeper; the hole's bottom surface is then the cone.
   int AddHole(const std::string& name, const Vec3& center, const Vec3& axis_out, double diameter,
-              double depth, bool through, int entry_surface, double margin = 5.0);
+              double depth, bool through, int entry_surface, double margin = 5.0,
+              double point_angle = 0);
 
   // The first point of the solid's boundary on o + t d, tmin <= t <= tmax (|d| = 1, o outside).
   bool RayCast(const Vec3& o, const Vec3& d, double tmin, double tmax, Hit* hit) const;

@@ -102,7 +102,12 @@ std::vector<SceneInfo> MakeScenes() {
     i.params.push_back({"plate_size", 100, 20, 1000, false, "plate length, mm (width 0.8 x)"});
     i.params.push_back({"blind_fraction", 0.5, 0, 1, false, "probability that a hole is blind"});
     i.params.push_back({"blind_depth", 0, 0, 100, false,
-                        "blind hole depth, mm (0: random in 0.3-0.8 x thickness per hole)"});
+                        "blind hole depth to the flat bottom or the drill point's shoulder, mm "
+                        "(0: random in 0.3-0.8 x thickness per hole)"});
+    i.params.push_back({"drill_point", 0.5, 0, 1, false,
+                        "probability that a blind hole ends in a drill point (else flat; flat "
+                        "too where the tip would leave < 0.5 mm of material)"});
+    i.params.push_back({"point_angle", 118, 60, 170, false, "drill point angle, degrees"});
     i.params.push_back({"placement", 1, 0, 1, true,
                         "1: seeded rigid placement (the rig anywhere in base coordinates, the "
                         "plate turned under the camera, the view's azimuth and aim point random); "
@@ -381,6 +386,7 @@ void BuildTiltedPlate(SceneSetup& s, std::uint64_t seed) {
   const double hx = L / 2, hy = 0.4 * L;
   const double dmin = Get(p, "min_diameter"), dmax = Get(p, "max_diameter");
   const double blind_fraction = Get(p, "blind_fraction"), blind_depth = Get(p, "blind_depth");
+  const double point_angle = Get(p, "point_angle");
   const int n = static_cast<int>(Get(p, "holes"));
   if (dmin > dmax) {
     throw std::invalid_argument("min_diameter=" + Fmt(dmin) + " exceeds max_diameter=" + Fmt(dmax));
@@ -425,10 +431,21 @@ void BuildTiltedPlate(SceneSetup& s, std::uint64_t seed) {
     placed.push_back(h);
     const bool through = rng.Uniform() >= blind_fraction;
     const double u_depth = rng.Uniform();
-    const double depth = through ? th : blind_depth > 0 ? blind_depth : (0.3 + 0.5 * u_depth) * th;
+    bool pointed = !through && rng.Uniform() < Get(p, "drill_point");
+    double depth = through ? th : blind_depth > 0 ? blind_depth : (0.3 + 0.5 * u_depth) * th;
+    // A drill point's tip must leave 0.5 mm of material: a random depth is shortened to make
+    // room (down to 0.2 x thickness), else (or at a given blind_depth) the bottom stays flat.
+    const double tip = h.d / 2 / std::tan(point_angle / 2 * kDeg);
+    if (pointed && depth + tip > th - 0.5) {
+      if (blind_depth == 0 && th - 0.5 - tip >= 0.2 * th) {
+        depth = th - 0.5 - tip;
+      } else {
+        pointed = false;
+      }
+    }
     const Vec3 c = rig.P(Rp * Vec3(h.c.x(), h.c.y(), 0));
     s.part.AddHole("hole" + std::to_string(k + 1), c, rig.D(Vec3::UnitZ()), h.d, depth, through,
-                   top);
+                   top, 5.0, pointed ? point_angle : 0.0);
   }
   s.table.present = true;
   s.table.point = rig.P(Vec3(0, 0, -th));

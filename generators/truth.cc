@@ -27,7 +27,8 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
   const Part& part = st.part;
   Json params = Json::object();
   for (const auto& [k, v] : st.params) params[k] = v;
-  Json planes = Json::array(), cylinders = Json::array(), holes = Json::array();
+  Json planes = Json::array(), cylinders = Json::array(), cones = Json::array(),
+       holes = Json::array();
   for (const Surface& f : part.surfaces()) {
     if (f.type == Surface::Type::kPlane) {
       Json j = {
@@ -40,6 +41,15 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
         j["disk_radius"] = f.radius;
       }
       planes.push_back(j);
+    } else if (f.type == Surface::Type::kCone) {
+      cones.push_back({{"surface", f.id},
+                       {"name", f.name},
+                       {"kind", f.inner ? "inner" : "outer"},
+                       {"apex", V(f.point)},
+                       {"axis", V(f.axis)},
+                       {"half_angle_deg", f.half_angle * 180 / 3.14159265358979323846},
+                       {"radius", f.radius},
+                       {"height", f.length}});
     } else {
       cylinders.push_back({{"surface", f.id},
                            {"name", f.name},
@@ -73,7 +83,10 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
                      {"depth", h.depth},
                      {"through", h.through},
                      {"kind", h.through ? "through" : "blind"},
-                     {"bottom", h.through ? Json(nullptr) : Json("flat")},
+                     {"bottom", h.through           ? Json(nullptr)
+                                : h.point_angle > 0 ? Json("drill_point")
+                                                    : Json("flat")},
+                     {"point_angle", h.point_angle > 0 ? Json(h.point_angle) : Json(nullptr)},
                      {"face", face},
                      {"entry_surface", h.entry_surface},
                      {"wall_surface", h.wall_surface},
@@ -146,6 +159,7 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
          "(geometry only)"}}},
       {"holes", holes},
       {"cylinders", cylinders},
+      {"cones", cones},
       {"planes", planes},
       {"background", table},
       {"camera", camera},

@@ -18,6 +18,8 @@
 namespace castbench::generators {
 namespace {
 
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
 // FNV-1a over the bytes of every scan's points and labels.
 std::uint64_t HashScans(const SceneScans& s) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -60,7 +62,7 @@ Overrides Smaller(Overrides extra) {
 
 struct Checked {
   std::size_t part = 0, background = 0, outliers = 0, wall = 0, bottom = 0, rim = 0,
-              through_table = 0, valid = 0;
+              through_table = 0, valid = 0, drill_point = 0;
 };
 
 // Every scan of `s` against the truth: points on their labelled surface within the noise,
@@ -99,7 +101,10 @@ Checked CheckAgainstTruth(const SceneScans& s) {
         EXPECT_GE(sid, 0);
         if (sid < 0) continue;
         EXPECT_LE(part.DistanceToSurface(sid, p), tol) << "pixel " << i;
-        if (!scan.boundary[i]) {
+        const Surface& surf = part.surfaces()[sid];
+        const bool near_tip =
+            surf.type == Surface::Type::kCone && (p - surf.point).norm() < 2 * spacing;
+        if (!scan.boundary[i] && !near_tip) {
           // Half a spacing along the exact normal: out of the material; against it: inside.
           const Vec3 n = part.SurfaceNormal(sid, p);
           EXPECT_LT(part.SignedDistance(p + 0.5 * spacing * n), 0) << part.surfaces()[sid].name;
@@ -119,8 +124,17 @@ Checked CheckAgainstTruth(const SceneScans& s) {
         }
         if (k == PointKind::kPart && scan.surface[i] == h.bottom_surface) {
           ++out.bottom;
-          EXPECT_NEAR(along, -h.depth, tol) << h.name;
           EXPECT_LE(radial, r + tol) << h.name;
+          if (h.point_angle > 0) {
+            // On the drill point's cone, between its tip and the shoulder.
+            ++out.drill_point;
+            const double t = std::tan(h.point_angle / 2 * kDeg), tip = r / t;
+            EXPECT_LE(along, -h.depth + 0.05 + tol) << h.name;
+            EXPECT_GE(along, -h.depth - tip - tol) << h.name;
+            EXPECT_NEAR(radial, (h.depth + tip + along) * t, 2 * tol) << h.name;
+          } else {
+            EXPECT_NEAR(along, -h.depth, tol) << h.name;
+          }
         }
         if (k == PointKind::kPart && scan.surface[i] == h.entry_surface && scan.boundary[i] &&
             radial < r + 2 * spacing) {
@@ -372,6 +386,108 @@ TEST(Specimen, PlacementMovesThePlateOnlyWhenAsked) {
   EXPECT_NE(b.part.holes()[0].center, c.part.holes()[0].center);
   EXPECT_NEAR(b.part.holes()[0].center.z(), 680, 1e-9);  // still on the table
   EXPECT_LT((b.part.holes()[0].center - a.part.holes()[0].center).norm(), 5 * 1.5 + 110 * 0.09);
+}
+
+// A cone, apex at the origin, axis +z, half angle 30 deg, 10 high (base radius 5.7735).
+TEST(Primitives, ConeIntervalsAndDistances) {
+  const double a = 30 * kDeg, h = 10, R = h * std::tan(a);
+  const auto cone = Primitive::Cone(Vec3::Zero(), Vec3::UnitZ(), a, h);
+  EXPECT_EQ(cone.num_faces(), 2);
+  EXPECT_NEAR(cone.radius(), R, 1e-12);
+  EXPECT_NEAR(cone.half_angle(), a, 1e-12);
+  RayInterval r;
+  // Down the axis: in through the base cap, out at the apex.
+  ASSERT_TRUE(cone.Intersect(Vec3(0, 0, 50), Vec3(0, 0, -1), &r));
+  EXPECT_NEAR(r.t_in, 40, 1e-12);
+  EXPECT_NEAR(r.t_out, 50, 1e-12);
+  EXPECT_EQ(r.face_in, 1);
+  // Across at z = 4: the chord is 2 * 4 tan(30 deg), both ends on the side.
+  ASSERT_TRUE(cone.Intersect(Vec3(-20, 0, 4), Vec3(1, 0, 0), &r));
+  EXPECT_NEAR(r.t_in, 20 - 4 * std::tan(a), 1e-12);
+  EXPECT_NEAR(r.t_out, 20 + 4 * std::tan(a), 1e-12);
+  EXPECT_EQ(r.face_in, 0);
+  EXPECT_EQ(r.face_out, 0);
+  // The other nappe (z < 0) is not part of the solid; a line crossing both meets this one only.
+  EXPECT_FALSE(cone.Intersect(Vec3(-20, 0, -4), Vec3(1, 0, 0), &r));
+  // Steep through (0, 0, 2): in through the side at z = 0.514, out through the cap.
+  const Vec3 d = Vec3(0.2, 0, 1).normalized(), o = Vec3(0, 0, 2) - 30 * d;
+  ASSERT_TRUE(cone.Intersect(o, d, &r));
+  EXPECT_NEAR((o + r.t_out * d).z(), 10, 1e-9);
+  EXPECT_NEAR((o + r.t_in * d).z(), 2 - 2 * std::tan(a) / (0.2 + std::tan(a)), 1e-9);
+  EXPECT_EQ(r.face_in, 0);
+  EXPECT_EQ(r.face_out, 1);
+  EXPECT_FALSE(cone.Intersect(Vec3(0, 20, 12), Vec3(1, 0, 0), &r));  // above the cap
+  // Distances: inside on the axis at z = 4, the side is 4 sin(30) = 2 away; below the apex,
+  // outside by the distance to the apex; beside the rim, to the rim.
+  EXPECT_NEAR(cone.SignedDistance(Vec3(0, 0, 4)), 2, 1e-12);
+  EXPECT_NEAR(cone.SignedDistance(Vec3(0, 0, 9.5)), 0.5, 1e-12);
+  EXPECT_NEAR(cone.SignedDistance(Vec3(0, 0, -3)), -3, 1e-12);
+  EXPECT_NEAR(cone.SignedDistance(Vec3(R + 1, 0, 11)), -std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(cone.Normal(0, Vec3(2, 0, 2 / std::tan(a)))
+                  .isApprox(Vec3(std::cos(a), 0, -std::sin(a)), 1e-12));
+}
+
+// A 10 mm blind hole, shoulder 4 mm deep, 118 deg drill point, in a 20 mm block seen from
+// 100 mm straight above: the centre pixel sees the tip, 4 + 5 / tan(59 deg) = 7.004 mm deep.
+TEST(Part, DrillPointBottom) {
+  Part part;
+  part.AddSolid(Primitive::Box(Vec3(0, 0, -10), Eigen::Matrix3d::Identity(), Vec3(15, 15, 10)),
+                {"-x", "+x", "-y", "+y", "bottom", "top"});
+  part.AddHole("h", Vec3::Zero(), Vec3::UnitZ(), 10, 4, false, part.SurfaceOf(0, 5), 5.0, 118);
+  const Hole& h = part.holes()[0];
+  EXPECT_EQ(h.point_angle, 118);
+  const Surface& bottom = part.surfaces().at(h.bottom_surface);
+  EXPECT_EQ(bottom.type, Surface::Type::kCone);
+  EXPECT_TRUE(bottom.inner);
+  const double tip = 5 / std::tan(59 * kDeg);
+  Hit hit;
+  ASSERT_TRUE(part.RayCast(Vec3(0.001, 0, 100), Vec3(0, 0, -1), 0, 200, &hit));
+  EXPECT_EQ(hit.surface, h.bottom_surface);
+  EXPECT_NEAR(hit.t, 100 + 4 + tip, 1e-3);
+  // Halfway out: on the cone, 4 + tip / 2 deep; its normal points up and in, out of the metal.
+  ASSERT_TRUE(part.RayCast(Vec3(2.5, 0, 100), Vec3(0, 0, -1), 0, 200, &hit));
+  EXPECT_EQ(hit.surface, h.bottom_surface);
+  EXPECT_NEAR(hit.t, 100 + 4 + tip / 2, 1e-9);
+  const Vec3 n = part.SurfaceNormal(h.bottom_surface, Vec3(2.5, 0, -4 - tip / 2));
+  EXPECT_TRUE(n.isApprox(Vec3(-std::cos(59 * kDeg), 0, std::sin(59 * kDeg)), 1e-12));
+  EXPECT_TRUE(n.isApprox(part.Normal(hit, Vec3(2.5, 0, -4 - tip / 2)), 1e-12));
+  EXPECT_NEAR(part.DistanceToSurface(h.bottom_surface, Vec3(2.5, 0, -4 - tip / 2)), 0, 1e-12);
+  // Near the wall: the wall, above the shoulder; the cylinder's own bottom is never seen.
+  ASSERT_TRUE(part.RayCast(Vec3(4.9, 0, 100), Vec3(0, 0, -1), 0, 200, &hit));
+  EXPECT_EQ(hit.surface, h.bottom_surface);
+  EXPECT_NEAR(hit.t, 100 + 4 + 0.1 / std::tan(59 * kDeg), 1e-9);
+  const Vec3 o(-20, 0, 100), to(4.99, 0, -3);
+  ASSERT_TRUE(part.RayCast(o, (to - o).normalized(), 0, 300, &hit));
+  EXPECT_EQ(hit.surface, h.wall_surface);
+  EXPECT_GT(part.SignedDistance(Vec3(0, 0, -4 - tip - 0.5)), 0);  // metal under the tip
+  EXPECT_LT(part.SignedDistance(Vec3(0, 0, -4 - tip + 0.5)), 0);
+  EXPECT_THROW(part.AddHole("bad", Vec3(8, 8, 0), Vec3::UnitZ(), 2, 2, false, 5, 5.0, 180),
+               std::invalid_argument);
+}
+
+TEST(TiltedPlate, DrillPointsAgreeWithTruth) {
+  const SceneScans s = Small("tilted-plate",
+                             Smaller({{"drill_point", "1"},
+                                      {"blind_fraction", "1"},
+                                      {"view_angle", "20"},
+                                      {"min_diameter", "8"},
+                                      {"max_diameter", "14"},
+                                      {"holes", "6"}}),
+                             6);
+  int pointed = 0;
+  for (const Hole& h : s.setup.part.holes()) {
+    pointed += h.point_angle > 0;
+    EXPECT_LE(h.depth + (h.point_angle > 0 ? h.diameter / 2 / std::tan(59 * kDeg) : 0), 9.5 + 1e-9);
+  }
+  EXPECT_GE(pointed, 4);
+  const Checked c = CheckAgainstTruth(s);
+  EXPECT_GT(c.drill_point, 100u);
+  const auto j = nlohmann::json::parse(TruthJson(s, {{"a.ply"}, "s.ply"}));
+  int cones = 0, drill = 0;
+  for (const auto& h : j["holes"]) drill += h["bottom"] == "drill_point";
+  for (const auto& k : j["cones"]) cones += k["half_angle_deg"].get<double>() > 58.99;
+  EXPECT_EQ(drill, pointed);
+  EXPECT_EQ(cones, pointed);
 }
 
 TEST(Part, SurfaceNormalIsExactAndOutOfTheMaterial) {
