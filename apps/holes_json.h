@@ -15,6 +15,7 @@ inline Json HoleJson(const holes::Hole& h) {
   o["axis"] = ToJson(h.axis);
   o["diameter"] = h.diameter;
   o["diameter_uncorrected"] = h.diameter_uncorrected;
+  if (h.diameter_area > 0) o["diameter_area"] = h.diameter_area;
   o["kind"] = holes::ToString(h.kind);
   if (h.depth >= 0)
     o["depth"] = h.depth;

@@ -6,6 +6,7 @@
 #include "apps/cli.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/holes_accuracy.h"
+#include "benchmarks/holes_anywhere.h"
 #include "benchmarks/normals_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
@@ -20,13 +21,13 @@ struct EvalArgs {
   int instances = 2;
   int points = 5000;
   std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters, tilts, radii;
-  bool no_specimen = false, instances_set = false;
-  std::vector<int> sizes;
+  bool no_specimen = false, instances_set = false, peer = false;
+  std::vector<int> sizes, samplings;
   std::vector<std::string> methods, datasets, tsplib;
   bool quiet = false;
 };
 
-const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes, normals";
+const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes, holes_anywhere, normals";
 
 void RunEvaluate(const EvalArgs& a) {
   std::filesystem::create_directories(a.out);
@@ -87,6 +88,26 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunHolesSuite(o, progress);
+  } else if (a.suite == "holes_anywhere") {
+    bench::HolesAnywhereOptions o;
+    if (!a.spacings.empty()) o.spacings = a.spacings;
+    if (!a.sigmas.empty()) o.noises = a.sigmas;
+    if (!a.tilts.empty()) o.tilts = a.tilts;
+    if (!a.samplings.empty()) o.samplings = a.samplings;
+    for (double v : o.spacings)
+      if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
+    for (double v : o.noises)
+      if (!(v >= 0 && v <= 0.5)) throw UsageError("--sigmas must be in [0, 0.5] mm");
+    for (double v : o.tilts)
+      if (!(v >= 0 && v <= 80)) throw UsageError("--tilts must be in [0, 80] degrees");
+    for (int v : o.samplings)
+      if (v < 0 || v > 2) throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+    for (const auto& m : a.methods) boundary::Detectors().Get(m);
+    o.methods = a.methods;
+    o.peer = a.peer;
+    o.instances = a.instances_set ? a.instances : 1;
+    o.seed = a.seed;
+    recs = bench::RunHolesAnywhere(o, progress);
   } else if (a.suite == "normals") {
     bench::NormalsSuiteOptions o;
     if (!a.spacings.empty()) o.spacings = a.spacings;
@@ -137,8 +158,12 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes, normals)")->delimiter(',');
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
-  cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals)")->delimiter(',');
+  cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals, holes_anywhere)")->delimiter(',');
   cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');
+  cmd->add_option("--samplings", a->samplings,
+                  "Samplings (holes_anywhere): 0 lattice, 1 jittered, 2 line scanner")
+      ->delimiter(',');
+  cmd->add_flag("--peer", a->peer, "holes_anywhere: also the pcl_peer pipeline (slow)");
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {

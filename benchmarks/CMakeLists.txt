@@ -3,7 +3,7 @@ target_include_directories(castbench_bench_records PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(castbench_bench_records PUBLIC nlohmann_json::nlohmann_json
   PRIVATE castbench_warnings)
 
-add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc holes_accuracy.cc
+add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc holes_accuracy.cc holes_anywhere.cc
   normals_accuracy.cc)
 target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbench_tour
   castbench_cylinder castbench_datasets castbench_holes castbench_normals

@@ -364,6 +364,33 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
     const double r_rim = cut.radius - (options.correct_bias ? f * hole.spacing : 0);
     Vec3 axis = cut.axis, center = cut.center;
+    // The radius from the sampling itself, no calibration: every face sample stands for the
+    // same area 1 / rho on the face, so the material between the hole's edge and R_in holds
+    // rho x its area. rho comes from the ring R_in .. R_out, both rings centred on the cutter
+    // axis, so a linear density gradient (perspective, tilt) cancels. Projected along the
+    // axis (weight |n . a| per sample: on a cylinder face the hole's outline projects to the
+    // cutter's circle), hole area = pi R_in^2 - (inner weight) / (outer weight / outer area).
+    {
+      const double R_in = cut.radius + 3 * h, R_out = R_in + ann_w;
+      const double tol = std::max({4 * face.rms, 4 * sigma, 0.05});
+      double w_in = 0, w_out = 0;
+      grid.ForEachInBox(cut.center, R_out + slab, [&](int j) {
+        const Vec3 d = P[j] - cut.center;
+        const double t = cut.axis.dot(d);
+        const double rho = (d - t * cut.axis).norm();
+        if (rho >= R_out || std::abs(face.Offset(P[j])) > tol) return true;
+        const Vec3 fn = face.NormalAt(P[j]);
+        if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(fn)) < cos_face) return true;
+        const double wgt = std::abs(fn.dot(cut.axis));
+        (rho < R_in ? w_in : w_out) += wgt;
+        return true;
+      });
+      const double A_out = kPi * (R_out * R_out - R_in * R_in);
+      if (w_out > 0) {
+        const double hole_area = kPi * R_in * R_in - w_in * A_out / w_out;
+        if (hole_area > 0) hole.diameter_area = 2 * std::sqrt(hole_area / kPi);
+      }
+    }
     // Behind the face within the cutter: the bore wall (normals across the axis, at the
     // radius), the bottom (normals along it) or what is seen through the hole.
     const double margin = std::max(3 * h, 0.1 * cut.radius);

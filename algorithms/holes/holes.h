@@ -96,6 +96,7 @@ struct Hole {
   double diameter = 0;         // from the wall if seen (axis_source "wall"), else the rim
                                // fit, bias-corrected
   double diameter_uncorrected = 0;  // the plain rim fit
+  double diameter_area = 0;  // from the face's sample count about the axis (0: not measured)
   HoleKind kind = HoleKind::kUnknown;
   double depth = -1;         // blind: depth of the bottom below the face (mm); -1 unseen
   double bottom_depth = -1;  // depth of a layer seen along the axis (bottom or background)
