@@ -8,3 +8,7 @@ target_link_libraries(castbench_cloud_io PUBLIC castbench_datasets PRIVATE ${PCL
   castbench_warnings)
 target_include_directories(castbench_cloud_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(castbench_cloud_io PRIVATE ${PCL_DEFINITIONS})
+
+# The public hand-eye reference data (shared/data/handeye): Tabb DS1, camodocal.
+add_library(castbench_handeye_reference handeye_reference.cc)
+target_link_libraries(castbench_handeye_reference PUBLIC castbench_core PRIVATE castbench_warnings)
