@@ -376,3 +376,49 @@ TEST(HandEyeReference, ReadersNameTheProblem) {
 
 }  // namespace
 }  // namespace castbench::handeye
+
+namespace castbench::handeye {
+namespace {
+
+// ml is efficient: over noisy sessions (pixel and robot noise as ml models them) its errors of
+// T_flange_camera are consistent with its covariance (the Mahalanobis distance e^T Sigma^-1 e
+// of the 6-vector [rotation (rad, left), translation] is chi-square with 6 degrees of freedom:
+// mean 6, the mean of 24 draws within [4, 8.5] except with probability ~1e-3) and smaller than
+// the closed forms' on the same sessions.
+TEST(HandEyeMl, ErrorsMatchItsCovariance) {
+  const int n = 24;
+  double d2 = 0, ml_t2 = 0, park_t2 = 0, ml_r2 = 0, park_r2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const auto s = testing::SampleHandEye(12, 7000 + std::uint64_t(k), 0.2, 0.06, 0.005);
+    Input in = s.input;
+    for (auto& v : in.views) v.T_camera_target.reset();
+    Options o;
+    o.pixel_sigma = 0.2;
+    o.robot_sigma_mm = 0.06;
+    o.robot_sigma_deg = 0.005;
+    const Result r = Solvers().Get("ml").Solve(in, o);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    ASSERT_TRUE(r.has_covariance);
+    Eigen::Matrix<double, 6, 1> e;
+    const Eigen::AngleAxisd aa(r.T_flange_camera.linear() * s.X.linear().transpose());
+    e.head<3>() = aa.angle() * aa.axis();
+    e.tail<3>() = r.T_flange_camera.translation() - s.X.translation();
+    d2 += e.dot(r.covariance.ldlt().solve(e));
+    ml_t2 += e.tail<3>().squaredNorm();
+    ml_r2 += std::pow(RotationErrorDeg(r.T_flange_camera, s.X), 2);
+    const Result p = Solvers().Get("park").Solve(in, o);
+    ASSERT_TRUE(IsUsable(p.summary.termination));
+    park_t2 += std::pow(TranslationErrorMm(p.T_flange_camera, s.X), 2);
+    park_r2 += std::pow(RotationErrorDeg(p.T_flange_camera, s.X), 2);
+  }
+  std::cout << "ml: mean Mahalanobis^2 " << d2 / n << " (chi2(6) mean 6); RMS translation "
+            << std::sqrt(ml_t2 / n) << " mm, rotation " << std::sqrt(ml_r2 / n) << " deg; park "
+            << std::sqrt(park_t2 / n) << " mm, " << std::sqrt(park_r2 / n) << " deg\n";
+  EXPECT_GE(d2 / n, 4.0);
+  EXPECT_LE(d2 / n, 8.5);
+  EXPECT_LT(ml_t2, park_t2);
+  EXPECT_LT(ml_r2, park_r2);
+}
+
+}  // namespace
+}  // namespace castbench::handeye
