@@ -44,5 +44,7 @@ void AddDetectHolesVerb(CLI::App& app);
 // The `calibrate` verb: returns it, adding it on first use, so each calibrate subcommand
 // (camera, hand-eye, tcp) lives in its own verb_calibrate_*.cc and adds itself to it.
 CLI::App& CalibrateVerb(CLI::App& app);
+// calibrate camera, calibrate tcp (verb_calibrate_camera.cc).
+void AddCalibrateCameraVerbs(CLI::App& app);
 
 }  // namespace castbench::cli

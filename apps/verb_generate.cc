@@ -11,6 +11,8 @@
 #include "algorithms/core/timer.h"
 #include "apps/cli.h"
 #include "datasets/point_cloud.h"
+#include "datasets/calibration_session.h"
+#include "generators/calibration_session.h"
 #include "generators/scenes.h"
 #include "generators/truth.h"
 
@@ -57,14 +59,57 @@ std::uint64_t ParseSeed(const std::string& text) {
   return v;
 }
 
+// --scene calibration-session: not a scanned casting but a calibration session of the
+// eye-in-hand rig; writes DIR/session.json (the calibrate verb's input) and DIR/truth.json.
+void RunCalibrationSession(const GenerateArgs& a,
+                           const std::vector<std::pair<std::string, std::string>>& overrides) {
+  Stopwatch timer;
+  generators::CalibrationSessionData g;
+  try {
+    const auto params = generators::ResolveParams(generators::CalibrationSessionScene(), overrides);
+    g = generators::GenerateCalibrationSession(generators::CalibrationSpecFromParams(params),
+                                               a.seed);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--param: ") + e.what());
+  }
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec || !fs::is_directory(a.out))
+    throw UsageError("--out: cannot create directory '" + a.out + "'");
+  datasets::CalibrationSession s;
+  s.width = g.spec.width;
+  s.height = g.spec.height;
+  s.model = g.model;
+  for (std::size_t k = 0; k < g.image.size(); ++k) {
+    datasets::CalibrationView v;
+    v.T_base_flange = g.T_base_flange[k];
+    v.image = g.image[k];
+    s.views.push_back(v);
+  }
+  const std::string session_path = (fs::path(a.out) / "session.json").string();
+  datasets::WriteCalibrationSession(s, session_path);
+  const std::string truth_path = (fs::path(a.out) / "truth.json").string();
+  std::ofstream truth(truth_path);
+  truth << generators::CalibrationTruthJson(g);
+  if (!truth) throw std::runtime_error("cannot write " + truth_path);
+  if (a.json) {
+    PrintJson({{"scene", a.scene},
+               {"seed", a.seed},
+               {"out", a.out},
+               {"session", "session.json"},
+               {"truth", "truth.json"},
+               {"views", g.image.size()},
+               {"points_per_view", g.model.size()},
+               {"seconds", timer.Seconds()}});
+    return;
+  }
+  std::cout << a.scene << " seed " << a.seed << ": " << g.image.size() << " views of "
+            << g.model.size() << " points in " << session_path << "\n";
+}
+
 void RunGenerate(GenerateArgs a) {
   a.seed = ParseSeed(a.seed_text);
-  const generators::SceneInfo* info = generators::FindScene(a.scene);
-  if (!info) {
-    std::string known;
-    for (const auto& s : generators::Scenes()) known += (known.empty() ? "" : ", ") + s.name;
-    throw UsageError("unknown scene '" + a.scene + "' (known: " + known + ")");
-  }
   std::vector<std::pair<std::string, std::string>> overrides;
   for (const auto& kv : a.params) {
     const auto eq = kv.find('=');
@@ -72,6 +117,17 @@ void RunGenerate(GenerateArgs a) {
       throw UsageError("--param expects key=value, found '" + kv + "'");
     }
     overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (a.scene == generators::kCalibrationSessionScene) {
+    RunCalibrationSession(a, overrides);
+    return;
+  }
+  const generators::SceneInfo* info = generators::FindScene(a.scene);
+  if (!info) {
+    std::string known;
+    for (const auto& s : generators::Scenes()) known += (known.empty() ? "" : ", ") + s.name;
+    known += std::string(", ") + generators::kCalibrationSessionScene;
+    throw UsageError("unknown scene '" + a.scene + "' (known: " + known + ")");
   }
   Stopwatch timer;
   generators::SceneScans scans;

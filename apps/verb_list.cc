@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/calibration/camera_calibration.h"
 #include "algorithms/circle/fitter.h"
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/filter/filter.h"
@@ -8,6 +9,7 @@
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
+#include "generators/calibration_session.h"
 #include "generators/scenes.h"
 
 namespace castbench::cli {
@@ -33,13 +35,16 @@ void AddListVerb(CLI::App& app) {
   cmd->callback([json] {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
-                                 FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors())});
+                                 FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors()),
+                                 FamilyJson(calibration::CameraCalibrators())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});
     }
     Json scenes = Json::array();
-    for (const auto& s : generators::Scenes()) {
+    std::vector<generators::SceneInfo> all_scenes = generators::Scenes();
+    all_scenes.push_back(generators::CalibrationSessionScene());
+    for (const auto& s : all_scenes) {
       Json params = Json::array();
       for (const auto& p : s.params) {
         params.push_back({{"key", p.key},

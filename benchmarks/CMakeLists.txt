@@ -11,11 +11,11 @@ target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbenc
 if(CASTBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(castbench_speed speed_main.cc speed_tour.cc speed_fit.cc speed_generate.cc
-    speed_cylinder.cc speed_holes.cc)
+    speed_cylinder.cc speed_holes.cc speed_calibration.cc)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_circle castbench_plane
     castbench_datasets castbench_generators castbench_cloud_io castbench_cylinder
     castbench_normals castbench_accuracy castbench_holes castbench_filter castbench_boundary
-    castbench_spatial
+    castbench_spatial castbench_calibration
     benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

@@ -1,6 +1,6 @@
-add_library(castbench_datasets tsplib.cc point_file.cc catalogue.cc)
+add_library(castbench_datasets tsplib.cc point_file.cc catalogue.cc calibration_session.cc)
 target_link_libraries(castbench_datasets PUBLIC castbench_tour castbench_generators
-  PRIVATE castbench_warnings)
+  PRIVATE nlohmann_json::nlohmann_json castbench_warnings)
 
 # PLY / PCD / XYZ clouds. PCL stays private to this library: no public header includes it.
 add_library(castbench_cloud_io point_cloud.cc ply_pcd.cc)

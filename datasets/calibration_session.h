@@ -26,11 +26,25 @@ struct CalibrationSession {
   std::vector<CalibrationView> views;
 };
 
-// Session JSON (above). Validates: counts match, transforms rigid, values finite.
+// Session JSON (above). Validates, naming the file and the field (views[3].image[5]): the
+// JSON parses, "model" has at least 4 finite points [X, Y] or [X, Y, Z], "views" at least 3,
+// each view an "image" with one finite [u, v] per model point and/or a "T_camera_target";
+// transforms 16 finite numbers, rigid (R^T R = I within 1e-6, det R = +1 within 1e-6, last row
+// 0 0 0 1); "image_size" (optional) two positive integers.
 CalibrationSession ReadCalibrationSession(const std::string& path);
 void WriteCalibrationSession(const CalibrationSession& s, const std::string& path);
 // Zhang's format: DIR/Model.txt and DIR/data1.txt ... dataN.txt (inches in Zhang's files:
 // read unchanged, units are the file's).
 CalibrationSession ReadZhangFolder(const std::string& dir);
+
+// The session JSON as text (the writer's format; 17 significant digits, round-trips).
+std::string CalibrationSessionJson(const CalibrationSession& s);
+
+// The TCP file: {"views": [{"T_base_flange": [16]}]}, at least 3 rigid poses (other view
+// fields are ignored). Throws FormatError naming the file and field.
+std::vector<Isometry3> ReadFlangePoses(const std::string& path);
+
+// Either reader by what `path` is: a directory -> ReadZhangFolder, else ReadCalibrationSession.
+CalibrationSession ReadCalibrationInput(const std::string& path);
 
 }  // namespace castbench::datasets

@@ -174,5 +174,23 @@ expect 2 'castbench: error: .*unknown boundary method' -- "$BIN" detect-holes --
 expect 2 'castbench: error: .*unknown filter method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --filter nope
 expect 2 'castbench: error' -- "$BIN" detect-holes --input "$TMP/missing.ply"
 
+# calibrate camera / tcp, generate --scene calibration-session.
+expect 0 '"K": \[\s*\[\s*832\.5' -- bash -c "'$BIN' calibrate camera --input '$DATA/zhang' --model zhang --json | tr -d '\n'"
+expect 0 '"method": "opencv_calibrate_camera"' -- "$BIN" calibrate camera --input "$DATA/zhang" --method opencv_calibrate_camera --json
+expect 0 '"session": "session.json"' -- "$BIN" generate --scene calibration-session --seed 3 --out "$TMP/cs" --json
+expect 0 '"rms_px": 0\.(1|2)' -- "$BIN" calibrate camera --input "$TMP/cs/session.json" --model brown --json
+expect 2 'castbench: error: .*--model' -- "$BIN" calibrate camera --input "$TMP/cs/session.json" --model fisheye
+expect 2 'castbench: error: .*unknown camera method' -- "$BIN" calibrate camera --input "$TMP/cs/session.json" --method nope
+expect 2 'castbench: error: .*--param' -- "$BIN" generate --scene calibration-session --seed 3 --out "$TMP/cs2" --param views=2
+printf '{"model": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]], "views": [{"image": [[1,1],[2,1],[1,2],[2,2]]}]}' >"$TMP/one_view.json"
+expect 2 'castbench: error: .*one_view.json.*at least 3' -- "$BIN" calibrate camera --input "$TMP/one_view.json"
+expect 2 'castbench: error: .*not a Zhang folder' -- "$BIN" calibrate camera --input "$TMP"
+printf '{"views": [{"T_base_flange": [1,0,0,10, 0,1,0,0, 0,0,1,0, 0,0,0,1]}, {"T_base_flange": [1,0,0,0, 0,0,-1,0, 0,1,0,0, 0,0,0,1]}, {"T_base_flange": [0,0,1,0, 0,1,0,0, -1,0,0,0, 0,0,0,1]}, {"T_base_flange": [0,-1,0,0, 1,0,0,0, 0,0,1,0, 0,0,0,1]}]}' >"$TMP/tcp.json"
+expect 0 '"t_flange_tcp"' -- "$BIN" calibrate tcp --input "$TMP/tcp.json" --json
+printf '{"views": [{"T_base_flange": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}, {"T_base_flange": [0,-1,0,0, 1,0,0,0, 0,0,1,0, 0,0,0,1]}, {"T_base_flange": [-1,0,0,0, 0,-1,0,0, 0,0,1,0, 0,0,0,1]}]}' >"$TMP/tcp_axis.json"
+expect 2 'castbench: error: .*one axis' -- "$BIN" calibrate tcp --input "$TMP/tcp_axis.json" --json
+printf '{"views": [{"T_base_flange": [2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}]}' >"$TMP/tcp_bad.json"
+expect 2 'castbench: error: .*not rigid' -- "$BIN" calibrate tcp --input "$TMP/tcp_bad.json"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -101,13 +101,26 @@ CameraCalibration OpenCvCalibrateCamera::Calibrate(const CameraProblem& p, Disto
   }
   out.rms_px = std::sqrt(ss / static_cast<double>(p.views.size()));
   if (options.covariance && std_intr.total() >= 9) {
+    // OpenCV before 4.7 estimates sigma^2 = SSE / (points - free parameters), counting each
+    // point once though it gives two residuals (opencv issue 19803, fixed by PR 22992 in 4.7):
+    // its standard deviations are too large by sqrt((2 n - p) / (n - p)), about 1.44 for 15
+    // views of 88 corners. Rescaled here to the unbiased SSE / (2 n - p), so they compare with
+    // ours; the factor is 1 on a fixed OpenCV.
+    int free_intr = 0;
+    for (int k = 0; k < kIntrinsicsSize; ++k) free_intr += IsFree(model, k) && k != kSkew ? 1 : 0;
+    const double n = static_cast<double>(p.views.size() * p.model.size());
+    const double params = free_intr + 6.0 * static_cast<double>(p.views.size());
+    double factor = 1;
+#if CV_VERSION_MAJOR < 4 || (CV_VERSION_MAJOR == 4 && CV_VERSION_MINOR < 7)
+    if (n > params) factor = std::sqrt((n - params) / (2 * n - params));
+#endif
     // OpenCV's order: fx fy cx cy k1 k2 p1 p2 k3 ...; the diagonal only.
     const int map[9] = {kFx, kFy, kCx, kCy, kK1, kK2, kP1, kP2, kK3};
     for (int k = 0; k < 9; ++k) {
       if (!IsFree(model, map[k])) continue;
-      const double s = std_intr.at<double>(k);
-      out.covariance(map[k], map[k]) = s * s;
-      out.stddev[map[k]] = s;
+      const double sd = factor * std_intr.at<double>(k);
+      out.covariance(map[k], map[k]) = sd * sd;
+      out.stddev[map[k]] = sd;
     }
     out.has_covariance = out.covariance.allFinite();
   }

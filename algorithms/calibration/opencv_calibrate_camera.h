@@ -4,8 +4,9 @@
 // message says so); `brown` -> k1 k2 p1 p2 k3 all free. OpenCV's own initialisation
 // (initIntrinsicParams2D, which needs the image size: taken from the points' extent if
 // unknown) and its LM. Standard deviations of the intrinsics from OpenCV's
-// stdDeviationsIntrinsics (diagonal covariance only). Points pass through float (OpenCV's
-// calibrateCamera accepts only CV_32FC2/CV_32FC3), about 1e-7 relative.
+// stdDeviationsIntrinsics (diagonal covariance only), corrected for OpenCV 4.6's denominator
+// (points instead of residuals, opencv issue 19803; see the .cc). Points pass through float
+// (OpenCV's calibrateCamera accepts only CV_32FC2/CV_32FC3), about 1e-7 relative.
 #pragma once
 
 #include "algorithms/calibration/camera_calibration.h"
