@@ -46,5 +46,6 @@ void AddDetectHolesVerb(CLI::App& app);
 CLI::App& CalibrateVerb(CLI::App& app);
 // calibrate camera, calibrate tcp (verb_calibrate_camera.cc).
 void AddCalibrateCameraVerbs(CLI::App& app);
+void AddCalibrateHandEyeVerb(CLI::App& app);
 
 }  // namespace castbench::cli

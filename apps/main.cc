@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::AddGenerateVerb(app);
   cli::AddDetectHolesVerb(app);
   cli::AddCalibrateCameraVerbs(app);
+  cli::AddCalibrateHandEyeVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

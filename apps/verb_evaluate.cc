@@ -2,7 +2,9 @@
 #include <iostream>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/handeye/handeye.h"
 #include "apps/cli.h"
+#include "benchmarks/calibration_accuracy.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/holes_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
@@ -19,12 +21,14 @@ struct EvalArgs {
   int points = 5000;
   std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters;
   bool no_specimen = false, instances_set = false;
-  std::vector<int> sizes;
+  std::vector<int> sizes, views;
+  std::vector<double> pixel_sigmas, robot_sigmas;
+  double accuracy_mm = 0;
   std::vector<std::string> methods, datasets, tsplib;
   bool quiet = false;
 };
 
-const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes";
+const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes, calibration";
 
 void RunEvaluate(const EvalArgs& a) {
   std::filesystem::create_directories(a.out);
@@ -85,6 +89,25 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunHolesSuite(o, progress);
+  } else if (a.suite == "calibration") {
+    bench::CalibrationSuiteOptions o;
+    if (!a.views.empty()) o.views = a.views;
+    if (!a.pixel_sigmas.empty()) o.pixel_sigmas = a.pixel_sigmas;
+    if (!a.robot_sigmas.empty()) o.robot_sigmas = a.robot_sigmas;
+    for (int v : o.views)
+      if (v < 3 || v > 200) throw UsageError("--views must be in [3, 200]");
+    for (double v : o.pixel_sigmas)
+      if (!(v > 0 && v <= 10)) throw UsageError("--pixel-sigmas must be in (0, 10] px");
+    for (double v : o.robot_sigmas)
+      if (!(v >= 0 && v <= 10)) throw UsageError("--robot-sigmas must be in [0, 10] mm");
+    if (!(a.accuracy_mm >= 0 && a.accuracy_mm <= 10))
+      throw UsageError("--accuracy-mm must be in [0, 10] mm");
+    for (const auto& m : a.methods) handeye::Solvers().Get(m);
+    o.methods = a.methods;
+    o.accuracy_mm = a.accuracy_mm;
+    o.sessions = a.instances_set ? a.instances : 2;
+    o.seed = a.seed;
+    recs = bench::RunCalibrationSuite(o, progress);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }
@@ -116,6 +139,14 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes)")->delimiter(',');
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
+  cmd->add_option("--views", a->views, "View counts (calibration)")->delimiter(',');
+  cmd->add_option("--pixel-sigmas", a->pixel_sigmas, "Pixel noise levels, px (calibration)")
+      ->delimiter(',');
+  cmd->add_option("--robot-sigmas", a->robot_sigmas, "Robot repeatability levels, mm (calibration)")
+      ->delimiter(',');
+  cmd->add_option("--accuracy-mm", a->accuracy_mm,
+                  "Robot absolute-accuracy error, mm RMS (calibration)")
+      ->default_val(0);
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {

@@ -5,6 +5,7 @@
 #include "algorithms/circle/fitter.h"
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/filter/filter.h"
+#include "algorithms/handeye/handeye.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
@@ -36,7 +37,8 @@ void AddListVerb(CLI::App& app) {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
                                  FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors()),
-                                 FamilyJson(calibration::CameraCalibrators())});
+                                 FamilyJson(calibration::CameraCalibrators()),
+                                 FamilyJson(handeye::Solvers())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

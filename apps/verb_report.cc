@@ -4,6 +4,7 @@
 
 #include "apps/cli.h"
 #include "benchmarks/records.h"
+#include "reports/calibration_tables.h"
 #include "reports/cylinder_tables.h"
 #include "reports/paper.h"
 #include "reports/tour_tables.h"
@@ -62,7 +63,22 @@ void RunReport(const ReportArgs& a) {
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
-  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour, cylinder)");
+  if (a.kind == "calibration") {
+    const std::vector<bench::Record> recs = LoadRecords(a);
+    const std::string path = OutputPath(a, "calibration.md");
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    out << "# Hand-eye methods compared\n\n![translation error against pixel noise]"
+           "(calibration_error_vs_noise.svg)\n\n"
+        << reports::CalibrationSection(recs);
+    const std::string svg = OutputPath(a, "calibration_error_vs_noise.svg");
+    std::ofstream fig(svg);
+    if (!fig) throw std::runtime_error(svg + ": cannot write");
+    fig << reports::CalibrationErrorPlotSvg(recs);
+    std::cerr << "castbench: wrote " << path << " and " << svg << "\n";
+    return;
+  }
+  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour, cylinder, calibration)");
 }
 
 }  // namespace
@@ -72,7 +88,7 @@ void AddReportVerb(CLI::App& app) {
   auto* cmd = app.add_subcommand("report",
                                  "Turn records into Markdown tables; 'paper' "
                                  "regenerates the paper's tables");
-  cmd->add_option("kind", a->kind, "paper | tour | cylinder")->required();
+  cmd->add_option("kind", a->kind, "paper | tour | cylinder | calibration")->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");
   cmd->callback([a] { RunReport(*a); });

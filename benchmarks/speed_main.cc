@@ -8,6 +8,7 @@ void RegisterGenerateBenchmarks();
 void RegisterCylinderBenchmarks();
 void RegisterHolesBenchmarks();
 void RegisterCalibrationBenchmarks();
+void RegisterHandEyeBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   castbench::bench::RegisterCylinderBenchmarks();
   castbench::bench::RegisterHolesBenchmarks();
   castbench::bench::RegisterCalibrationBenchmarks();
+  castbench::bench::RegisterHandEyeBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

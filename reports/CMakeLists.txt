@@ -1,4 +1,5 @@
-add_library(castbench_reports markdown.cc tour_tables.cc cylinder_tables.cc hole_tables.cc paper.cc)
+add_library(castbench_reports markdown.cc tour_tables.cc cylinder_tables.cc hole_tables.cc paper.cc
+  calibration_tables.cc)
 target_link_libraries(castbench_reports PUBLIC castbench_bench_records castbench_datasets
   castbench_tour castbench_cylinder castbench_accuracy castbench_generators castbench_holes
   PRIVATE castbench_warnings)

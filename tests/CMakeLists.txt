@@ -13,6 +13,10 @@ target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane cas
   Threads::Threads castbench_warnings)
 gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+add_test(NAME cli_handeye COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_handeye_test.sh
+  $<TARGET_FILE:castbench>)
+set_tests_properties(cli_handeye PROPERTIES TIMEOUT 300)
+
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:castbench> ${PROJECT_SOURCE_DIR}/../shared/data)
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
