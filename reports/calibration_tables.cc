@@ -151,7 +151,7 @@ std::string CalibrationSection(const std::vector<bench::Record>& records) {
   }
   out << "- worst rotation error of any method on sessions of 15 views or more: " << Fmt(worst, 4)
       << " deg" << (worst_m.empty() ? "" : " (" + worst_m + ", " + worst_cell + ")")
-      << " (target: never above 1 deg).\n";
+      << " (target: never above 1 deg).\n\n";
   return out.str();
 }
 
