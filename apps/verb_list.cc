@@ -1,15 +1,18 @@
 #include <iostream>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/calibration/camera_calibration.h"
 #include "algorithms/circle/fitter.h"
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/filter/filter.h"
+#include "algorithms/handeye/handeye.h"
 #include "algorithms/holes/holes.h"
 #include "algorithms/normals/normals.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
+#include "generators/calibration_session.h"
 #include "generators/scenes.h"
 
 namespace castbench::cli {
@@ -36,13 +39,17 @@ void AddListVerb(CLI::App& app) {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
                                  FamilyJson(filter::Filters()), FamilyJson(normals::Estimators()),
-                                 FamilyJson(boundary::Detectors()), FamilyJson(holes::Pipelines())});
+                                 FamilyJson(boundary::Detectors()), FamilyJson(holes::Pipelines()),
+                                 FamilyJson(calibration::CameraCalibrators()),
+                                 FamilyJson(handeye::Solvers())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});
     }
     Json scenes = Json::array();
-    for (const auto& s : generators::Scenes()) {
+    std::vector<generators::SceneInfo> all_scenes = generators::Scenes();
+    all_scenes.push_back(generators::CalibrationSessionScene());
+    for (const auto& s : all_scenes) {
       Json params = Json::array();
       for (const auto& p : s.params) {
         params.push_back({{"key", p.key},

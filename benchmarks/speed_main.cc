@@ -8,6 +8,8 @@ void RegisterGenerateBenchmarks();
 void RegisterCylinderBenchmarks();
 void RegisterHolesBenchmarks();
 void RegisterNormalsBenchmarks();
+void RegisterCalibrationBenchmarks();
+void RegisterHandEyeBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
@@ -17,6 +19,8 @@ int main(int argc, char** argv) {
   castbench::bench::RegisterCylinderBenchmarks();
   castbench::bench::RegisterHolesBenchmarks();
   castbench::bench::RegisterNormalsBenchmarks();
+  castbench::bench::RegisterCalibrationBenchmarks();
+  castbench::bench::RegisterHandEyeBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
