@@ -37,18 +37,26 @@ void RegisterCalibrationBenchmarks() {
   for (const auto& name : calibration::CameraCalibrators().Names()) {
     for (DistortionModel model : {DistortionModel::kBrown, DistortionModel::kZhang}) {
       const std::string bm = "calibration/" + name + "/" + calibration::ToString(model) + "_15x88";
-      for (bool closed : {false, true}) {
-        if (closed && name != "zhang") continue;
-        benchmark::RegisterBenchmark((bm + (closed ? "_closed_form" : "")).c_str(),
-                                     [name, model, closed](benchmark::State& state) {
+      for (int variant : {0, 1, 2}) {  // full, closed form only, no covariance
+        const bool closed = variant == 1;
+        if (variant > 0 && name != "zhang") continue;
+        benchmark::RegisterBenchmark((bm + (variant == 1   ? "_closed_form"
+                                            : variant == 2 ? "_no_covariance"
+                                                           : ""))
+                                         .c_str(),
+                                     [name, model, closed, variant](benchmark::State& state) {
                                        const auto p = Problem();
                                        const auto& cal = calibration::CameraCalibrators().Get(name);
                                        calibration::CameraOptions opt;
                                        opt.refine = !closed;
+                                       opt.covariance = variant != 2;
                                        calibration::CameraCalibration c;
                                        for (auto _ : state) {
                                          c = cal.Calibrate(p, model, opt);
-                                         benchmark::DoNotOptimize(c.rms_px);
+                                         // A copy: DoNotOptimize on a double lvalue can clobber it
+                                         // with this GCC.
+                                         const double rms = c.rms_px;
+                                         benchmark::DoNotOptimize(rms);
                                        }
                                        state.counters["rms_px"] = c.rms_px;
                                        state.counters["fx_err_px"] = std::abs(
@@ -63,7 +71,8 @@ void RegisterCalibrationBenchmarks() {
     calibration::PlanarPose pose;
     for (auto _ : state) {
       pose = calibration::SolvePlanarPnP(s.spec.intrinsics, s.model, s.image[0]);
-      benchmark::DoNotOptimize(pose.rms_px);
+      const double rms = pose.rms_px;
+      benchmark::DoNotOptimize(rms);
     }
     state.counters["rms_px"] = pose.rms_px;
   })->Unit(benchmark::kMicrosecond);

@@ -544,7 +544,7 @@ CameraCalibration CalibrateCamera(const CameraProblem& p, DistortionModel model,
       double sigma2 = options.pixel_sigma * options.pixel_sigma;
       if (!(options.pixel_sigma > 0)) sigma2 = dof > 0 ? 2 * summary.final_cost / dof : 0;
       ceres::Covariance::Options co;
-      co.algorithm_type = ceres::DENSE_SVD;
+      co.algorithm_type = ceres::SPARSE_QR;
       co.null_space_rank = 0;  // rank deficient: Compute fails (no silent pseudo-inverse)
       co.min_reciprocal_condition_number = 1e-14;
       co.num_threads = 1;
