@@ -1,10 +1,11 @@
-// Point clouds on disk: PLY (ascii and binary, read and written through PCL's pcl::io), PCD
-// (ascii and binary, through PCL) and XYZ text, with castbench's per-point labels as extra
+// Point clouds on disk: PLY (ascii and binary of either endianness) and PCD (ascii, binary,
+// binary_compressed), written through PCL's pcl::io and read by castbench's own checked
+// parsers, and XYZ text, with castbench's per-point labels as extra
 // vertex properties: `surface` (int, id of the surface hit; -1 outliers, artefacts,
 // background) and `boundary` (uchar, 1 near a hole rim or face border). Organised clouds
 // (width x height pixels, NaN where invalid) keep their grid. Readers reject malformed,
-// truncated and inconsistent files with a FormatError naming the file and the problem: PCL's
-// PLY reader is lenient, so headers are checked against the data size first. No PCL type
+// truncated and inconsistent files with a FormatError naming the file and the problem, checking
+// header counts against the data size before allocating. No PCL type
 // appears in this header.
 #pragma once
 
@@ -26,7 +27,8 @@ struct CloudFile {
   bool organised() const { return height > 1; }
 };
 
-enum class Encoding { kBinary, kAscii };
+// kBinaryCompressed: PCD only (LZF, PCL's binary_compressed); WritePly rejects it.
+enum class Encoding { kBinary, kAscii, kBinaryCompressed };
 
 // Throw FormatError (file name, "cannot write") on failure.
 void WritePly(const std::string& path, const CloudFile& cloud, Encoding encoding);
@@ -46,8 +48,10 @@ struct CloudData {
   bool organised() const { return height > 1; }
 };
 CloudData ReadCloudData(const std::string& path);
-// PLY through PCL's parser always (ReadCloudData reads binary little-endian vertex-only files
-// directly); for comparing the two paths.
+// The same from the file's bytes in memory; `path` names the file in errors and its extension
+// (.ply or .pcd) selects the format. Throws only FormatError (fuzz/ checks this).
+CloudData ParseCloudData(const std::string& bytes, const std::string& path);
+// PLY through PCL's parser (after castbench's own checks); for comparing the two readers.
 CloudData ReadPlyDataPcl(const std::string& path);
 
 // What the feature methods consume: the finite points of any supported file, with labels

@@ -117,7 +117,9 @@ PointFile ParseNistDs(const std::string& text, const std::string& file) {
       if (f.size() != 1 || *end != '\0' || expected < 1) {
         throw FormatError(file, no, "first line must be the number of points");
       }
-      out.points.reserve(static_cast<std::size_t>(std::min<long>(expected, 10'000'000)));
+      // Reserve no more than the text can hold (a point line has at least 6 bytes): the
+      // count is unchecked until the end (fuzz_nist_ds: "9191191" reserved 220 MB).
+      out.points.reserve(std::min(static_cast<std::size_t>(expected), text.size() / 6 + 1));
       return;
     }
     if (f.size() != 3) {

@@ -1,10 +1,14 @@
 include(GoogleTest)
 
+# The public data sets (a git worktree elsewhere: -DCASTBENCH_SHARED_DATA_DIR=/path/shared/data).
+set(CASTBENCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "shared/data")
+
 add_executable(castbench_tests test_core.cc test_tour.cc test_readers.cc test_records.cc
   test_plane.cc test_circle.cc test_generators.cc test_cloud_io.cc test_cylinder.cc
-  test_filter.cc test_boundary.cc test_holes.cc)
+  test_filter.cc test_boundary.cc test_holes.cc test_reader_mutations.cc)
 target_compile_definitions(castbench_tests PRIVATE
-  CASTBENCH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  CASTBENCH_SHARED_DATA="${CASTBENCH_SHARED_DATA_DIR}"
+  CASTBENCH_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane castbench_circle
   castbench_cylinder castbench_normals castbench_filter castbench_boundary castbench_holes castbench_datasets castbench_cloud_io castbench_generators
   nlohmann_json::nlohmann_json castbench_accuracy castbench_reports GTest::gtest_main
@@ -12,7 +16,7 @@ target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane cas
 gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
-  $<TARGET_FILE:castbench> ${PROJECT_SOURCE_DIR}/../shared/data)
+  $<TARGET_FILE:castbench> ${CASTBENCH_SHARED_DATA_DIR})
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
 
 # The full-size specimen (1280 x 1024 pixels): same bytes with 1 and 2 threads, another seed

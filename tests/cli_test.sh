@@ -170,6 +170,13 @@ printf '0 0 0\n1 1 1\n2 2 2\n3 3 3\n4 4 4\n' >"$TMP/line5.xyz"
 expect 2 'castbench: error: .*degenerate' -- "$BIN" detect-holes --input "$TMP/line5.xyz" --json
 printf 'nan nan nan\n' >"$TMP/nan.xyz"
 expect 2 'castbench: error: .*not finite' -- "$BIN" detect-holes --input "$TMP/nan.xyz"
+# Bad files (issue 13): a directory named like a cloud, a PCD whose compressed size lies.
+mkdir -p "$TMP/dir.ply"
+expect 2 'castbench: error: .*dir.ply: is a directory' -- "$BIN" detect-holes --input "$TMP/dir.ply"
+printf 'VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 60\nHEIGHT 1\nDATA binary_compressed\n\020\0\0\0\0\0\0\360AAAAAAAAAAAAAAAA' >"$TMP/lz.pcd"
+expect 2 'castbench: error: .*lz.pcd: compressed data unpacks to 4026531840 bytes' -- "$BIN" detect-holes --input "$TMP/lz.pcd"
+printf 'VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4294967296\nHEIGHT 1\nDATA ascii\n1 2 3\n' >"$TMP/w.pcd"
+expect 2 "castbench: error: .*w.pcd:5: bad WIDTH value" -- "$BIN" detect-holes --input "$TMP/w.pcd"
 expect 2 'castbench: error: .*unknown boundary method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --method nope
 expect 2 'castbench: error: .*unknown filter method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --filter nope
 expect 2 'castbench: error' -- "$BIN" detect-holes --input "$TMP/missing.ply"
