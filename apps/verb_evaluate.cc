@@ -21,12 +21,14 @@ struct EvalArgs {
   bool no_specimen = false, instances_set = false;
   std::vector<int> sizes;
   std::vector<std::string> methods, datasets, tsplib;
+  std::string shard;  // "K/N"
   bool quiet = false;
 };
 
 const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes";
 
 void RunEvaluate(const EvalArgs& a) {
+  const bench::Shard shard = a.shard.empty() ? bench::Shard{} : bench::ParseShard(a.shard);
   std::filesystem::create_directories(a.out);
   std::ostream* progress = a.quiet ? nullptr : &std::cerr;
   std::vector<bench::Record> recs;
@@ -38,6 +40,7 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances;
     o.seed = a.seed;
     o.time_limit = a.time_limit;
+    o.shard = shard;
     for (int n : o.sizes)
       if (n < 1) throw UsageError("--sizes must be positive");
     recs = bench::RunTourComparison(o, progress);
@@ -47,6 +50,7 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.tsplib.empty()) o.instances = a.tsplib;
     o.methods = a.methods;
     o.time_limit = a.time_limit;
+    o.shard = shard;
     recs = bench::RunTsplibSuite(o, progress);
   } else if (a.suite == "cylinder_arcs") {
     bench::CylinderSuiteOptions o;
@@ -64,6 +68,7 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances;
     o.points = a.points;
     o.seed = a.seed;
+    o.shard = shard;
     recs = bench::RunCylinderArcs(o, progress);
   } else if (a.suite == "holes") {
     bench::HolesSuiteOptions o;
@@ -84,11 +89,16 @@ void RunEvaluate(const EvalArgs& a) {
     o.specimen = !a.no_specimen;
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
+    o.shard = shard;
     recs = bench::RunHolesSuite(o, progress);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }
-  const std::string path = a.out + "/" + a.suite + ".jsonl";
+  const std::string path =
+      a.out + "/" + a.suite +
+      (a.shard.empty() ? std::string()
+                       : ".shard" + std::to_string(shard.k) + "of" + std::to_string(shard.n)) +
+      ".jsonl";
   bench::WriteRecords(path, recs);
   std::cerr << "castbench: wrote " << recs.size() << " records to " << path << "\n";
 }
@@ -117,6 +127,9 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
+  cmd->add_option("--shard", a->shard,
+                  "K/N: only the cases c with c mod N = K (0 <= K < N), written to "
+                  "SUITE.shardKofN.jsonl; combine with 'castbench merge'");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {
     a->instances_set = cmd->count("--instances") > 0;

@@ -111,6 +111,7 @@ std::vector<Record> RunCylinderArcs(const CylinderSuiteOptions& o, std::ostream*
   if (methods.empty()) methods = cylinder::Fitters().Names();
   for (const auto& m : methods) cylinder::Fitters().Get(m);  // unknown names fail first
   std::vector<Record> recs;
+  long long cases = 0;
   for (double arc : o.arcs) {
     for (double sigma : o.sigmas) {
       for (double out : o.outliers) {
@@ -118,6 +119,8 @@ std::vector<Record> RunCylinderArcs(const CylinderSuiteOptions& o, std::ostream*
         name << "cylinder_arcs/arc" << arc << "_s" << sigma << "_o" << out;
         const std::string dataset = name.str();
         for (int inst = 0; inst < o.instances; ++inst) {
+          const long long case_index = cases++;
+          if (!o.shard.Take(case_index)) continue;
           Rng rng(DeriveSeed(o.seed, dataset, static_cast<std::uint64_t>(inst)));
           CylinderScanSpec spec;
           spec.truth.radius = 156.734 * rng.Uniform(0.3, 1.5);
@@ -168,6 +171,7 @@ std::vector<Record> RunCylinderArcs(const CylinderSuiteOptions& o, std::ostream*
                 rec.metrics[k] = std::nan("");
               rec.labels["message"] = r.summary.message;
             }
+            rec.case_index = case_index;
             recs.push_back(rec);
           }
           if (progress) *progress << dataset << " #" << inst << " done\n";
@@ -175,6 +179,7 @@ std::vector<Record> RunCylinderArcs(const CylinderSuiteOptions& o, std::ostream*
       }
     }
   }
+  SetCases(&recs, cases);
   return recs;
 }
 

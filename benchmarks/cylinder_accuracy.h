@@ -72,6 +72,7 @@ struct CylinderSuiteOptions {
   int instances = 2;
   int points = 5000;
   std::uint64_t seed = 1;
+  Shard shard;  // cases: (arc, sigma, outliers, instance)
 };
 
 std::vector<Record> RunCylinderArcs(const CylinderSuiteOptions& options, std::ostream* progress);

@@ -246,6 +246,11 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
   std::vector<Record> out;
   long long instance = 0;
   for (const auto& c : configs) {
+    const long long case_index = instance;
+    if (!options.shard.Take(case_index)) {
+      ++instance;
+      continue;
+    }
     const PlateScan scan = GeneratePlate(c.spec);
     for (const auto& method : methods) {
       if (method == "paper_rolling_circle" && scan.points.size() > options.paper_max_points)
@@ -256,6 +261,7 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
       const holes::Result res = holes::DetectHoles(scan.points, o);
       const double sec = w.Seconds();
       out.push_back(HolesRecord(method, c.name, c.spec.seed, instance, scan, res, sec));
+      out.back().case_index = case_index;
       if (progress) {
         auto m = out.back().metrics;
         *progress << c.name << " " << method << ": found " << m["found"] << "/" << m["expected"]
@@ -268,6 +274,7 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
     }
     ++instance;
   }
+  SetCases(&out, static_cast<long long>(configs.size()));
   return out;
 }
 

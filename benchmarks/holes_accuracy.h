@@ -95,6 +95,7 @@ struct HolesSuiteOptions {
   int instances = 1;
   std::uint64_t seed = 1;
   std::size_t paper_max_points = 400000;  // paper_rolling_circle is O(k^2): skip bigger clouds
+  Shard shard;                            // cases: the scans (specimen and plates)
 };
 
 Record HolesRecord(const std::string& method, const std::string& dataset, std::uint64_t seed,

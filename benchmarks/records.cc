@@ -1,5 +1,6 @@
 #include "benchmarks/records.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,10 @@ std::string ToJsonLine(const Record& r) {
   }
   j["metrics"] = m;
   if (!r.labels.empty()) j["labels"] = r.labels;
+  if (r.case_index >= 0) {
+    j["case"] = r.case_index;
+    j["cases"] = r.cases;
+  }
   return j.dump();
 }
 
@@ -50,6 +55,8 @@ Record ParseJsonLine(const std::string& line, const std::string& file, long line
         r.metrics[k] = v.is_null() ? std::nan("") : v.get<double>();
       }
     }
+    r.case_index = j.value("case", -1LL);
+    r.cases = j.value("cases", -1LL);
     if (j.contains("labels")) {
       for (const auto& [k, v] : j.at("labels").items()) r.labels[k] = v.get<std::string>();
     }
@@ -58,6 +65,77 @@ Record ParseJsonLine(const std::string& line, const std::string& file, long line
     throw std::runtime_error(where + "record is missing a field or has a wrong type (" + e.what() +
                              ")");
   }
+}
+
+Shard ParseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto number = [&](const std::string& t, long long* v) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    *v = std::stoll(t);
+    return true;
+  };
+  Shard s;
+  if (slash == std::string::npos || !number(text.substr(0, slash), &s.k) ||
+      !number(text.substr(slash + 1), &s.n) || s.n < 1 || s.k >= s.n) {
+    throw std::invalid_argument("--shard expects K/N with 0 <= K < N, found '" + text + "'");
+  }
+  return s;
+}
+
+void SetCases(std::vector<Record>* records, long long cases) {
+  for (auto& r : *records) r.cases = cases;
+}
+
+std::vector<Record> MergeShards(const std::vector<std::vector<Record>>& inputs,
+                                const std::vector<std::string>& names) {
+  long long cases = -1;
+  std::string cases_from;
+  std::map<long long, std::size_t> owner;  // case -> input that holds it
+  std::vector<std::pair<long long, const Record*>> all;
+  for (std::size_t f = 0; f < inputs.size(); ++f) {
+    long long line = 0;
+    for (const auto& r : inputs[f]) {
+      ++line;
+      const std::string where = names[f] + ": record " + std::to_string(line);
+      if (r.case_index < 0 || r.cases < 1 || r.case_index >= r.cases) {
+        throw std::invalid_argument(where + " has no case index (not written by evaluate?)");
+      }
+      if (cases < 0) {
+        cases = r.cases;
+        cases_from = names[f];
+      } else if (r.cases != cases) {
+        throw std::invalid_argument(where + " belongs to a suite of " + std::to_string(r.cases) +
+                                    " cases, " + cases_from + " to one of " +
+                                    std::to_string(cases) + " (different suite options?)");
+      }
+      auto [it, fresh] = owner.emplace(r.case_index, f);
+      if (!fresh && it->second != f) {
+        throw std::invalid_argument("case " + std::to_string(r.case_index) + " is in both " +
+                                    names[it->second] + " and " + names[f] +
+                                    " (a shard given twice?)");
+      }
+      all.emplace_back(r.case_index, &r);
+    }
+  }
+  if (cases < 0) throw std::invalid_argument("no records to merge");
+  std::string missing;
+  long long n_missing = 0;
+  for (long long c = 0; c < cases; ++c) {
+    if (owner.count(c)) continue;
+    if (++n_missing <= 10) missing += (missing.empty() ? "" : ", ") + std::to_string(c);
+  }
+  if (n_missing > 0) {
+    throw std::invalid_argument(std::to_string(n_missing) + " of " + std::to_string(cases) +
+                                " cases missing (" + missing + (n_missing > 10 ? ", ..." : "") +
+                                "): a shard not run or not given?");
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Record> out;
+  out.reserve(all.size());
+  for (const auto& [c, r] : all) out.push_back(*r);
+  return out;
 }
 
 void WriteRecords(const std::string& path, const std::vector<Record>& records) {

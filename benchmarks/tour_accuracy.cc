@@ -107,10 +107,13 @@ std::vector<Record> RunTourComparison(const TourSuiteOptions& options, std::ostr
   tour::Options opt;
   opt.time_limit = options.time_limit;
   opt.seed = options.seed;
+  long long cases = 0;
   for (const auto& ds_name : options.datasets) {
     const auto& ds = datasets::FindTourDataset(ds_name);
     for (int n : options.sizes) {
       for (int i = 0; i < options.instances; ++i) {
+        const long long case_index = cases++;
+        if (!options.shard.Take(case_index)) continue;
         const tour::Problem problem = datasets::MakeTourProblem(ds, n, options.seed, i);
         std::vector<Record> recs;
         for (const auto& m : methods) {
@@ -125,10 +128,12 @@ std::vector<Record> RunTourComparison(const TourSuiteOptions& options, std::ostr
           }
         }
         AttachGaps(recs, problem, -1);
+        for (auto& r : recs) r.case_index = case_index;
         all.insert(all.end(), recs.begin(), recs.end());
       }
     }
   }
+  SetCases(&all, cases);
   return all;
 }
 
@@ -163,7 +168,10 @@ std::vector<Record> RunTsplibSuite(const TsplibSuiteOptions& options, std::ostre
   tour::Options opt;
   opt.time_limit = options.time_limit;
   std::vector<Record> all;
+  long long cases = 0;
   for (const auto& name : options.instances) {
+    const long long case_index = cases++;
+    if (!options.shard.Take(case_index)) continue;
     double optimum = -1;
     for (const auto& [k, v] : optima)
       if (k == name) optimum = v;
@@ -181,8 +189,10 @@ std::vector<Record> RunTsplibSuite(const TsplibSuiteOptions& options, std::ostre
       }
     }
     AttachGaps(recs, problem, optimum);
+    for (auto& r : recs) r.case_index = case_index;
     all.insert(all.end(), recs.begin(), recs.end());
   }
+  SetCases(&all, cases);
   return all;
 }
 

@@ -20,6 +20,7 @@ struct TourSuiteOptions {
   int instances = 2;
   std::uint64_t seed = 1;
   double time_limit = 2.0;
+  Shard shard;  // cases: (dataset, size, instance)
 };
 
 std::vector<Record> RunTourComparison(const TourSuiteOptions& options, std::ostream* progress);
@@ -32,6 +33,7 @@ struct TsplibSuiteOptions {
       "lin318",    "pcb442",    "att532", "gr666",    "rat783",    "dsj1000", "pr1002"};
   std::vector<std::string> methods;
   double time_limit = 2.0;
+  Shard shard;  // cases: instances
 };
 
 // Closed tours; the reference is the published optimum from optima.txt.

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "algorithms/core/rng.h"
+#include "algorithms/core/threads.h"
 
 namespace castbench::generators {
 
@@ -177,7 +178,7 @@ Scan ScanPart(const Part& part, const Background& table, const CameraModel& cam,
   RowContext ctx{&part,     &table,        &cam,
                  &clusters, T_base_camera, T_base_camera * Vec3(cam.baseline, 0, 0),
                  seed,      &scan};
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = ResolveThreads(threads);  // 0: $CASTBENCH_THREADS or the cores
   threads = std::min(threads, scan.height);
   auto work = [&](int k) {
     for (int row = k; row < scan.height; row += threads) ScanRow(ctx, row);

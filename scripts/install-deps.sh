@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev libpcl-dev libcgal-dev libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev
+  parallel
 )
 
 missing=()

@@ -5,7 +5,7 @@ set(CASTBENCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH 
 
 add_executable(castbench_tests test_core.cc test_tour.cc test_readers.cc test_records.cc
   test_plane.cc test_circle.cc test_generators.cc test_cloud_io.cc test_cylinder.cc
-  test_filter.cc test_boundary.cc test_holes.cc test_reader_mutations.cc)
+  test_filter.cc test_boundary.cc test_holes.cc test_reader_mutations.cc test_shards.cc)
 target_compile_definitions(castbench_tests PRIVATE
   CASTBENCH_SHARED_DATA="${CASTBENCH_SHARED_DATA_DIR}"
   CASTBENCH_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -18,6 +18,11 @@ gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:castbench> ${CASTBENCH_SHARED_DATA_DIR})
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
+
+# Every verb that writes output: the same bytes with 1 and 2 threads (timings aside).
+add_test(NAME determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
+  $<TARGET_FILE:castbench> ${CASTBENCH_SHARED_DATA_DIR})
+set_tests_properties(determinism PROPERTIES TIMEOUT 600)
 
 # The full-size specimen (1280 x 1024 pixels): same bytes with 1 and 2 threads, another seed
 # other bytes, and about the paper's 920,688 points on the part. Slow: ctest -L slow.

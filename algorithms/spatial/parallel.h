@@ -11,13 +11,12 @@
 #include <thread>
 #include <vector>
 
+#include "algorithms/core/threads.h"
+
 namespace castbench::spatial {
 
-inline int ResolveThreads(int threads) {
-  if (threads > 0) return threads;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(std::min(hw, 8u));
-}
+// threads > 0 as given, 0: $CASTBENCH_THREADS or the cores (algorithms/core/threads.h).
+inline int ResolveThreads(int threads) { return castbench::ResolveThreads(threads); }
 
 // Calls fn(begin, end) on disjoint blocks covering [0, n); single-threaded below `min_items`
 // (cheap items: points), so pass a small one for expensive items (tiles).

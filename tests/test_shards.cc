@@ -1,0 +1,98 @@
+// evaluate --shard K/N and castbench merge: shards partition a suite's cases whatever N, and
+// merging them gives the unsharded records in the unsharded order; duplicates and gaps are
+// errors naming the files.
+#include <gtest/gtest.h>
+
+#include "benchmarks/cylinder_accuracy.h"
+#include "benchmarks/records.h"
+
+namespace castbench::bench {
+namespace {
+
+CylinderSuiteOptions Small() {
+  CylinderSuiteOptions o;
+  o.arcs = {60, 180};
+  o.sigmas = {0.03};
+  o.outliers = {0, 0.05};
+  o.instances = 2;  // 2 x 1 x 2 x 2 = 8 cases
+  o.points = 200;
+  o.methods = {"robust_least_squares", "ceres_lm"};
+  return o;
+}
+
+// Records compare equal but for the wall-clock time.
+std::string Key(Record r) {
+  r.seconds = 0;
+  return ToJsonLine(r);
+}
+
+TEST(Shards, ParseShardChecksItsRange) {
+  EXPECT_EQ(ParseShard("0/1").n, 1);
+  EXPECT_EQ(ParseShard("2/3").k, 2);
+  for (const char* bad : {"3/3", "1", "-1/3", "1/0", "a/b", "1/3/4", "", "/3", "1/"}) {
+    EXPECT_THROW(ParseShard(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(Shards, MergedShardsEqualTheUnshardedRun) {
+  CylinderSuiteOptions o = Small();
+  const std::vector<Record> all = RunCylinderArcs(o, nullptr);
+  ASSERT_EQ(all.size(), 16u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].case_index, static_cast<long long>(i / 2));
+    EXPECT_EQ(all[i].cases, 8);
+  }
+  for (long long n : {1, 2, 3, 5, 8, 11}) {  // N need not divide the cases; N > cases is fine
+    std::vector<std::vector<Record>> shards;
+    std::vector<std::string> names;
+    std::size_t total = 0;
+    // Given in reverse order: merge orders by case, not by file.
+    for (long long k = n - 1; k >= 0; --k) {
+      o.shard = {k, n};
+      shards.push_back(RunCylinderArcs(o, nullptr));
+      for (const auto& r : shards.back()) EXPECT_EQ(r.case_index % n, k);
+      total += shards.back().size();
+      names.push_back("shard" + std::to_string(k));
+    }
+    EXPECT_EQ(total, all.size()) << n;
+    const std::vector<Record> merged = MergeShards(shards, names);
+    ASSERT_EQ(merged.size(), all.size()) << n;
+    for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(Key(merged[i]), Key(all[i])) << n;
+  }
+}
+
+TEST(Shards, MergeRejectsDuplicatesGapsAndStrangers) {
+  CylinderSuiteOptions o = Small();
+  o.shard = {0, 2};
+  const auto a = RunCylinderArcs(o, nullptr);
+  o.shard = {1, 2};
+  const auto b = RunCylinderArcs(o, nullptr);
+  auto message = [](const std::vector<std::vector<Record>>& in,
+                    const std::vector<std::string>& names) {
+    try {
+      MergeShards(in, names);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("merged");
+  };
+  EXPECT_NE(message({a, b, a}, {"a", "b", "a2"}).find("case 0 is in both a and a2"),
+            std::string::npos);
+  EXPECT_NE(message({a}, {"a"}).find("4 of 8 cases missing (1, 3, 5, 7)"), std::string::npos);
+  o.shard = {};
+  o.instances = 1;
+  const auto other = RunCylinderArcs(o, nullptr);  // 4 cases, not 8
+  EXPECT_NE(message({a, other}, {"a", "other"}).find("suite of 4 cases"), std::string::npos);
+  std::vector<Record> loose = b;
+  loose[0].case_index = -1;
+  EXPECT_NE(message({a, loose}, {"a", "loose"}).find("loose: record 1 has no case index"),
+            std::string::npos);
+  EXPECT_EQ(message({b, a}, {"b", "a"}), "merged");
+  // The case fields survive the trip through a record line.
+  const Record r = ParseJsonLine(ToJsonLine(b[3]), "x", 1);
+  EXPECT_EQ(r.case_index, b[3].case_index);
+  EXPECT_EQ(r.cases, 8);
+}
+
+}  // namespace
+}  // namespace castbench::bench
