@@ -27,3 +27,11 @@ foreach(t fuzz_tsplib fuzz_xyz fuzz_nist_ds fuzz_ply fuzz_pcd)
   target_compile_options(${t} PRIVATE -fsanitize=fuzzer)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The calibration session JSON reader (issues 8, 9), once it exists.
+if(EXISTS ${PROJECT_SOURCE_DIR}/datasets/calibration_session.cc)
+  add_executable(fuzz_session fuzz_session.cc ${PROJECT_SOURCE_DIR}/datasets/calibration_session.cc)
+  target_link_libraries(fuzz_session PRIVATE castbench_fuzz_text nlohmann_json::nlohmann_json)
+  target_compile_options(fuzz_session PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_session PRIVATE -fsanitize=fuzzer)
+endif()
