@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::AddDetectHolesVerb(app);
   cli::AddCalibrateCameraVerbs(app);
   cli::AddCalibrateHandEyeVerb(app);
+  cli::AddMergeVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
