@@ -43,6 +43,7 @@ std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int th
   c.normal.assign(runs.size(), Vec3::Zero());
   c.curvature.assign(runs.size(), 0.0);
   c.count.assign(runs.size(), 0.0);
+  c.lambda0.assign(runs.size(), 0.0);
   c.mean.assign(runs.size(), Vec3::Zero());
   c.ok.assign(runs.size(), 0);
   spatial::ParallelFor(runs.size(), threads, [&](std::size_t lo, std::size_t hi) {
@@ -66,6 +67,7 @@ std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int th
       if (!(ev(2) > 0) || !(ev(1) > 1e-10 * ev(2))) continue;
       c.normal[k] = es.eigenvectors().col(0).normalized();
       c.curvature[k] = std::max(ev(0), 0.0) / ev.sum();
+      c.lambda0[k] = std::max(ev(0), 0.0);
       c.ok[k] = 1;
     }
   });

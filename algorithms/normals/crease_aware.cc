@@ -1,78 +1,68 @@
 #include "algorithms/normals/crease_aware.h"
 
-#include <Eigen/Eigenvalues>
-
 #include "algorithms/normals/internal.h"
 #include "algorithms/spatial/parallel.h"
 
 namespace castbench::normals {
 
+namespace {
+// A point keeps its own cell's block unless another fits at least this many times better
+// (score below): on a smooth face the blocks fit about equally and the own one is centred on
+// the point (pca_cells' accuracy at the smaller cell); a block that mixes a face with a wall
+// has a residual of a good fraction of a spacing squared, against the noise for a clean one.
+constexpr double kSwitch = 4;
+}  // namespace
+
 Termination CreaseAware::Compute(const Points3& P, const Options& options, Result* r) const {
-  const internal::KnnPca g = internal::ComputeKnnPca(P, options.k, options.threads);
-  const int k = g.k;
+  double cell = options.cell;
+  if (!(cell > 0)) {
+    r->summary.spacing = spatial::EstimateSpacing(P);
+    cell = options.crease_cell_spacings * r->summary.spacing;
+  }
+  std::optional<internal::CellPca> c = internal::ComputeCellPca(P, cell, options.threads);
+  if (!c) {
+    r->summary.message = "no point spacing (all points coincide)";
+    return Termination::kDegenerate;
+  }
+  if (!options.viewpoint) internal::OrientCells(internal::Centroid(P), &*c);
   r->curvature.assign(P.size(), 0.0);
-  spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      const int* nb = g.nbr.data() + i * k;
-      const int count = g.count[i];
-      // 2. The best-fitting neighbourhood through p_i; i's own first, so ties keep it.
-      int best = -1;
-      double best_score = 0;
-      auto consider = [&](int j) {
-        if (!g.ok[j]) return;
-        const double d = g.normal[j].dot(P[i] - g.mean[j]);
-        const double score = g.lambda0[j] / g.count[j] + d * d;
-        if (best < 0 || score < best_score) {
-          best = j;
-          best_score = score;
-        }
-      };
-      consider(static_cast<int>(i));
-      for (int t = 0; t < count; ++t)
-        if (nb[t] != static_cast<int>(i)) consider(nb[t]);
-      if (best < 0) continue;
-      const Vec3 n0 = g.normal[best], m0 = g.mean[best];
-      // 3. Refit on i's neighbours that lie on that plane.
-      double rad2 = 0;
-      for (int t = 0; t < count; ++t) rad2 += (P[nb[t]] - g.mean[i]).squaredNorm();
-      rad2 /= std::max(count, 1);
-      const double tol = options.crease_sigmas * std::sqrt(g.lambda0[best] / g.count[best]) +
-                         options.crease_band * std::sqrt(rad2);
-      Vec3 s = Vec3::Zero();
-      int m = 0;
-      for (int t = 0; t < count; ++t) {
-        const Vec3& q = P[nb[t]];
-        if (std::fabs(n0.dot(q - m0)) <= tol) {
-          s += q;
-          ++m;
-        }
-      }
-      Vec3 normal = n0;
-      double curvature = g.curvature[best];
-      if (m >= 3) {
-        const Vec3 mean = s / m;
-        Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-        for (int t = 0; t < count; ++t) {
-          const Vec3& q = P[nb[t]];
-          if (std::fabs(n0.dot(q - m0)) <= tol)
-            C.selfadjointView<Eigen::Lower>().rankUpdate(Vec3(q - mean));
-        }
-        C = C.selfadjointView<Eigen::Lower>();
-        if (C.trace() > 0) {
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-          es.computeDirect(C);
-          const Vec3 ev = es.eigenvalues();
-          if (ev(1) > 1e-14 * ev(2)) {
-            normal = es.eigenvectors().col(0).normalized();
-            curvature = std::max(ev(0), 0.0) / ev.sum();
+  const auto& runs = c->grid.runs();
+  const auto& order = c->grid.order();
+  spatial::ParallelFor(
+      runs.size(), options.threads,
+      [&](std::size_t lo, std::size_t hi) {
+        std::vector<int> cand;
+        for (std::size_t k = lo; k < hi; ++k) {
+          cand.clear();
+          if (c->ok[k]) cand.push_back(static_cast<int>(k));  // its own block first: ties keep it
+          c->grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
+            const int u = static_cast<int>(&run - runs.data());
+            if (u != static_cast<int>(k) && c->ok[u]) cand.push_back(u);
+          });
+          if (cand.empty()) continue;
+          for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {
+            const int i = order[t];
+            int best = -1;
+            double best_score = 0, own_score = -1;
+            for (int b : cand) {
+              const double d = c->normal[b].dot(P[i] - c->mean[b]);
+              const double score = c->lambda0[b] + d * d;
+              if (b == static_cast<int>(k)) own_score = score;
+              if (best < 0 || score < best_score) {
+                best = b;
+                best_score = score;
+              }
+            }
+            if (own_score >= 0 && own_score <= kSwitch * best_score) best = static_cast<int>(k);
+            Vec3 n = c->normal[best];
+            if (options.viewpoint && n.dot(*options.viewpoint - P[i]) < 0) n = -n;
+            r->normals[i] = n;
+            r->valid[i] = 1;
+            r->curvature[i] = c->curvature[best];
           }
         }
-      }
-      r->normals[i] = normal;
-      r->valid[i] = 1;
-      r->curvature[i] = curvature;
-    }
-  });
+      },
+      256);
   return Termination::kFeasible;
 }
 

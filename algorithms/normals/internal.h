@@ -143,7 +143,8 @@ struct CellPca {
   spatial::Grid grid;
   Normals3 normal;  // per run (non-empty cell); unit; zero where !ok
   std::vector<double> curvature, count;
-  Points3 mean;  // block centroid
+  std::vector<double> lambda0;  // smallest eigenvalue of the block's covariance (mean square)
+  Points3 mean;                 // block centroid
   std::vector<std::uint8_t> ok;
 };
 // cell <= 0: 3 x the estimated spacing. Returns null for fewer than 3 points or no spacing.

@@ -26,6 +26,8 @@ bool Options::IsValid(std::string* why) const {
   if (!(crease_sigmas >= 0) || !std::isfinite(crease_sigmas))
     return fail("crease_sigmas must be >= 0");
   if (!(crease_band >= 0) || !std::isfinite(crease_band)) return fail("crease_band must be >= 0");
+  if (!(crease_cell_spacings > 0) || !std::isfinite(crease_cell_spacings))
+    return fail("crease_cell_spacings must be > 0");
   return true;
 }
 

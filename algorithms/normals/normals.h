@@ -7,9 +7,11 @@
 //   cgal_jet               CGAL::jet_estimate_normals (Cazals & Pouget 2005, osculating jets)
 //   cgal_vcm               CGAL::vcm_estimate_normals (Merigot et al. 2011, Voronoi covariance)
 //   pcl_normal_estimation  pcl::NormalEstimationOMP (PCA over the k nearest, PCL's solver)
-//   crease_aware           ours: the plane of the best-fitting neighbourhood that contains the
-//                          point (offset neighbourhoods), refit on the point's own neighbours
-//                          that lie on it: a face point next to an edge does not mix in the wall
+//   crease_aware           ours: per point, the best-fitting of the 27 cell blocks around its
+//                          cell that passes through it (offset neighbourhoods): a face point
+//                          next to an edge does not mix in the wall; per cell, threads
+//   crease_aware_knn       ours: the same selection over the k-NN neighbourhoods of the point's
+//                          neighbours, refit on the point's own neighbours on the chosen plane
 //
 // Conventions shared by every method (Estimator::Estimate enforces them):
 // - Result::normals has one entry per input point, unit length, never NaN. A point whose
@@ -51,6 +53,8 @@ struct Options {
   // crease_aware: a neighbour q is on the chosen plane if its distance to it is at most
   // crease_sigmas x the plane's RMS residual + crease_band x the neighbourhood's RMS radius.
   double crease_sigmas = 3, crease_band = 0.05;
+  // crease_aware: cell edge in point spacings (when cell is 0).
+  double crease_cell_spacings = 2;
   bool IsValid(std::string* why) const;
 };
 

@@ -4,6 +4,7 @@
 #include "algorithms/normals/cgal_jet.h"
 #include "algorithms/normals/cgal_vcm.h"
 #include "algorithms/normals/crease_aware.h"
+#include "algorithms/normals/crease_aware_knn.h"
 #include "algorithms/normals/pca_cells.h"
 #include "algorithms/normals/pca_knn.h"
 #include "algorithms/normals/pcl_normal_estimation.h"
@@ -19,9 +20,13 @@ const Registry<Estimator>& Estimators() {
           "PCA over the 3 x 3 x 3 block of 3-spacing grid cells, one normal per cell (threads)",
           std::make_unique<PcaCells>());
     r.Add("crease_aware",
-          "ours: the best-fitting neighbourhood through the point, refit on its inliers "
-          "(no face/wall mixing at edges; threads)",
+          "ours: the best-fitting of the 27 blocks of 2-spacing cells around the point's cell "
+          "that passes through it (no face/wall mixing at edges; threads)",
           std::make_unique<CreaseAware>());
+    r.Add("crease_aware_knn",
+          "ours: the best-fitting k-NN neighbourhood (k = 16) of a neighbour through the point, "
+          "refit on the point's own neighbours on it (threads)",
+          std::make_unique<CreaseAwareKnn>());
     r.Add("cgal_jet", "CGAL::jet_estimate_normals, degree-2 jet over k = 16 neighbours",
           std::make_unique<CgalJet>());
     r.Add("cgal_vcm",
