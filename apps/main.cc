@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::AddFitPlaneVerb(app);
   cli::AddGenerateVerb(app);
   cli::AddDetectHolesVerb(app);
+  cli::AddDetectFeaturesVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,9 +2,11 @@
 #include <iostream>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/segment/segment.h"
 #include "apps/cli.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/holes_accuracy.h"
+#include "benchmarks/segmentation_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
 namespace castbench::cli {
@@ -17,14 +19,16 @@ struct EvalArgs {
   double time_limit = 2.0;
   int instances = 2;
   int points = 5000;
-  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters;
+  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters, view_angles, placements;
+  std::vector<std::uint64_t> seeds;
+  bool no_splice = false;
   bool no_specimen = false, instances_set = false;
   std::vector<int> sizes;
   std::vector<std::string> methods, datasets, tsplib;
   bool quiet = false;
 };
 
-const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes";
+const char* kSuites = "tour_comparison, tsplib, cylinder_arcs, holes, segmentation, fit4cad";
 
 void RunEvaluate(const EvalArgs& a) {
   std::filesystem::create_directories(a.out);
@@ -85,6 +89,28 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunHolesSuite(o, progress);
+  } else if (a.suite == "segmentation") {
+    bench::SegmentationSuiteOptions o;
+    if (!a.seeds.empty()) o.seeds = a.seeds;
+    if (!a.placements.empty()) o.placements = a.placements;
+    if (!a.view_angles.empty()) o.view_angles = a.view_angles;
+    if (!a.sigmas.empty()) o.noises = a.sigmas;
+    if (!a.spacings.empty()) o.spacings = a.spacings;
+    for (double v : o.placements)
+      if (!(v >= 0 && v <= 20)) throw UsageError("--placements must be in [0, 20] mm");
+    for (double v : o.view_angles)
+      if (!(v >= -80 && v <= 80)) throw UsageError("--view-angles must be in [-80, 80] degrees");
+    for (double v : o.noises)
+      if (!(v >= 0 && v <= 1)) throw UsageError("--sigmas must be in [0, 1] mm");
+    for (double v : o.spacings)
+      if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
+    for (const auto& m : a.methods) segment::Segmenters().Get(m);
+    o.methods = a.methods;
+    o.splice = !a.no_splice;
+    recs = bench::RunSegmentationSuite(o, progress);
+  } else if (a.suite == "fit4cad") {
+    for (const auto& m : a.methods) segment::Segmenters().Get(m);
+    recs = bench::RunFit4CadSuite(SharedDataDir() + "/fit4cad/training", a.methods, progress);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }
@@ -117,6 +143,12 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
   cmd->add_flag("--no-specimen", a->no_specimen, "holes: skip the full-size specimen");
+  cmd->add_option("--seeds", a->seeds, "Casting seeds (segmentation)")->delimiter(',');
+  cmd->add_option("--placements", a->placements, "Part placements, mm (segmentation)")
+      ->delimiter(',');
+  cmd->add_option("--view-angles", a->view_angles, "View angles, degrees (segmentation)")
+      ->delimiter(',');
+  cmd->add_flag("--no-splice", a->no_splice, "segmentation: the views only, not the splice");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {
     a->instances_set = cmd->count("--instances") > 0;

@@ -5,6 +5,7 @@
 #include "algorithms/cylinder/fitter.h"
 #include "algorithms/filter/filter.h"
 #include "algorithms/plane/fitter.h"
+#include "algorithms/segment/segment.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
@@ -33,7 +34,8 @@ void AddListVerb(CLI::App& app) {
   cmd->callback([json] {
     Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
-                                 FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors())});
+                                 FamilyJson(filter::Filters()), FamilyJson(boundary::Detectors()),
+                                 FamilyJson(segment::Segmenters())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

@@ -3,19 +3,20 @@ target_include_directories(castbench_bench_records PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(castbench_bench_records PUBLIC nlohmann_json::nlohmann_json
   PRIVATE castbench_warnings)
 
-add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc holes_accuracy.cc)
+add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc holes_accuracy.cc
+  segmentation_accuracy.cc)
 target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbench_tour
-  castbench_cylinder castbench_datasets castbench_holes
-  PRIVATE castbench_generators castbench_circle castbench_warnings)
+  castbench_cylinder castbench_datasets castbench_holes castbench_segment
+  PRIVATE castbench_generators castbench_circle castbench_normals castbench_warnings)
 
 if(CASTBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(castbench_speed speed_main.cc speed_tour.cc speed_fit.cc speed_generate.cc
-    speed_cylinder.cc speed_holes.cc)
+    speed_cylinder.cc speed_holes.cc speed_segment.cc)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_circle castbench_plane
     castbench_datasets castbench_generators castbench_cloud_io castbench_cylinder
     castbench_normals castbench_accuracy castbench_holes castbench_filter castbench_boundary
-    castbench_spatial
+    castbench_spatial castbench_segment
     benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

@@ -7,6 +7,7 @@ void RegisterFitBenchmarks();
 void RegisterGenerateBenchmarks();
 void RegisterCylinderBenchmarks();
 void RegisterHolesBenchmarks();
+void RegisterSegmentBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   castbench::bench::RegisterGenerateBenchmarks();
   castbench::bench::RegisterCylinderBenchmarks();
   castbench::bench::RegisterHolesBenchmarks();
+  castbench::bench::RegisterSegmentBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

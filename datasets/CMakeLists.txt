@@ -1,4 +1,4 @@
-add_library(castbench_datasets tsplib.cc point_file.cc catalogue.cc)
+add_library(castbench_datasets file_text.cc tsplib.cc point_file.cc catalogue.cc fit4cad.cc)
 target_link_libraries(castbench_datasets PUBLIC castbench_tour castbench_generators
   PRIVATE castbench_warnings)
 

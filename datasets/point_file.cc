@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "datasets/tsplib.h"
+#include "datasets/file_text.h"
 
 namespace castbench::datasets {
 

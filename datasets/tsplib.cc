@@ -9,15 +9,9 @@
 #include <map>
 #include <sstream>
 
-namespace castbench::datasets {
+#include "datasets/file_text.h"
 
-std::string ReadFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+namespace castbench::datasets {
 
 namespace {
 

@@ -25,7 +25,4 @@ TsplibInstance ParseTsplib(const std::string& text, const std::string& file_name
 std::vector<int> ReadTsplibTour(const std::string& path);
 std::vector<int> ParseTsplibTour(const std::string& text, const std::string& file_name);
 
-// Reads a whole file; throws FormatError if it cannot be opened.
-std::string ReadFileText(const std::string& path);
-
 }  // namespace castbench::datasets

@@ -9,7 +9,9 @@
 
 #include "algorithms/core/rng.h"
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/segment/segment.h"
 #include "benchmarks/cylinder_accuracy.h"
+#include "benchmarks/segmentation_accuracy.h"
 #include "generators/scenes.h"
 #include "reports/markdown.h"
 
@@ -249,6 +251,101 @@ std::string CylinderArcsSection(const std::vector<bench::Record>& records) {
          "RMS over instances (all noise levels) of |error| / CRB standard deviation, for the "
          "axis angle and the radius; 1 is the bound.\n\n### Without outliers\n\n" +
          table(true) + "\n### With outliers (2 % and 5 %)\n\n" + table(false) + "\n";
+}
+
+}  // namespace castbench::reports
+
+namespace castbench::reports {
+
+std::string Table2SegmentationSection(std::uint64_t seed) {
+  std::ostringstream md;
+  md << "## Table 2 from automatic segmentation (issue 10)\n\n"
+     << "The same scene (paper-cylinders, seed " << seed
+     << "), but each scan whole: every valid point (the cylinder, the machine table behind it, "
+        "the camera's outliers), segmented without labels by each segmentation method "
+        "(castbench detect-features); the largest cylinder region is the fit. `truth labels` "
+        "is robust_least_squares on the points the generator's labels put on the cylinder (all "
+        "of them, not the stride of the table above). IoU: the region against those points.\n\n";
+  const auto clouds = bench::PaperCylinderClouds({}, seed);
+  Table t({"scan", "method", "points", "IoU", "r (mm)", "angle (°)", "Δr (mm)",
+           "axis distance (mm)", "seconds"});
+  for (std::size_t s = 0; s < clouds.size(); ++s) {
+    const auto& c = clouds[s];
+    const std::string label = std::to_string(s + 1);
+    int cyl = -1;
+    for (const auto& tp : c.truth)
+      if (tp.cylinder) cyl = tp.id;
+    Points3 labelled;
+    for (std::size_t i = 0; i < c.points.size(); ++i)
+      if (c.labels[i] == cyl) labelled.push_back(c.points[i]);
+    const cylinder::Result tf = cylinder::Fitters().Get("robust_least_squares").Fit(labelled, nullptr, {});
+    if (IsUsable(tf.summary.termination)) {
+      const Row row = MakeRow(tf.cylinder.point, tf.cylinder.axis, tf.cylinder.radius);
+      t.Row({label, "truth labels", std::to_string(labelled.size()), "1", Fmt(row.radius, 3),
+             Fmt(row.angle_deg, 4), Fmt(row.radius_err, 3), Fmt(row.distance, 4),
+             Fmt(tf.summary.seconds, 2)});
+    }
+    for (const auto& name : segment::Segmenters().Names()) {
+      segment::Options so;
+      so.seed = seed;
+      const segment::Result r = segment::Segmenters().Get(name).Segment(c.points, &c.normals, so);
+      int best = -1;
+      for (std::size_t g = 0; g < r.regions.size(); ++g)
+        if (r.regions[g].type == segment::PrimitiveType::kCylinder &&
+            (best < 0 || r.regions[g].indices.size() > r.regions[best].indices.size()))
+          best = static_cast<int>(g);
+      if (best < 0) {
+        t.Row({label, name, "no cylinder", std::string(ToString(r.summary.termination)), "", "",
+               "", "", Fmt(r.summary.seconds, 2)});
+        continue;
+      }
+      const segment::Region& g = r.regions[best];
+      std::size_t inter = 0;
+      for (int i : g.indices) inter += c.labels[i] == cyl;
+      const double iou = static_cast<double>(inter) /
+                         static_cast<double>(labelled.size() + g.indices.size() - inter);
+      const Row row = MakeRow(g.cylinder.point, g.cylinder.axis, g.cylinder.radius);
+      t.Row({label, name, std::to_string(g.indices.size()), Fmt(iou, 4), Fmt(row.radius, 3),
+             Fmt(row.angle_deg, 4), Fmt(row.radius_err, 3), Fmt(row.distance, 4),
+             Fmt(r.summary.seconds, 2)});
+    }
+  }
+  md << t.Markdown() << "\n";
+  // The casting: every view, each cylinder with >= 2000 points, default method vs truth labels.
+  md << "### The casting's cylinders (scene casting, seed " << seed
+     << ", every view, default method " << segment::kDefaultMethod << ")\n\n"
+     << "Per true cylinder with at least 2,000 points in the view: the matched region's IoU "
+        "and its errors, beside the truth-label fit (robust_least_squares on the labelled "
+        "points); errors as ratios to the Cramér–Rao bound (angle / axis / radius).\n\n";
+  Table ct({"view", "cylinder", "kind", "r (mm)", "points", "IoU", "kind found",
+            "segmented: Δr (mm)", "angle (°)", "CRB ratios", "truth labels: CRB ratios"});
+  const auto cast = bench::CastingClouds({}, seed, true, false);
+  for (const auto& c : cast) {
+    segment::Options so;
+    so.seed = seed;
+    const segment::Result r =
+        segment::Segmenters().Get(segment::kDefaultMethod).Segment(c.points, &c.normals, so);
+    const bench::SegmentationScore sc = bench::ScoreSegmentation(c, r, 2000, true);
+    for (const auto& ss : sc.surfaces) {
+      const bench::TruthPrimitive* tp = nullptr;
+      for (const auto& t2 : c.truth)
+        if (t2.id == ss.id) tp = &t2;
+      if (tp == nullptr || !tp->cylinder) continue;
+      const bool have = ss.recovered && ss.type_ok;
+      ct.Row({c.name, std::to_string(ss.id), tp->inner ? "inner" : "outer", Fmt(tp->radius, 3),
+              std::to_string(ss.points), Fmt(ss.iou, 4),
+              have ? (r.regions[ss.region].inner ? "inner" : "outer") : "—",
+              have ? Fmt(ss.radius_mm, 4) : "—", have ? Fmt(ss.angle_deg, 4) : "—",
+              have ? Fmt(ss.ratio_angle, 2) + " / " + Fmt(ss.ratio_offset, 2) + " / " +
+                         Fmt(ss.ratio_radius, 2)
+                   : "—",
+              have ? Fmt(ss.truth_ratio_angle, 2) + " / " + Fmt(ss.truth_ratio_offset, 2) + " / " +
+                         Fmt(ss.truth_ratio_radius, 2)
+                   : "—"});
+    }
+  }
+  md << ct.Markdown() << "\n";
+  return md.str();
 }
 
 }  // namespace castbench::reports

@@ -22,6 +22,14 @@ struct Table2Options {
 // registered method's fit, the paper's published fits beside.
 std::string PaperTable2Section(const Table2Options& options = {});
 
+// Markdown section: Table 2 from automatic segmentation. Each whole scan of paper-cylinders
+// (every valid point: the cylinder, the table behind it, outliers) is segmented by every
+// segmentation method without labels; the largest cylinder region is the fit, printed beside
+// the truth-label row (robust_least_squares on the points the truth labels put on the
+// cylinder). The casting's cylinders follow: per cylinder with >= 2000 points in a view, the
+// default method's match against the truth-label fit.
+std::string Table2SegmentationSection(std::uint64_t seed = 2022);
+
 // Markdown: per (method, arc) RMS error-to-Cramer-Rao ratios and failures, from
 // cylinder_arcs records.
 std::string CylinderArcsSection(const std::vector<bench::Record>& records);

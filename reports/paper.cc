@@ -21,6 +21,7 @@ std::string WritePaperReport(const std::string& dir) {
   // Each family adds its section here, in the paper's order.
   md += PaperHolesSection();
   md += PaperTable2Section();
+  md += Table2SegmentationSection();
   md += PaperTable3Section();
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot write");

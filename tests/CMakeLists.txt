@@ -2,11 +2,11 @@ include(GoogleTest)
 
 add_executable(castbench_tests test_core.cc test_tour.cc test_readers.cc test_records.cc
   test_plane.cc test_circle.cc test_generators.cc test_cloud_io.cc test_cylinder.cc
-  test_filter.cc test_boundary.cc test_holes.cc)
+  test_filter.cc test_boundary.cc test_holes.cc test_segment.cc)
 target_compile_definitions(castbench_tests PRIVATE
   CASTBENCH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane castbench_circle
-  castbench_cylinder castbench_normals castbench_filter castbench_boundary castbench_holes castbench_datasets castbench_cloud_io castbench_generators
+  castbench_cylinder castbench_segment castbench_normals castbench_filter castbench_boundary castbench_holes castbench_datasets castbench_cloud_io castbench_generators
   nlohmann_json::nlohmann_json castbench_accuracy castbench_reports GTest::gtest_main
   Threads::Threads castbench_warnings)
 gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -174,5 +174,18 @@ expect 2 'castbench: error: .*unknown boundary method' -- "$BIN" detect-holes --
 expect 2 'castbench: error: .*unknown filter method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --filter nope
 expect 2 'castbench: error' -- "$BIN" detect-holes --input "$TMP/missing.ply"
 
+# detect-features: the generated specimen (one plate face, the table, a hole), a plane,
+# degenerate and bad input.
+expect 0 '"planes": \[\s*\{\s*"point"' -- bash -c "'$BIN' detect-features --input '$TMP/dh/spliced.ply' --json | tr -d '\n'"
+expect 0 '"holes": \[\s*\{\s*"center"' -- bash -c "'$BIN' detect-features --input '$TMP/dh/spliced.ply' --json | tr -d '\n'"
+expect 0 '"cylinders":\[\]' -- bash -c "'$BIN' detect-features --input '$TMP/plane.xyz' --json --no-holes | tr -d '\n '"
+expect 0 '"termination": "degenerate"' -- "$BIN" detect-features --input "$TMP/line5.xyz" --json
+expect 0 '"planes":\[\]' -- bash -c "'$BIN' detect-features --input '$TMP/line5.xyz' --json | tr -d '\n '"
+expect 2 'castbench: error: .*unknown segment method' -- "$BIN" detect-features --input "$TMP/plane.xyz" --method nope
+expect 2 'castbench: error: .*min-points' -- "$BIN" detect-features --input "$TMP/plane.xyz" --min-points 2
+expect 2 'castbench: error: .*no points' -- "$BIN" detect-features --input "$TMP/empty.xyz"
+expect 2 'castbench: error: .*not finite' -- "$BIN" detect-features --input "$TMP/nan.xyz"
+expect 2 'castbench: error' -- "$BIN" detect-features --input "$TMP/missing.ply"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

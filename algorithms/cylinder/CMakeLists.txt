@@ -6,5 +6,5 @@ add_library(castbench_cylinder
   ceres_lm.cc pcl_ransac.cc cgal_ransac.cc nlopt_minimum_zone.cc)
 target_include_directories(castbench_cylinder SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(castbench_cylinder PUBLIC castbench_core
-  PRIVATE castbench_normals Ceres::ceres NLopt::nlopt CGAL::CGAL ${PCL_LIBRARIES}
+  PRIVATE castbench_circle castbench_normals Ceres::ceres NLopt::nlopt CGAL::CGAL ${PCL_LIBRARIES}
   castbench_warnings)

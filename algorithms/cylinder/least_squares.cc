@@ -8,6 +8,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "algorithms/circle/kasa.h"
 #include "algorithms/core/rng.h"
 #include "algorithms/core/timer.h"
 
@@ -183,28 +184,12 @@ void RefineCircle(const std::vector<Vec2>& q, const std::vector<char>& keep, Vec
 
 bool FitCircleKasa(const std::vector<Vec2>& q, Vec2* center, double* radius) {
   if (q.size() < 3) return false;
-  Vec2 m = Vec2::Zero();
-  for (const auto& p : q) m += p;
-  m /= static_cast<double>(q.size());
-  // Minimise sum (u^2 + v^2 + D u + E v + F)^2 over (D, E, F), centred coordinates.
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  for (const auto& p : q) {
-    const Vec2 u = p - m;
-    const Eigen::Vector3d row(u.x(), u.y(), 1.0);
-    const double z = u.squaredNorm();
-    A += row * row.transpose();
-    b -= row * z;
-  }
-  Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().cwiseAbs().minCoeff() > 0)) return false;
-  const Eigen::Vector3d s = ldlt.solve(b);
-  if (!s.allFinite()) return false;
-  const Vec2 c(-s(0) / 2, -s(1) / 2);
-  const double r2 = c.squaredNorm() - s(2);
-  if (!(r2 > 0) || !std::isfinite(r2)) return false;
-  *center = c + m;
-  *radius = std::sqrt(r2);
+  const circle::Result r = circle::Kasa().Fit(q, circle::Options{});
+  if (!IsUsable(r.summary.termination) || !(r.circle.radius > 0) ||
+      !std::isfinite(r.circle.radius) || !r.circle.center.allFinite())
+    return false;
+  *center = r.circle.center;
+  *radius = r.circle.radius;
   return true;
 }
 

@@ -23,7 +23,8 @@
 
 namespace castbench::cylinder {
 
-// Algebraic (Kasa) circle fit of 2-D points, centred for conditioning. False if degenerate.
+// Algebraic (Kasa) circle fit of 2-D points: algorithms/circle's kasa (normalised, QR). False
+// if degenerate.
 bool FitCircleKasa(const std::vector<Vec2>& q, Vec2* center, double* radius);
 
 // Circle fit of P projected along `axis`; returns the cylinder with that axis.

@@ -1,0 +1,133 @@
+#include "algorithms/segment/cgal_region_growing.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Shape_detection/Region_growing/Region_growing.h>
+#include <CGAL/Shape_detection/Region_growing/Region_growing_on_point_set.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iterator>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "algorithms/core/rng.h"
+#include "algorithms/core/timer.h"
+
+namespace castbench::segment {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using PointWithNormal = std::pair<Kernel::Point_3, Kernel::Vector_3>;
+using PwnVector = std::vector<PointWithNormal>;
+using PointMap = CGAL::First_of_pair_property_map<PointWithNormal>;
+using NormalMap = CGAL::Second_of_pair_property_map<PointWithNormal>;
+namespace PS = CGAL::Shape_detection::Point_set;
+using NeighborQuery = PS::K_neighbor_query<Kernel, PwnVector, PointMap>;
+using PlaneRegion = PS::Least_squares_plane_fit_region<Kernel, PwnVector, PointMap, NormalMap>;
+using PlaneSorting =
+    PS::Least_squares_plane_fit_sorting<Kernel, PwnVector, NeighborQuery, PointMap>;
+using CylinderRegion =
+    PS::Least_squares_cylinder_fit_region<Kernel, PwnVector, PointMap, NormalMap>;
+using CylinderSorting =
+    PS::Least_squares_cylinder_fit_sorting<Kernel, PwnVector, NeighborQuery, PointMap, NormalMap>;
+
+// The cylinder region shuffles its points with std::rand: one run at a time, reseeded.
+std::mutex& RandMutex() {
+  static std::mutex m;
+  return m;
+}
+
+PwnVector ToCgal(const WorkingSet& w, const std::vector<int>& idx, const Vec3& c) {
+  PwnVector pts;
+  pts.reserve(idx.size());
+  for (int i : idx) {
+    const Vec3 q = w.points[i] - c;
+    const Vec3& v = w.normals[i];
+    pts.emplace_back(Kernel::Point_3(q.x(), q.y(), q.z()), Kernel::Vector_3(v.x(), v.y(), v.z()));
+  }
+  return pts;
+}
+
+}  // namespace
+
+Result CgalRegionGrowing::Segment(const Points3& P, const Normals3* N,
+                                  const Options& options) const {
+  Result result;
+  Stopwatch watch;
+  WorkingSet w;
+  if (!Prepare(P, N, options, &w, &result)) {
+    result.summary.seconds = watch.Seconds();
+    return result;
+  }
+  Vec3 c = Vec3::Zero();
+  for (const auto& p : w.points) c += p;
+  c /= static_cast<double>(w.points.size());
+  const std::size_t k = static_cast<std::size_t>(w.k);
+  std::vector<Proposal> proposals;
+  std::vector<int> all;
+  for (std::size_t i = 0; i < w.points.size(); ++i)
+    if (w.normals[i].squaredNorm() > 0) all.push_back(static_cast<int>(i));
+  std::vector<char> taken(w.points.size(), 0);
+  {
+    // Cylinders on every point with a normal.
+    const PwnVector pts = ToCgal(w, all, c);
+    if (pts.size() >= w.min_points) {
+      const std::lock_guard<std::mutex> lock(RandMutex());
+      std::srand(
+          static_cast<unsigned>(DeriveSeed(options.seed, "cgal_region_growing") & 0x7fffffff));
+      NeighborQuery nq(pts, k);
+      CylinderRegion region(pts, w.epsilon, options.normal_angle_deg, w.min_points,
+                            options.min_radius, options.max_radius);
+      CylinderSorting sorting(pts, nq);
+      sorting.sort();
+      CGAL::Shape_detection::Region_growing<PwnVector, NeighborQuery, CylinderRegion,
+                                            typename CylinderSorting::Seed_map>
+          rg(pts, nq, region, sorting.seed_map());
+      std::vector<std::vector<std::size_t>> regions;
+      rg.detect(std::back_inserter(regions));
+      for (const auto& reg : regions) {
+        Proposal p;
+        p.type = PrimitiveType::kCylinder;
+        for (std::size_t i : reg) {
+          p.indices.push_back(all[i]);
+          taken[all[i]] = 1;
+        }
+        std::sort(p.indices.begin(), p.indices.end());
+        proposals.push_back(std::move(p));
+      }
+    }
+  }
+  {
+    // Planes on what is left.
+    std::vector<int> rest;
+    for (int i : all)
+      if (!taken[i]) rest.push_back(i);
+    const PwnVector pts = ToCgal(w, rest, c);
+    if (pts.size() >= w.min_points) {
+      NeighborQuery nq(pts, k);
+      PlaneRegion region(pts, w.epsilon, options.normal_angle_deg, w.min_points);
+      PlaneSorting sorting(pts, nq);
+      sorting.sort();
+      CGAL::Shape_detection::Region_growing<PwnVector, NeighborQuery, PlaneRegion,
+                                            typename PlaneSorting::Seed_map>
+          rg(pts, nq, region, sorting.seed_map());
+      std::vector<std::vector<std::size_t>> regions;
+      rg.detect(std::back_inserter(regions));
+      for (const auto& reg : regions) {
+        Proposal p;
+        p.type = PrimitiveType::kPlane;
+        for (std::size_t i : reg) p.indices.push_back(rest[i]);
+        std::sort(p.indices.begin(), p.indices.end());
+        proposals.push_back(std::move(p));
+      }
+    }
+  }
+  Complete(P, w, proposals, options, &result);
+  result.summary.seconds = watch.Seconds();
+  return result;
+}
+
+}  // namespace castbench::segment

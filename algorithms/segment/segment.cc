@@ -1,0 +1,406 @@
+#include "algorithms/segment/segment.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "algorithms/core/rng.h"
+#include "algorithms/cylinder/robust_least_squares.h"
+#include "algorithms/normals/normals.h"
+#include "algorithms/plane/least_squares.h"
+#include "algorithms/spatial/grid.h"
+#include "algorithms/spatial/parallel.h"
+
+namespace castbench::segment {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// k nearest neighbours (itself excluded) of every working point, by fixed-radius boxes on
+// the spatial grid, widened until k are found within the box's inscribed sphere.
+void BuildNeighbours(WorkingSet* w, int k, int threads) {
+  const std::size_t n = w->points.size();
+  w->k = k;
+  w->nbr.assign(n * static_cast<std::size_t>(k), -1);
+  const double r0 = 2.5 * std::max(w->spacing, 1e-9);
+  const spatial::Grid grid(w->points, r0);
+  spatial::ParallelFor(n, threads, [&](std::size_t lo, std::size_t hi) {
+    std::vector<std::pair<double, int>> buf;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Vec3& q = w->points[i];
+      for (double r = r0;; r *= 2) {
+        buf.clear();
+        const double r2 = r * r;
+        grid.ForEachInBox(q, r, [&](int j) {
+          const double d2 = (w->points[j] - q).squaredNorm();
+          if (j != static_cast<int>(i) && d2 <= r2) buf.emplace_back(d2, j);
+          return true;
+        });
+        if (static_cast<int>(buf.size()) >= k || r > 64 * r0 || buf.size() + 1 >= n) break;
+      }
+      const int m = std::min(k, static_cast<int>(buf.size()));
+      std::partial_sort(buf.begin(), buf.begin() + m, buf.end());
+      for (int j = 0; j < m; ++j) w->nbr[i * k + j] = buf[j].second;
+    }
+  });
+}
+
+// Local PCA over each point and its neighbours: curvature (surface variation) and, over a
+// strided sample, the noise sigma from the smallest eigenvalue (corrected for the 3 degrees
+// of freedom the local plane absorbs).
+void LocalPca(WorkingSet* w, bool need_curvature, int threads) {
+  const std::size_t n = w->points.size();
+  const int k = w->k;
+  if (need_curvature) w->curvature.assign(n, 0.0);
+  const std::size_t stride = std::max<std::size_t>(1, n / 4000);
+  std::vector<double> sigma((n + stride - 1) / stride, -1.0);
+  spatial::ParallelFor(n, threads, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      const bool sampled = i % stride == 0;
+      if (!need_curvature && !sampled) continue;
+      Vec3 m = w->points[i];
+      int cnt = 1;
+      for (int j = 0; j < k; ++j) {
+        const int q = w->nbr[i * k + j];
+        if (q < 0) break;
+        m += w->points[q];
+        ++cnt;
+      }
+      if (cnt < 4) continue;
+      m /= cnt;
+      Eigen::Matrix3d C = (w->points[i] - m) * (w->points[i] - m).transpose();
+      for (int j = 0; j < k; ++j) {
+        const int q = w->nbr[i * k + j];
+        if (q < 0) break;
+        C += (w->points[q] - m) * (w->points[q] - m).transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(C, Eigen::EigenvaluesOnly);
+      const Vec3 ev = es.eigenvalues().cwiseMax(0.0);
+      if (!(ev.sum() > 0)) continue;
+      if (need_curvature) w->curvature[i] = ev(0) / ev.sum();
+      if (sampled) sigma[i / stride] = std::sqrt(ev(0) / (cnt - 3));
+    }
+  });
+  std::vector<double> s;
+  for (double v : sigma)
+    if (v >= 0) s.push_back(v);
+  if (s.empty()) {
+    w->noise = 0;
+    return;
+  }
+  std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(s.size() / 2), s.end());
+  w->noise = s[s.size() / 2];
+}
+
+double RegionRms(const Region& r, const Points3& P, const std::vector<int>& idx) {
+  if (idx.empty()) return 0;
+  double s = 0;
+  for (int i : idx) {
+    const double d = Distance(r, P[i]);
+    s += d * d;
+  }
+  return std::sqrt(s / static_cast<double>(idx.size()));
+}
+
+bool InnerFromNormals(const cylinder::Cylinder& c, const Points3& P, const Normals3& N,
+                      const std::vector<int>& idx) {
+  long long toward = 0, away = 0;
+  for (int i : idx) {
+    const Vec3 d = P[i] - c.point;
+    const Vec3 radial = d - d.dot(c.axis) * c.axis;
+    const double s = N[i].dot(radial);
+    if (s < 0) ++toward;
+    if (s > 0) ++away;
+  }
+  return toward > away;
+}
+
+}  // namespace
+
+std::string_view ToString(PrimitiveType t) {
+  return t == PrimitiveType::kPlane ? "plane" : "cylinder";
+}
+
+bool Options::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (max_working_points < 100) return fail("max_working_points must be >= 100");
+  if (normals_k < 3 || normals_k > 128) return fail("normals_k must be in [3, 128]");
+  if (viewpoint && !viewpoint->allFinite()) return fail("viewpoint must be finite");
+  if (!std::isfinite(epsilon) || epsilon < 0) return fail("epsilon must be finite and >= 0");
+  if (!(normal_angle_deg > 0 && normal_angle_deg < 90))
+    return fail("normal_angle_deg must be in (0, 90)");
+  if (min_points < 6) return fail("min_points must be >= 6");
+  if (!(min_radius > 0 && max_radius > min_radius && std::isfinite(max_radius)))
+    return fail("need 0 < min_radius < max_radius (finite)");
+  if (threads < 0) return fail("threads must be >= 0");
+  return true;
+}
+
+double Distance(const Region& r, const Vec3& x) {
+  if (r.type == PrimitiveType::kPlane) return std::fabs(r.plane.SignedDistance(x));
+  return std::fabs(cylinder::Residual(r.cylinder, x));
+}
+
+Vec3 SurfaceNormal(const Region& r, const Vec3& x) {
+  if (r.type == PrimitiveType::kPlane) return r.plane.normal;
+  const Vec3 d = x - r.cylinder.point;
+  const Vec3 radial = d - d.dot(r.cylinder.axis) * r.cylinder.axis;
+  const double n = radial.norm();
+  return n > 0 ? Vec3(radial / n) : Vec3(r.cylinder.axis.unitOrthogonal());
+}
+
+double ArcDegrees(const cylinder::Cylinder& c, const Points3& points, const std::vector<int>& idx) {
+  if (idx.empty()) return 0;
+  const Vec3 u = c.axis.unitOrthogonal(), v = c.axis.cross(u);
+  std::vector<char> bin(360, 0);
+  for (int i : idx) {
+    const Vec3 d = points[i] - c.point;
+    double a = std::atan2(d.dot(v), d.dot(u)) * 180 / kPi;
+    if (a < 0) a += 360;
+    bin[std::min(359, static_cast<int>(a))] = 1;
+  }
+  int gap = 0, run = 0;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int b = 0; b < 360; ++b) {
+      run = bin[b] ? 0 : run + 1;
+      gap = std::max(gap, std::min(run, 360));
+    }
+  return 360.0 - gap;
+}
+
+bool FitPrimitive(const Points3& points, const Normals3* normals, const std::vector<int>& idx,
+                  PrimitiveType type, const Options& options, Region* out) {
+  if (idx.size() < 6) return false;
+  Region r;
+  r.type = type;
+  if (type == PrimitiveType::kPlane) {
+    const plane::Result p = plane::FitLeastSquaresPlane(points, &idx);
+    if (!IsUsable(p.summary.termination)) return false;
+    r.plane = p.plane;
+  } else {
+    Points3 sub;
+    sub.reserve(idx.size());
+    for (int i : idx) sub.push_back(points[i]);
+    cylinder::Options co;
+    co.seed = DeriveSeed(options.seed, "segment_cylinder", idx.front());
+    co.min_radius = options.min_radius;
+    co.max_radius = options.max_radius;
+    const cylinder::Result c = cylinder::RobustLeastSquares().Fit(sub, nullptr, co);
+    if (!IsUsable(c.summary.termination)) return false;
+    if (!(c.cylinder.radius >= options.min_radius && c.cylinder.radius <= options.max_radius))
+      return false;
+    r.cylinder = c.cylinder;
+    if (normals != nullptr) r.inner = InnerFromNormals(r.cylinder, points, *normals, idx);
+    r.arc_deg = ArcDegrees(r.cylinder, points, idx);
+  }
+  r.rms = RegionRms(r, points, idx);
+  if (!std::isfinite(r.rms)) return false;
+  *out = std::move(r);
+  return true;
+}
+
+bool FitBest(const Points3& points, const Normals3* normals, const std::vector<int>& idx,
+             double noise, const Options& options, Region* out) {
+  Region p, c;
+  const bool has_p = FitPrimitive(points, normals, idx, PrimitiveType::kPlane, options, &p);
+  const double tol = 1.5 * noise;
+  if (has_p && p.rms <= tol) {
+    *out = std::move(p);
+    return true;
+  }
+  const bool has_c = FitPrimitive(points, normals, idx, PrimitiveType::kCylinder, options, &c);
+  // A cylinder fits any plane's noise slightly better (two more parameters): it must cut the
+  // plane's RMS by a tenth, which a real curvature does by far (the sagitta dominates).
+  if (has_c && (!has_p || c.rms < 0.9 * p.rms)) {
+    *out = std::move(c);
+    return true;
+  }
+  if (has_p) {
+    *out = std::move(p);
+    return true;
+  }
+  return false;
+}
+
+bool Prepare(const Points3& P, const Normals3* N, const Options& options, WorkingSet* w,
+             Result* failed) {
+  std::string why;
+  failed->summary.input_points = P.size();
+  if (!options.IsValid(&why)) {
+    failed->summary.termination = Termination::kInvalidInput;
+    failed->summary.message = "options: " + why;
+    return false;
+  }
+  if (N != nullptr && N->size() != P.size()) {
+    failed->summary.termination = Termination::kInvalidInput;
+    failed->summary.message = "normals: one per point expected";
+    return false;
+  }
+  if (!AllFinite(P) || (N != nullptr && !AllFinite(*N))) {
+    failed->summary.termination = Termination::kInvalidInput;
+    failed->summary.message = "non-finite point or normal";
+    return false;
+  }
+  failed->labels.assign(P.size(), -1);
+  if (P.size() < options.min_points) {
+    failed->summary.termination = Termination::kDegenerate;
+    failed->summary.message =
+        "fewer points than min_points (" + std::to_string(options.min_points) + ")";
+    return false;
+  }
+  // Subsample: a seeded partial Fisher-Yates draw, then sorted (input order kept).
+  const std::size_t n = P.size();
+  std::vector<int> src(n);
+  std::iota(src.begin(), src.end(), 0);
+  if (n > options.max_working_points) {
+    Rng rng(DeriveSeed(options.seed, "segment_subsample"));
+    for (std::size_t i = 0; i < options.max_working_points; ++i) {
+      const std::size_t j = i + static_cast<std::size_t>(rng.Below(n - i));
+      std::swap(src[i], src[j]);
+    }
+    src.resize(options.max_working_points);
+    std::sort(src.begin(), src.end());
+  }
+  w->source = src;
+  w->points.clear();
+  w->points.reserve(src.size());
+  for (int i : src) w->points.push_back(P[i]);
+  w->spacing = spatial::EstimateSpacing(w->points);
+  // A line or a point has no surface to segment: the spread across the principal axis.
+  {
+    Vec3 m = Vec3::Zero();
+    for (const auto& p : w->points) m += p;
+    m /= static_cast<double>(w->points.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (const auto& p : w->points) C += (p - m) * (p - m).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(C, Eigen::EigenvaluesOnly);
+    const Vec3 ev = es.eigenvalues().cwiseMax(0.0);
+    if (!(w->spacing > 0) || !(ev(1) > 1e-12 * ev(2)) ||
+        std::sqrt(ev(1) / static_cast<double>(w->points.size())) < w->spacing) {
+      failed->summary.termination = Termination::kDegenerate;
+      failed->summary.message = "the points span no surface (a point or a line)";
+      return false;
+    }
+  }
+  const int k = std::min<int>(options.normals_k, static_cast<int>(w->points.size()) - 1);
+  BuildNeighbours(w, k, options.threads);
+  if (N != nullptr) {
+    w->normals.clear();
+    w->normals.reserve(src.size());
+    for (int i : src) w->normals.push_back((*N)[i]);
+    LocalPca(w, true, options.threads);
+  } else {
+    normals::Options no;
+    no.k = options.normals_k;
+    no.viewpoint = options.viewpoint;
+    normals::Estimate e = normals::EstimateNormals(w->points, no);
+    w->normals = std::move(e.normals);
+    w->curvature = std::move(e.curvature);
+    LocalPca(w, false, options.threads);
+  }
+  // A floor for noise-free data: the fitters' own precision, far below any real noise.
+  w->noise = std::max(w->noise, 1e-4 * w->spacing);
+  // A given tolerance stands for 4 sigmas of the noise (it replaces the estimate, which thin
+  // walls sampled more coarsely than their thickness inflate).
+  if (options.epsilon > 0) w->noise = options.epsilon / 4;
+  w->epsilon = options.epsilon > 0 ? options.epsilon : 4.0 * w->noise;
+  w->min_points = std::max<std::size_t>(
+      6, static_cast<std::size_t>(std::ceil(static_cast<double>(options.min_points) *
+                                            static_cast<double>(w->points.size()) /
+                                            static_cast<double>(n))));
+  return true;
+}
+
+void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>& proposals,
+              const Options& options, Result* result) {
+  Summary& s = result->summary;
+  s.input_points = P.size();
+  s.working_points = w.points.size();
+  s.spacing = w.spacing;
+  s.noise = w.noise;
+  s.epsilon = w.epsilon;
+  s.proposals = proposals.size();
+  // Refit each proposal on the working set.
+  std::vector<Region> cand;
+  std::vector<int> wlabel(w.points.size(), -1);
+  for (const Proposal& prop : proposals) {
+    if (prop.indices.size() < std::max<std::size_t>(6, w.min_points / 2)) continue;
+    Region r;
+    const bool ok = prop.type
+                        ? FitPrimitive(w.points, &w.normals, prop.indices, *prop.type, options, &r)
+                        : FitBest(w.points, &w.normals, prop.indices, w.noise, options, &r);
+    if (!ok) continue;
+    const int id = static_cast<int>(cand.size());
+    for (int i : prop.indices)
+      if (wlabel[i] < 0) wlabel[i] = id;
+    cand.push_back(std::move(r));
+  }
+  // Label every input point from its working neighbours' regions.
+  std::vector<int> label(P.size(), -1);
+  if (!cand.empty()) {
+    const double r = 2.0 * w.spacing;
+    const double r2 = r * r;
+    const spatial::Grid grid(w.points, r);
+    spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
+      std::vector<int> seen;
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3& q = P[i];
+        seen.clear();
+        int best = -1;
+        double best_d = w.epsilon;
+        grid.ForEachInBox(q, r, [&](int j) {
+          const int l = wlabel[j];
+          if (l < 0 || (w.points[j] - q).squaredNorm() > r2) return true;
+          if (std::find(seen.begin(), seen.end(), l) != seen.end()) return true;
+          seen.push_back(l);
+          const double d = Distance(cand[l], q);
+          if (d <= best_d) {
+            best_d = d;
+            best = l;
+          }
+          return true;
+        });
+        label[i] = best;
+      }
+    });
+  }
+  std::vector<std::vector<int>> members(cand.size());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (label[i] >= 0) members[label[i]].push_back(static_cast<int>(i));
+  // Working members per region (for the kind, from the working normals).
+  std::vector<std::vector<int>> wmembers(cand.size());
+  for (std::size_t j = 0; j < w.points.size(); ++j)
+    if (wlabel[j] >= 0) wmembers[wlabel[j]].push_back(static_cast<int>(j));
+  // Refit on all points; drop small regions.
+  std::vector<Region> out;
+  for (std::size_t c = 0; c < cand.size(); ++c) {
+    if (members[c].size() < options.min_points) continue;
+    Region r;
+    if (!FitPrimitive(P, nullptr, members[c], cand[c].type, options, &r)) continue;
+    if (r.type == PrimitiveType::kCylinder)
+      r.inner = InnerFromNormals(r.cylinder, w.points, w.normals, wmembers[c]);
+    r.indices = std::move(members[c]);
+    out.push_back(std::move(r));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Region& a, const Region& b) {
+    return a.indices.size() > b.indices.size();
+  });
+  result->labels.assign(P.size(), -1);
+  s.labelled_points = 0;
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    for (int i : out[c].indices) result->labels[i] = static_cast<int>(c);
+    s.labelled_points += out[c].indices.size();
+  }
+  result->regions = std::move(out);
+  s.termination = Termination::kFeasible;
+  if (result->regions.empty()) s.message = "no region of at least min_points points";
+}
+
+}  // namespace castbench::segment

@@ -1,0 +1,291 @@
+// The segmentation family: conformance over every registered method (two planes at an angle,
+// a cylinder standing on a plane, a single plane, a line, a handful of points, NaN,
+// determinism), the scoring, and the Fit4CAD reader with a couple of its clouds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include "algorithms/core/rng.h"
+#include "algorithms/segment/segment.h"
+#include "benchmarks/segmentation_accuracy.h"
+#include "datasets/fit4cad.h"
+#include "tests/test_util.h"
+
+namespace castbench::segment {
+namespace {
+
+using bench::LabelledCloud;
+using bench::TruthPrimitive;
+constexpr double kPi = std::numbers::pi;
+
+// A scan-like sampling: a jittered grid of `step` on each face, Gaussian noise along the
+// face's normal. Labels are the face ids.
+void AddRect(LabelledCloud* c, int id, const Vec3& origin, const Vec3& u, const Vec3& v, double lu,
+             double lv, double step, double sigma, Rng* rng) {
+  const Vec3 n = u.cross(v).normalized();
+  for (double a = 0; a < lu; a += step)
+    for (double b = 0; b < lv; b += step) {
+      const double ja = rng->Uniform(-0.3, 0.3) * step, jb = rng->Uniform(-0.3, 0.3) * step;
+      c->points.push_back(origin + (a + ja) * u + (b + jb) * v + rng->Normal(0, sigma) * n);
+      c->labels.push_back(id);
+    }
+  TruthPrimitive t;
+  t.id = id;
+  t.point = origin;
+  t.normal = n;
+  c->truth.push_back(t);
+}
+
+// Two 60 x 40 mm planes meeting along an edge at a dihedral angle of `deg`.
+LabelledCloud TwoPlanes(double deg, double sigma, std::uint64_t seed) {
+  Rng rng(seed);
+  LabelledCloud c;
+  const double t = deg * kPi / 180;
+  AddRect(&c, 0, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 60, 40, 0.4, sigma, &rng);
+  AddRect(&c, 1, Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(-std::cos(t), 0, std::sin(t)), 40, 60, 0.4,
+          sigma, &rng);
+  return c;
+}
+
+// A cylinder r = 20 standing on a 100 x 100 plane (the plane outside its footprint), the
+// half facing +x seen.
+LabelledCloud CylinderOnPlane(double sigma, std::uint64_t seed) {
+  Rng rng(seed);
+  LabelledCloud c;
+  const double r = 20, step = 0.4;
+  for (double x = -50; x < 50; x += step)
+    for (double y = -50; y < 50; y += step) {
+      if (x * x + y * y < r * r) continue;
+      c.points.emplace_back(x + rng.Uniform(-0.1, 0.1), y + rng.Uniform(-0.1, 0.1),
+                            rng.Normal(0, sigma));
+      c.labels.push_back(0);
+    }
+  TruthPrimitive plane;
+  plane.id = 0;
+  plane.normal = Vec3::UnitZ();
+  c.truth.push_back(plane);
+  for (double phi = -kPi / 2; phi < kPi / 2; phi += step / r)
+    for (double z = step; z < 50; z += step) {
+      const double rr = r + rng.Normal(0, sigma);
+      c.points.emplace_back(rr * std::cos(phi), rr * std::sin(phi), z + rng.Uniform(-0.1, 0.1));
+      c.labels.push_back(1);
+    }
+  TruthPrimitive cyl;
+  cyl.id = 1;
+  cyl.cylinder = true;
+  cyl.axis = Vec3::UnitZ();
+  cyl.radius = r;
+  c.truth.push_back(cyl);
+  return c;
+}
+
+Options TestOptions() {
+  Options o;
+  o.seed = 3;
+  o.viewpoint = Vec3(200, 30, 300);
+  return o;
+}
+
+bool AllFiniteRegions(const Result& r) {
+  // Labels and region indices agree, every region is a real primitive.
+  for (std::size_t g = 0; g < r.regions.size(); ++g)
+    for (int i : r.regions[g].indices)
+      if (r.labels.at(i) != static_cast<int>(g)) return false;
+  for (const auto& g : r.regions) {
+    if (!g.plane.point.allFinite() || !g.plane.normal.allFinite() ||
+        !g.cylinder.point.allFinite() || !g.cylinder.axis.allFinite() ||
+        !std::isfinite(g.cylinder.radius) || !std::isfinite(g.rms) || !std::isfinite(g.arc_deg))
+      return false;
+  }
+  return true;
+}
+
+class SegmentConformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  const Segmenter& method() const { return Segmenters().Get(GetParam()); }
+};
+
+TEST_P(SegmentConformance, TwoPlanesAtAnAngle) {
+  for (double deg : {90.0, 135.0}) {
+    const LabelledCloud c = TwoPlanes(deg, 0.02, 5);
+    const Result r = method().Segment(c.points, nullptr, TestOptions());
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    ASSERT_TRUE(AllFiniteRegions(r));
+    const auto s = bench::ScoreSegmentation(c, r, 1000, false);
+    EXPECT_EQ(s.true_surfaces, 2);
+    EXPECT_EQ(s.recovered, 2) << GetParam() << " dihedral " << deg << ": iou_min " << s.iou_min;
+    EXPECT_EQ(s.spurious, 0) << GetParam() << " dihedral " << deg;
+    EXPECT_EQ(s.type_errors, 0);
+    // 15,000 points with sigma 0.02 over 60 x 40 mm: the normal is good to ~1e-3 degrees.
+    EXPECT_LT(s.plane_deg_max, 0.01) << GetParam();
+  }
+}
+
+// Methods that do not recover a cylinder as one region, and why (measured, see the report).
+const char* KnownCylinderWeakness(const std::string& method) {
+  if (method == "cgal_region_growing")
+    return "CGAL 5.5's Least_squares_cylinder_fit_region refits the cylinder per BFS layer "
+           "from the first few points and stops growing after 13-40 degree strips";
+  return nullptr;
+}
+
+TEST_P(SegmentConformance, CylinderOnAPlane) {
+  const LabelledCloud c = CylinderOnPlane(0.02, 7);
+  const Result r = method().Segment(c.points, nullptr, TestOptions());
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  ASSERT_TRUE(AllFiniteRegions(r));
+  const auto s = bench::ScoreSegmentation(c, r, 1000, false);
+  if (const char* why = KnownCylinderWeakness(GetParam())) {
+    GTEST_SKIP() << GetParam() << ": recovered " << s.recovered << "/2, iou_min " << s.iou_min
+                 << ", spurious " << s.spurious << ": " << why;
+  }
+  EXPECT_EQ(s.recovered, 2) << GetParam() << ": iou_min " << s.iou_min;
+  EXPECT_EQ(s.spurious, 0) << GetParam();
+  EXPECT_EQ(s.type_errors, 0) << GetParam();
+  EXPECT_LT(s.cyl_radius_max, 0.01) << GetParam();
+  EXPECT_LT(s.cyl_deg_max, 0.05) << GetParam();
+  for (const auto& g : r.regions)
+    if (g.type == PrimitiveType::kCylinder) {
+      EXPECT_FALSE(g.inner) << GetParam();  // normals toward the viewpoint: outward
+      EXPECT_NEAR(g.arc_deg, 180, 3) << GetParam();
+    }
+}
+
+TEST_P(SegmentConformance, SinglePlaneIsOneRegion) {
+  Rng rng(9);
+  LabelledCloud c;
+  AddRect(&c, 0, Vec3(5, 5, 100), Vec3(1, 0, 0), Vec3(0, 0.8, 0.6), 50, 50, 0.5, 0.02, &rng);
+  const Result r = method().Segment(c.points, nullptr, TestOptions());
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  ASSERT_EQ(r.regions.size(), 1u) << GetParam();
+  EXPECT_EQ(r.regions[0].type, PrimitiveType::kPlane);
+  EXPECT_GT(r.regions[0].indices.size(), c.points.size() * 99 / 100);
+}
+
+TEST_P(SegmentConformance, DegenerateInputIsReported) {
+  Options o = TestOptions();
+  // A line.
+  Points3 line;
+  for (int i = 0; i < 2000; ++i) line.emplace_back(0.1 * i, 0.05 * i, 3.0);
+  Result r = method().Segment(line, nullptr, o);
+  EXPECT_EQ(r.summary.termination, Termination::kDegenerate) << GetParam();
+  EXPECT_TRUE(r.regions.empty());
+  // A handful of points.
+  Points3 few = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0.1), Vec3(2, 0, 1)};
+  r = method().Segment(few, nullptr, o);
+  EXPECT_EQ(r.summary.termination, Termination::kDegenerate) << GetParam();
+  EXPECT_TRUE(r.regions.empty());
+  r = method().Segment({}, nullptr, o);
+  EXPECT_FALSE(IsUsable(r.summary.termination));
+  // NaN.
+  LabelledCloud c = TwoPlanes(90, 0.02, 1);
+  c.points[17].y() = std::nan("");
+  r = method().Segment(c.points, nullptr, o);
+  EXPECT_EQ(r.summary.termination, Termination::kInvalidInput) << GetParam();
+  EXPECT_TRUE(r.regions.empty());
+  // Bad options.
+  o.normal_angle_deg = 95;
+  r = method().Segment(TwoPlanes(90, 0.02, 1).points, nullptr, o);
+  EXPECT_EQ(r.summary.termination, Termination::kInvalidInput);
+}
+
+TEST_P(SegmentConformance, Deterministic) {
+  const LabelledCloud c = CylinderOnPlane(0.03, 11);
+  const Result a = method().Segment(c.points, nullptr, TestOptions());
+  const Result b = method().Segment(c.points, nullptr, TestOptions());
+  ASSERT_EQ(a.regions.size(), b.regions.size());
+  EXPECT_EQ(a.labels, b.labels);
+  for (std::size_t i = 0; i < a.regions.size(); ++i) EXPECT_EQ(a.regions[i].rms, b.regions[i].rms);
+}
+
+TEST_P(SegmentConformance, SubsampledLargeInputLabelsEveryPoint) {
+  // More points than the working set: the completion labels the points not in it too.
+  const LabelledCloud c = TwoPlanes(90, 0.02, 13);
+  Options o = TestOptions();
+  o.max_working_points = 5000;
+  const Result r = method().Segment(c.points, nullptr, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  EXPECT_EQ(r.summary.working_points, 5000u);
+  const auto s = bench::ScoreSegmentation(c, r, 1000, false);
+  EXPECT_EQ(s.recovered, 2) << GetParam() << ": iou_min " << s.iou_min;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSegmenters, SegmentConformance,
+                         ::testing::ValuesIn(Segmenters().Names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(SegmentRegistry, DefaultIsRegistered) { EXPECT_TRUE(Segmenters().Contains(kDefaultMethod)); }
+
+TEST(SegmentScore, AdjustedRandIndex) {
+  EXPECT_DOUBLE_EQ(bench::AdjustedRandIndex({0, 0, 1, 1}, {5, 5, 7, 7}), 1.0);
+  // By hand: index 2, expected 36 / 15, maximum 6: (2 - 2.4) / (6 - 2.4) = -1/9.
+  EXPECT_NEAR(bench::AdjustedRandIndex({0, 0, 0, 1, 1, 1}, {0, 1, 0, 1, 0, 1}), -1.0 / 9, 1e-12);
+}
+
+TEST(SegmentArc, ArcOfHalfACylinder) {
+  cylinder::Cylinder c{Vec3::Zero(), Vec3::UnitZ(), 10};
+  Points3 p;
+  std::vector<int> idx;
+  for (int i = 0; i <= 180; ++i) {
+    const double a = i * kPi / 180 - kPi / 2;
+    p.emplace_back(10 * std::cos(a), 10 * std::sin(a), 0);
+    idx.push_back(i);
+  }
+  EXPECT_NEAR(ArcDegrees(c, p, idx), 181, 1.01);
+}
+
+TEST(Fit4Cad, ReadsAndDerivesThePrimitives) {
+  const std::string dir = testing::DataDir() + "/fit4cad/training";
+  const datasets::Fit4CadCloud c = datasets::ReadFit4Cad(dir, "PC13");
+  ASSERT_GT(c.points.size(), 100u);
+  // README: Primitive4 is x^2 + (z - 114.3)^2 = 81, radius 9 about y.
+  const auto& p4 = c.primitives.at(3);
+  EXPECT_EQ(p4.id, 4);
+  EXPECT_EQ(p4.type, "Cylinder");
+  EXPECT_NEAR(p4.radius, 9, 1e-3);
+  EXPECT_NEAR(std::fabs(p4.axis.y()), 1, 1e-9);
+  EXPECT_NEAR(p4.point.z(), 114.3, 1e-9);
+  for (int i : p4.indices) {
+    const Vec3& q = c.points[i];
+    EXPECT_NEAR(std::hypot(q.x() - p4.point.x(), q.z() - p4.point.z()), 9, 0.05);
+  }
+  for (int l : c.label) EXPECT_GE(l, 0);  // every point on a primitive
+  EXPECT_THROW(datasets::ReadFit4Cad(dir, "PC_missing"), datasets::FormatError);
+  EXPECT_GE(datasets::ListFit4Cad(dir).size(), 20u);
+}
+
+TEST(Fit4Cad, DefaultMethodOnTwoClouds) {
+  const std::string dir = testing::DataDir() + "/fit4cad/training";
+  // PC1 (15,024 points, 9 primitives): the target, >= 90 % recall and precision.
+  {
+    const LabelledCloud c = bench::ReadFit4Cad(dir, "PC1");
+    const Result r =
+        Segmenters().Get(kDefaultMethod).Segment(c.points, nullptr, bench::Fit4CadOptions(c));
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    const bench::Fit4CadScore s = bench::ScoreFit4Cad(c, r);
+    EXPECT_GE(s.recall, 0.9) << "PC1: " << s.recovered << "/" << s.truth;
+    EXPECT_GE(s.precision, 0.9) << "PC1: " << s.real << "/" << s.reported;
+  }
+  // PC13, a 1 mm thick strip sampled at ~1 mm: a known miss of the target (2/5 recovered:
+  // the y = -1 face comes out in three pieces that the merge does not join). Checked here:
+  // the two faces 1 mm apart are not confused (the y = 0 face is one exact region).
+  {
+    const LabelledCloud c = bench::ReadFit4Cad(dir, "PC13");
+    const Result r =
+        Segmenters().Get(kDefaultMethod).Segment(c.points, nullptr, bench::Fit4CadOptions(c));
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    ASSERT_FALSE(r.regions.empty());
+    EXPECT_EQ(r.regions[0].type, PrimitiveType::kPlane);
+    EXPECT_NEAR(std::fabs(r.regions[0].plane.normal.y()), 1, 1e-6);
+    EXPECT_NEAR(r.regions[0].plane.point.y(), 0, 1e-6);
+    EXPECT_EQ(r.regions[0].indices.size(), 2096u);  // Primitive2: y = 0
+    const bench::Fit4CadScore s = bench::ScoreFit4Cad(c, r);
+    std::cout << "PC13: recall " << s.recovered << "/" << s.truth << ", precision " << s.real << "/"
+              << s.reported << "\n";
+  }
+}
+
+}  // namespace
+}  // namespace castbench::segment
