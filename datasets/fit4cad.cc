@@ -104,10 +104,28 @@ Fit4CadCloud ReadFit4Cad(const std::string& dir, const std::string& name) {
   }
   const std::string ef = dir + "/" + name + "_implicit.txt";
   {
-    const auto lines = Lines(ReadFileText(ef));
+    // Statements may span lines (a torus's long coefficient list): joined until the
+    // brackets balance.
+    const auto raw = Lines(ReadFileText(ef));
+    std::vector<std::string> lines;
+    std::vector<long> starts;
+    std::string stmt;
+    long depth = 0;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (stmt.empty() && raw[i].find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (stmt.empty()) starts.push_back(static_cast<long>(i + 1));
+      stmt += raw[i] + " ";
+      depth += std::count(raw[i].begin(), raw[i].end(), '[') -
+               std::count(raw[i].begin(), raw[i].end(), ']');
+      if (depth <= 0) {
+        lines.push_back(stmt);
+        stmt.clear();
+        depth = 0;
+      }
+    }
+    if (!stmt.empty()) throw FormatError(ef, starts.back(), "unbalanced brackets");
     for (std::size_t i = 0; i < lines.size(); ++i) {
-      if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
-      const long ln = static_cast<long>(i + 1);
+      const long ln = starts[i];
       int k = 0;
       std::string body;
       if (!PrimitiveLine(lines[i], &k, &body))
