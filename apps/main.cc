@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   cli::AddCalibrateCameraVerbs(app);
   cli::AddCalibrateHandEyeVerb(app);
   cli::AddMergeVerb(app);
+  cli::AddDetectFeaturesVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,6 +9,7 @@
 #include "algorithms/holes/holes.h"
 #include "algorithms/normals/normals.h"
 #include "algorithms/plane/fitter.h"
+#include "algorithms/segment/segment.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
 #include "datasets/catalogue.h"
@@ -40,6 +41,7 @@ void AddListVerb(CLI::App& app) {
                                  FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
                                  FamilyJson(filter::Filters()), FamilyJson(normals::Estimators()),
                                  FamilyJson(boundary::Detectors()), FamilyJson(holes::Pipelines()),
+                                 FamilyJson(segment::Segmenters()),
                                  FamilyJson(calibration::CameraCalibrators()),
                                  FamilyJson(handeye::Solvers())});
     Json datasets = Json::array();

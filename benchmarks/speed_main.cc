@@ -10,6 +10,7 @@ void RegisterHolesBenchmarks();
 void RegisterNormalsBenchmarks();
 void RegisterCalibrationBenchmarks();
 void RegisterHandEyeBenchmarks();
+void RegisterSegmentBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   castbench::bench::RegisterNormalsBenchmarks();
   castbench::bench::RegisterCalibrationBenchmarks();
   castbench::bench::RegisterHandEyeBenchmarks();
+  castbench::bench::RegisterSegmentBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
