@@ -43,6 +43,10 @@ const char* kSuites =
 
 void RunEvaluate(const EvalArgs& a) {
   const bench::Shard shard = a.shard.empty() ? bench::Shard{} : bench::ParseShard(a.shard);
+  if (!a.shard.empty() && a.suite != "tour_comparison" && a.suite != "tsplib" &&
+      a.suite != "cylinder_arcs" && a.suite != "holes")
+    throw UsageError("--shard is not supported by suite '" + a.suite +
+                     "' yet (tour_comparison, tsplib, cylinder_arcs, holes)");
   std::filesystem::create_directories(a.out);
   std::ostream* progress = a.quiet ? nullptr : &std::cerr;
   std::vector<bench::Record> recs;
