@@ -90,6 +90,26 @@ void BM_Pipeline(benchmark::State& state, const std::string& method) {
   state.counters["f1_part"] = e.f1_part;
 }
 
+// A whole registered pipeline (read included), for the ratio of ours to the PCL-only peer
+// measured in one run: holes/whole/castbench against holes/whole/pcl_peer.
+void BM_Whole(benchmark::State& state, const std::string& pipeline) {
+  const Specimen& s = GetSpecimen();
+  const holes::Pipeline& p = holes::Pipelines().Get(pipeline);
+  holes::Result r;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const auto cloud = datasets::ReadPointCloud(s.ply);
+    n = cloud.points.size();
+    r = p.Detect(cloud.points, holes::Options{});
+    benchmark::DoNotOptimize(r.holes.data());
+  }
+  const auto e = EvaluateHoles(s.scan, r);
+  state.counters["points"] = static_cast<double>(n);
+  state.counters["holes"] = static_cast<double>(r.holes.size());
+  state.counters["center_err_mean"] = e.center_err_mean;
+  state.counters["diam_err_mean"] = e.diam_err_mean;
+}
+
 void BM_Boundary(benchmark::State& state, const std::string& method) {
   const Specimen& s = GetSpecimen();
   const auto& d = boundary::Detectors().Get(method);
@@ -113,6 +133,13 @@ void BM_Boundary(benchmark::State& state, const std::string& method) {
 }  // namespace
 
 void RegisterHolesBenchmarks() {
+  for (const char* p : {"castbench", "pcl_peer"})
+    benchmark::RegisterBenchmark((std::string("holes/whole/") + p).c_str(), BM_Whole,
+                                 std::string(p))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime()
+        ->Iterations(1);
   for (const char* m :
        {"sweep_rolling_band", "sweep_rolling_circle", "pcl_angle", "cgal_alpha_shape"}) {
     const bool fast =
