@@ -21,6 +21,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "datasets/file_text.h"
 #include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
 #include "datasets/tsplib.h"
