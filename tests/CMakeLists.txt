@@ -25,7 +25,7 @@ set_tests_properties(cli_handeye PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:castbench> ${CASTBENCH_SHARED_DATA_DIR})
-set_tests_properties(cli PROPERTIES TIMEOUT 300)
+set_tests_properties(cli PROPERTIES TIMEOUT 900)  # ~120 verb runs: 3.5 min on 2 busy cores
 
 # Every verb that writes output: the same bytes with 1 and 2 threads (timings aside).
 add_test(NAME determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
