@@ -15,4 +15,5 @@ mkdir -p "$OUT"
 "$BIN" evaluate --suite cylinder_arcs --out "$OUT" --quiet
 "$BIN" report cylinder --records "$OUT/cylinder_arcs.jsonl" --out "$OUT"
 "$BIN" evaluate --suite holes --out "$OUT" --quiet
+"$BIN" evaluate --suite holes_anywhere --out "$OUT" --quiet
 echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md, $OUT/cylinder_arcs.md and the records ($OUT/*.jsonl)"
