@@ -18,6 +18,8 @@ Vec3 AxisFoot(const cylinder::Cylinder& c, const Vec3& x) {
 // An orthonormal pair perpendicular to a.
 void Perp(const Vec3& a, Vec3* u, Vec3* v) { circle::PlaneBasis(a, u, v); }
 
+}  // namespace
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
   const std::size_t k = v.size() / 2;
@@ -25,7 +27,19 @@ double Median(std::vector<double> v) {
   return v[k];
 }
 
-}  // namespace
+double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins) {
+  constexpr double kPi = 3.14159265358979323846;
+  Vec3 u, v;
+  circle::PlaneBasis(axis, &u, &v);
+  std::vector<char> bins(static_cast<std::size_t>(nbins), 0);
+  for (const auto& p : pts) {
+    const Vec3 d = p - c;
+    const double ang = std::atan2(v.dot(d), u.dot(d)) + kPi;
+    const int b = static_cast<int>(ang / (2 * kPi) * nbins);
+    bins[static_cast<std::size_t>(std::clamp(b, 0, nbins - 1))] = 1;
+  }
+  return static_cast<double>(std::count(bins.begin(), bins.end(), 1)) / nbins;
+}
 
 Vec3 Face::NormalAt(const Vec3& x) const {
   if (type == FaceType::kPlane) return normal;

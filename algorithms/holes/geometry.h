@@ -6,11 +6,18 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "algorithms/core/types.h"
 #include "algorithms/cylinder/fitter.h"
 
 namespace castbench::holes::internal {
+
+// Median of v (the upper one for an even count); 0 for none.
+double Median(std::vector<double> v);
+
+// Fraction of `nbins` angular bins about the axis (c, axis) that `pts` occupy.
+double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins = 36);
 
 enum class FaceType { kPlane, kCylinder };
 

@@ -91,27 +91,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180;
 
-double MedianOf(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const std::size_t k = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
-
-// Fraction of 36 angular bins about (c, axis) occupied by `pts`.
-double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins = 36) {
-  Vec3 u, v;
-  circle::PlaneBasis(axis, &u, &v);
-  std::vector<char> bins(static_cast<std::size_t>(nbins), 0);
-  for (const auto& p : pts) {
-    const Vec3 d = p - c;
-    const double ang = std::atan2(v.dot(d), u.dot(d)) + kPi;
-    const int b = static_cast<int>(ang / (2 * kPi) * nbins);
-    bins[static_cast<std::size_t>(std::clamp(b, 0, nbins - 1))] = 1;
-  }
-  return static_cast<double>(std::count(bins.begin(), bins.end(), 1)) / nbins;
-}
-
 // The largest angular extent (degrees) covered by `pts` about (c, axis), from the largest gap
 // between occupied 5-degree bins.
 double ArcDegrees(const Points3& pts, const Vec3& c, const Vec3& axis) {
@@ -269,7 +248,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       ++summary->rejected_fit;
       continue;
     }
-    const double coverage = Coverage(pts, c, n);
+    const double coverage = internal::Coverage(pts, c, n);
     if (coverage < options.min_coverage) {
       ++summary->rejected_open;
       continue;
@@ -491,7 +470,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     for (const auto& [depth, rho] : along_axis)
       if (rho < 0.8 * cut.radius) inner.push_back(depth);
     if (inner.size() >= 20) {
-      const double zb = MedianOf(inner);
+      const double zb = internal::Median(inner);
       const double tol = std::max({4 * sigma, 2 * h, 0.1});
       std::size_t at = 0, beyond = 0;
       for (double z : inner) at += std::abs(z - zb) <= tol;
@@ -553,7 +532,7 @@ double EstimateNoise(const Points3& P, double h, int samples) {
     const double l0 = std::max(0.0, es.eigenvalues()(0));
     rms.push_back(std::sqrt(l0 * m / (m - 3)));
   }
-  return MedianOf(rms);
+  return internal::Median(rms);
 }
 
 Result DetectHoles(const Points3& points, const Options& options) {

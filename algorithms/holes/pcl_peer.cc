@@ -23,6 +23,7 @@
 
 #include "algorithms/circle/fit3d.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/holes/geometry.h"
 #include "algorithms/holes/holes.h"
 #include "algorithms/spatial/grid.h"
 
@@ -159,15 +160,7 @@ Result PclPeerDetect(const Points3& points, const Options& options) {
       const auto& q = (*cc)[static_cast<std::size_t>(k)];
       rim.push_back(origin + Vec3(q.x, q.y, q.z));
     }
-    Vec3 u, v;
-    circle::PlaneBasis(n, &u, &v);
-    std::vector<char> bins(36, 0);
-    for (const auto& p : rim) {
-      const Vec3 d = p - c;
-      const double ang = std::atan2(v.dot(d), u.dot(d)) + M_PI;
-      bins[static_cast<std::size_t>(std::clamp(static_cast<int>(ang / (2 * M_PI) * 36), 0, 35))] = 1;
-    }
-    const double coverage = static_cast<double>(std::count(bins.begin(), bins.end(), 1)) / 36.0;
+    const double coverage = internal::Coverage(rim, c, n);
     if (!(2 * rad >= options.min_diameter && 2 * rad <= options.max_diameter) ||
         coverage < options.min_coverage) {
       ++r.summary.rejected_open;
