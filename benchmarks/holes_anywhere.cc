@@ -140,14 +140,14 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
   std::vector<Record> out;
   for (const Case& c : cases) {
     const generators::SceneInfo* info = generators::FindScene(c.scene);
-    const auto params = generators::ResolveParams(
-        *info, {{"spacing", Fmt(c.spacing)},
-                {"noise", Fmt(c.noise)},
-                {"outliers", "0.003"},
-                {"view_angle", Fmt(c.tilt)},
-                {"sampling", std::to_string(c.sampling)}});
-    const std::uint64_t seed = DeriveSeed(o.seed, "holes_anywhere/" + c.scene,
-                                          static_cast<std::uint64_t>(c.instance));
+    const auto params =
+        generators::ResolveParams(*info, {{"spacing", Fmt(c.spacing)},
+                                          {"noise", Fmt(c.noise)},
+                                          {"outliers", "0.003"},
+                                          {"view_angle", Fmt(c.tilt)},
+                                          {"sampling", std::to_string(c.sampling)}});
+    const std::uint64_t seed =
+        DeriveSeed(o.seed, "holes_anywhere/" + c.scene, static_cast<std::uint64_t>(c.instance));
     const auto scans =
         generators::GenerateScene(generators::BuildScene(c.scene, params, seed), seed);
     const generators::Spliced sp = generators::Splice(scans);
@@ -157,14 +157,14 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
       const Stopwatch w;
       const holes::Result res = holes::Pipelines().Get(pipeline).Detect(sp.points, opt);
       const double secs = w.Seconds();
-      Record r = Evaluate(pipeline == "castbench" ? method : pipeline, c, seed, scans, sp, res,
-                          secs);
+      Record r =
+          Evaluate(pipeline == "castbench" ? method : pipeline, c, seed, scans, sp, res, secs);
       if (progress)
         *progress << "holes_anywhere " << r.dataset << " " << r.method << ": "
                   << r.metrics["matched"] << "/" << r.metrics["expected"] << " found, "
-                  << r.metrics["false_holes"] << " false, centre "
-                  << r.metrics["center_err_mean"] << " diam " << r.metrics["diam_err_mean"]
-                  << " axis " << r.metrics["axis_deg_max"] << " (" << secs << " s)\n";
+                  << r.metrics["false_holes"] << " false, centre " << r.metrics["center_err_mean"]
+                  << " diam " << r.metrics["diam_err_mean"] << " axis " << r.metrics["axis_deg_max"]
+                  << " (" << secs << " s)\n";
       out.push_back(std::move(r));
     };
     for (const auto& m : methods) run("castbench", m);

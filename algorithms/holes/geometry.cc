@@ -67,7 +67,8 @@ bool Face::Pierce(const Vec3& o, const Vec3& d, Vec3* x) const {
   const Vec3 a = body.axis;
   const Vec3 w = (o - body.point) - a * a.dot(o - body.point);
   const Vec3 e = d - a * a.dot(d);
-  const double A = e.squaredNorm(), B = 2 * w.dot(e), C = w.squaredNorm() - body.radius * body.radius;
+  const double A = e.squaredNorm(), B = 2 * w.dot(e),
+               C = w.squaredNorm() - body.radius * body.radius;
   if (A < 1e-18) return false;
   const double disc = B * B - 4 * A * C;
   if (disc < 0) return false;

@@ -23,11 +23,11 @@ enum class FaceType { kPlane, kCylinder };
 
 struct Face {
   FaceType type = FaceType::kPlane;
-  Vec3 point = Vec3::Zero();     // plane: a point on it; cylinder: unused
-  Vec3 normal = Vec3::UnitZ();   // plane: unit normal, oriented like the reference
-  cylinder::Cylinder body;       // cylinder face: its axis and radius
-  double sign = 1;               // cylinder: +1 if the oriented normal points away from the axis
-  double rms = 0;                // residual RMS of the fit (mm)
+  Vec3 point = Vec3::Zero();    // plane: a point on it; cylinder: unused
+  Vec3 normal = Vec3::UnitZ();  // plane: unit normal, oriented like the reference
+  cylinder::Cylinder body;      // cylinder face: its axis and radius
+  double sign = 1;              // cylinder: +1 if the oriented normal points away from the axis
+  double rms = 0;               // residual RMS of the fit (mm)
   std::size_t points = 0;
 
   // Unit normal of the face at (the foot of) x, oriented like the reference normal.

@@ -79,8 +79,10 @@ bool Options::IsValid(std::string* why) const {
   if (!(min_density > 0 && std::isfinite(min_density))) return fail("min_density > 0");
   if (!(max_depth >= 0 && std::isfinite(max_depth))) return fail("max_depth >= 0");
   if (min_wall_points < 12) return fail("min_wall_points >= 12");
-  if (!(min_wall_arc_deg > 0 && min_wall_arc_deg <= 360)) return fail("min_wall_arc_deg in (0, 360]");
-  if (!(max_wall_tilt_deg > 0 && max_wall_tilt_deg < 90)) return fail("max_wall_tilt_deg in (0, 90)");
+  if (!(min_wall_arc_deg > 0 && min_wall_arc_deg <= 360))
+    return fail("min_wall_arc_deg in (0, 360]");
+  if (!(max_wall_tilt_deg > 0 && max_wall_tilt_deg < 90))
+    return fail("max_wall_tilt_deg in (0, 90)");
   if (!filter_options.IsValid(why)) return false;
   if (!boundary_options.IsValid(why)) return false;
   return true;
@@ -101,7 +103,8 @@ double ArcDegrees(const Points3& pts, const Vec3& c, const Vec3& axis) {
   for (const auto& p : pts) {
     const Vec3 d = p - c;
     const double ang = std::atan2(v.dot(d), u.dot(d)) + kPi;
-    bins[static_cast<std::size_t>(std::clamp(static_cast<int>(ang / (2 * kPi) * nb), 0, nb - 1))] = 1;
+    bins[static_cast<std::size_t>(std::clamp(static_cast<int>(ang / (2 * kPi) * nb), 0, nb - 1))] =
+        1;
   }
   int occupied = static_cast<int>(std::count(bins.begin(), bins.end(), 1));
   if (occupied == 0) return 0;
@@ -272,7 +275,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     });
     internal::Face face;
     if (annulus.size() < 10 ||
-        !internal::FitFace(annulus, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4, &face)) {
+        !internal::FitFace(annulus, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
+                           &face)) {
       ++summary->rejected_material;
       continue;
     }
@@ -284,7 +288,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         if (std::abs(face.Offset(q)) <= tol) near.push_back(q);
       if (near.size() >= 10 && near.size() < annulus.size()) {
         internal::Face f2;
-        if (internal::FitFace(near, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4, &f2)) {
+        if (internal::FitFace(near, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
+                              &f2)) {
           face = f2;
           annulus.swap(near);
         }
@@ -327,7 +332,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     } else {
       cut = internal::FitCutter(face, pts, c, r);
     }
-    if (!cut.ok || !(2 * cut.radius >= options.min_diameter && 2 * cut.radius <= options.max_diameter) ||
+    if (!cut.ok ||
+        !(2 * cut.radius >= options.min_diameter && 2 * cut.radius <= options.max_diameter) ||
         !(cut.rms <= options.max_rms_spacings * h + 3 * sigma)) {
       ++summary->rejected_fit;
       continue;
