@@ -16,7 +16,7 @@ namespace {
 
 struct DetectHolesArgs {
   std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint,
-              normals = holes::Options{}.normals;
+                     normals = holes::Options{}.normals;
   std::string pipeline = "castbench";
   double alpha = 1.0;
   int threads = 0;

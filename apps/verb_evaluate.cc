@@ -122,7 +122,8 @@ void RunEvaluate(const EvalArgs& a) {
     for (double v : o.tilts)
       if (!(v >= 0 && v <= 80)) throw UsageError("--tilts must be in [0, 80] degrees");
     for (int v : o.samplings)
-      if (v < 0 || v > 2) throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+      if (v < 0 || v > 2)
+        throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
     for (const auto& m : a.methods) boundary::Detectors().Get(m);
     o.methods = a.methods;
     o.peer = a.peer;
@@ -221,10 +222,12 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
-  cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes, normals)")->delimiter(',');
+  cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes, normals)")
+      ->delimiter(',');
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
-  cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals, holes_anywhere)")->delimiter(',');
+  cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals, holes_anywhere)")
+      ->delimiter(',');
   cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');
   cmd->add_option("--samplings", a->samplings,
                   "Samplings (holes_anywhere): 0 lattice, 1 jittered, 2 line scanner")

@@ -37,13 +37,12 @@ void AddListVerb(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([json] {
-    Json families = Json::array({FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()),
-                                 FamilyJson(plane::Fitters()), FamilyJson(cylinder::Fitters()),
-                                 FamilyJson(filter::Filters()), FamilyJson(normals::Estimators()),
-                                 FamilyJson(boundary::Detectors()), FamilyJson(holes::Pipelines()),
-                                 FamilyJson(segment::Segmenters()),
-                                 FamilyJson(calibration::CameraCalibrators()),
-                                 FamilyJson(handeye::Solvers())});
+    Json families = Json::array(
+        {FamilyJson(tour::Solvers()), FamilyJson(circle::Fitters()), FamilyJson(plane::Fitters()),
+         FamilyJson(cylinder::Fitters()), FamilyJson(filter::Filters()),
+         FamilyJson(normals::Estimators()), FamilyJson(boundary::Detectors()),
+         FamilyJson(holes::Pipelines()), FamilyJson(segment::Segmenters()),
+         FamilyJson(calibration::CameraCalibrators()), FamilyJson(handeye::Solvers())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});
