@@ -22,6 +22,12 @@ using Json = nlohmann::ordered_json;
 // Prints one JSON object on stdout.
 void PrintJson(const Json& j);
 Json ToJson(const Vec3& v);
+// A 4x4 transform as 16 numbers, row-major (DESIGN.md).
+Json Matrix16(const Isometry3& T);
+
+// --robot-sigma MM,DEG: two non-negative numbers, both zero or both positive; throws
+// UsageError otherwise.
+void ParseRobotSigma(const std::string& text, double* mm, double* deg);
 
 // "x,y,z" or "x,y" (z = 0); throws UsageError naming the flag.
 Vec3 ParseVec3(const std::string& text, const std::string& flag);

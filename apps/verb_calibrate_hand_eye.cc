@@ -23,40 +23,6 @@ struct HandEyeArgs {
   bool json = false;
 };
 
-Json Matrix16(const Isometry3& T) {
-  Json a = Json::array();
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) a.push_back(T.matrix()(r, c));
-  }
-  return a;
-}
-
-void ParseRobotSigma(const std::string& text, double* mm, double* deg) {
-  std::stringstream ss(text);
-  std::string part;
-  std::vector<double> v;
-  while (std::getline(ss, part, ',')) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != part.size() || !std::isfinite(x) || x < 0) {
-      throw UsageError("--robot-sigma expects MM,DEG with non-negative numbers, found '" + text +
-                       "'");
-    }
-    v.push_back(x);
-  }
-  if (v.size() != 2) throw UsageError("--robot-sigma expects MM,DEG, found '" + text + "'");
-  if ((v[0] == 0) != (v[1] == 0)) {
-    throw UsageError("--robot-sigma: both zero (exact robot) or both positive, found '" + text +
-                     "'");
-  }
-  *mm = v[0];
-  *deg = v[1];
-}
 
 void RunHandEye(const HandEyeArgs& a) {
   const handeye::Solver& solver = handeye::Solvers().Get(a.method);  // unknown -> exit 2

@@ -1,6 +1,8 @@
 // castbench generate --scene NAME --seed N --out DIR [--param key=value ...]: a synthetic
 // casting scanned by the structured-light camera model; writes DIR/scan_NNN.ply (organised,
-// camera coordinates), DIR/spliced.ply (all scans in base coordinates) and DIR/truth.json.
+// camera coordinates), DIR/spliced.ply (all scans in base coordinates), DIR/truth.json, and
+// the inspect verb's inputs DIR/poses.json (the reported flange poses) and DIR/calibration.json
+// (the rig's true hand-eye and tool).
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include "apps/cli.h"
 #include "datasets/point_cloud.h"
 #include "datasets/calibration_session.h"
+#include "datasets/inspect_session.h"
 #include "generators/calibration_session.h"
 #include "generators/scenes.h"
 #include "generators/truth.h"
@@ -169,6 +172,18 @@ void RunGenerate(GenerateArgs a) {
   std::ofstream truth(truth_path);
   truth << generators::TruthJson(scans, files);
   if (!truth) throw std::runtime_error("cannot write " + truth_path);
+  // The inspect verb's inputs: the flange poses the robot reports, and the rig's calibration
+  // (the true hand-eye and tool; `calibrate hand-eye` and `calibrate tcp` estimate them).
+  {
+    std::vector<datasets::InspectionPose> poses;
+    for (std::size_t i = 0; i < scans.scans.size(); ++i)
+      poses.push_back({files.scans[i], scans.setup.views[i].T_base_flange_reported});
+    datasets::WriteInspectionPoses(poses, (fs::path(a.out) / "poses.json").string());
+    datasets::InspectionCalibration cal;
+    cal.T_flange_camera = scans.setup.T_flange_camera;
+    cal.t_flange_tcp = generators::DefaultTcp();
+    datasets::WriteInspectionCalibration(cal, (fs::path(a.out) / "calibration.json").string());
+  }
   const double seconds = timer.Seconds();
   if (a.json) {
     PrintJson({{"scene", a.scene},
@@ -177,6 +192,8 @@ void RunGenerate(GenerateArgs a) {
                {"scans", scan_json},
                {"spliced", {{"file", files.spliced}, {"points", spliced.points.size()}}},
                {"truth", "truth.json"},
+               {"poses", "poses.json"},
+               {"calibration", "calibration.json"},
                {"holes", scans.setup.part.holes().size()},
                {"generate_seconds", gen_seconds},
                {"seconds", seconds}});

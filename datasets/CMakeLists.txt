@@ -1,5 +1,5 @@
 add_library(castbench_datasets file_text.cc tsplib.cc point_file.cc catalogue.cc fit4cad.cc
-  calibration_session.cc)
+  calibration_session.cc json_fields.cc inspect_session.cc)
 target_link_libraries(castbench_datasets PUBLIC castbench_tour castbench_generators
   PRIVATE nlohmann_json::nlohmann_json castbench_warnings)
 

@@ -14,41 +14,6 @@ using Json = nlohmann::ordered_json;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-Eigen::Matrix3d Exp(const Vec3& w) {
-  const double a = w.norm();
-  if (a == 0) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
-}
-
-// A smooth random field R^3 -> R^3 with unit per-component RMS over random positions: each
-// component sqrt(2/K) sum_k sin(w_k . p + phi_k), |w_k| = 2 pi / 800 mm, random directions.
-class SmoothField {
- public:
-  explicit SmoothField(Rng& rng) {
-    for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < kTerms; ++k) {
-        Vec3 d(rng.Normal(), rng.Normal(), rng.Normal());
-        if (d.norm() < 1e-9) d = Vec3::UnitX();
-        w_[c][k] = d.normalized() * (2 * kPi / 800.0);
-        phi_[c][k] = rng.Uniform(0, 2 * kPi);
-      }
-    }
-  }
-  Vec3 operator()(const Vec3& p) const {
-    Vec3 e = Vec3::Zero();
-    for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < kTerms; ++k) e[c] += std::sin(w_[c][k].dot(p) + phi_[c][k]);
-      e[c] *= std::sqrt(2.0 / kTerms);
-    }
-    return e;
-  }
-
- private:
-  static constexpr int kTerms = 4;
-  Vec3 w_[3][kTerms];
-  double phi_[3][kTerms];
-};
-
 Json TransformJson(const Isometry3& T) {
   Json a = Json::array();
   for (int r = 0; r < 4; ++r) {
@@ -138,8 +103,9 @@ CalibrationSessionData GenerateCalibrationSession(const CalibrationSessionSpec& 
   s.T_base_target.translation() = Vec3(800 + place.Uniform(-spec.placement, spec.placement),
                                        place.Uniform(-spec.placement, spec.placement), 0) -
                                   s.T_base_target.linear() * board_centre;
-  Rng abs_rng(DeriveSeed(seed, "calibration-session/accuracy"));
-  const SmoothField abs_t(abs_rng), abs_r(abs_rng);
+  const RobotErrorModel robot({spec.accuracy_mm, spec.accuracy_deg, spec.repeatability_mm,
+                               spec.repeatability_deg},
+                              DeriveSeed(seed, "calibration-session/accuracy"));
   const calibration::Intrinsics& K = spec.intrinsics;
   for (int k = 0; k < spec.views; ++k) {
     Rng rng(DeriveSeed(seed, "calibration-session/view", static_cast<std::uint64_t>(k)));
@@ -184,15 +150,7 @@ CalibrationSessionData GenerateCalibrationSession(const CalibrationSessionSpec& 
       for (auto& uv : noisy) uv += spec.pixel_sigma * Vec2(rng.Normal(), rng.Normal());
       const Isometry3 T_base_camera = s.T_base_target * T_target_camera;
       const Isometry3 T_true = T_base_camera * spec.T_flange_camera.inverse();
-      const Vec3 p = T_true.translation();
-      const Vec3 e_t = spec.accuracy_mm * abs_t(p) +
-                       spec.repeatability_mm * Vec3(rng.Normal(), rng.Normal(), rng.Normal());
-      const Vec3 e_r =
-          spec.accuracy_deg * kDeg * abs_r(p) +
-          spec.repeatability_deg * kDeg * Vec3(rng.Normal(), rng.Normal(), rng.Normal());
-      Isometry3 T_rep = Isometry3::Identity();
-      T_rep.linear() = Exp(e_r) * T_true.linear();
-      T_rep.translation() = p + e_t;
+      const Isometry3 T_rep = robot.Reported(T_true, rng);
       s.image.push_back(noisy);
       s.image_exact.push_back(exact);
       s.T_camera_target.push_back(T_camera_target);

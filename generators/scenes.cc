@@ -31,6 +31,12 @@ std::vector<SceneParam> CommonParams(double view_angle, int views) {
        "scanner (one profile per row, swept along camera y)"},
       {"profile_spacing", 0.3, 0.005, 10, false,
        "line scanner: mm between profiles (along-line spacing is `spacing`)"},
+      {"robot_accuracy_mm", 0, 0, 10, false,
+       "reported flange poses (poses.json): absolute-accuracy error, per-axis RMS, mm"},
+      {"robot_accuracy_deg", 0, 0, 10, false, "the same, rotation, degrees"},
+      {"robot_repeatability_mm", 0, 0, 10, false,
+       "reported flange poses: repeatability noise, per-axis sigma, mm"},
+      {"robot_repeatability_deg", 0, 0, 10, false, "the same, rotation, degrees"},
   };
 }
 
@@ -639,6 +645,15 @@ SceneSetup BuildScene(const std::string& name, const SceneParams& params, std::u
     std::string known;
     for (const auto& sc : Scenes()) known += (known.empty() ? "" : ", ") + sc.name;
     throw std::invalid_argument("unknown scene '" + name + "' (known: " + known + ")");
+  }
+  // What the robot reports at each view (exact unless the robot_* parameters say otherwise).
+  const RobotAccuracy acc{Get(params, "robot_accuracy_mm"), Get(params, "robot_accuracy_deg"),
+                          Get(params, "robot_repeatability_mm"),
+                          Get(params, "robot_repeatability_deg")};
+  const RobotErrorModel robot(acc, DeriveSeed(seed, "robot/accuracy"));
+  for (std::size_t i = 0; i < s.views.size(); ++i) {
+    Rng rng(DeriveSeed(seed, "robot/view", i));
+    s.views[i].T_base_flange_reported = robot.Reported(s.views[i].T_base_flange, rng);
   }
   return s;
 }

@@ -131,6 +131,7 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
                      {"frame", "camera"},
                      {"T_base_camera", M(st.views[i].T_base_camera)},
                      {"T_base_flange", M(st.views[i].T_base_flange)},
+                     {"T_base_flange_reported", M(st.views[i].T_base_flange_reported)},
                      {"pixels", sc.xyz.size()},
                      {"valid_points", sc.valid},
                      {"part_points", sc.on_part},
@@ -164,6 +165,7 @@ std::string TruthJson(const SceneScans& s, const TruthFiles& files) {
       {"background", table},
       {"camera", camera},
       {"T_flange_camera", M(st.T_flange_camera)},
+      {"t_flange_tcp", V(DefaultTcp())},
       {"scans", scans},
       {"spliced", {{"file", files.spliced}, {"frame", "base"}}}};
   return j.dump(2) + "\n";

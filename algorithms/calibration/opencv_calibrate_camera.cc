@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <mutex>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
@@ -66,6 +67,17 @@ CameraCalibration OpenCvCalibrateCamera::Calibrate(const CameraProblem& p, Disto
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, iterations,
                                   std::max(options.tolerance, DBL_EPSILON));
   try {
+    // OpenCV 4.6's first cv::calibrateCamera in a process differs from every later call on the
+    // same input in the last digits (measured: k2 0.000137398561 then 0.000137398366, every
+    // later call alike; not its threading: OPENCV_FOR_THREADS_NUM=1 and OMP_NUM_THREADS=1 do
+    // not change it). One discarded call on the first input puts every call on the later
+    // path, so results do not depend on what ran before in the process.
+    static std::once_flag warm;
+    std::call_once(warm, [&] {
+      cv::Mat K0 = K.clone(), d0 = dist.clone(), s0, s1, e0;
+      std::vector<cv::Mat> r0, t0;
+      cv::calibrateCamera(object, image, size, K0, d0, r0, t0, s0, s1, e0, flags, criteria);
+    });
     cv::calibrateCamera(object, image, size, K, dist, rvecs, tvecs, std_intr, std_extr, view_err,
                         flags, criteria);
   } catch (const cv::Exception& e) {

@@ -9,6 +9,7 @@
 
 #include "algorithms/circle/fit3d.h"
 #include "algorithms/circle/fitter.h"
+#include "algorithms/circle/kcr.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/holes/geometry.h"
 #include "algorithms/plane/fitter.h"
@@ -444,6 +445,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       }
     }
     hole.wall_points = wall.size();
+    double wall_depth_mean = 0, wall_depth_sd = 0;
     hole.axis_source = "face";
     hole.diameter = 2 * r_rim;
     if (wall.size() >= static_cast<std::size_t>(options.min_wall_points)) {
@@ -465,6 +467,15 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           hole.wall_rms = w.rms;
           hole.wall_points = w.used;
           hole.wall_arc_deg = arc;
+          double m = 0, m2 = 0;
+          for (double z : wall_depth) {
+            m += z;
+            m2 += z * z;
+          }
+          m /= static_cast<double>(wall_depth.size());
+          wall_depth_mean = m;
+          wall_depth_sd = std::sqrt(std::max(m2 / static_cast<double>(wall_depth.size()) - m * m,
+                                             1e-12));
         }
       }
     }
@@ -502,6 +513,34 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.axis = axis;
     hole.rms = cut.rms;
     hole.coverage = coverage;
+    {
+      Vec3 u, v;
+      circle::PlaneBasis(axis, &u, &v);
+      Eigen::Matrix2d across = Eigen::Matrix2d::Zero();
+      double axis_sd = 0;  // radians
+      const double n_face = static_cast<double>(annulus.size());
+      if (hole.axis_source == "wall") {
+        const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
+        axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
+        const double lever = wall_depth_mean * axis_sd;
+        across = (2 * hole.wall_rms * hole.wall_rms / nw + lever * lever) *
+                 Eigen::Matrix2d::Identity();
+      } else {
+        Points2 q2;
+        for (const auto& p : pts) q2.emplace_back(u.dot(p - center), v.dot(p - center));
+        const circle::KcrBound kcr = circle::CircleKcr(
+            q2, circle::Circle2{Vec2::Zero(), cut.radius}, std::max(cut.rms, 1e-6));
+        if (kcr.valid) across = kcr.covariance.topLeftCorner<2, 2>();
+        const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
+        axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
+      }
+      Eigen::Matrix<double, 3, 2> uv;
+      uv.col(0) = u;
+      uv.col(1) = v;
+      const double normal_var = std::max(face.rms, sigma) * std::max(face.rms, sigma) / n_face;
+      hole.center_covariance = uv * across * uv.transpose() + normal_var * axis * axis.transpose();
+      hole.axis_sd_deg = axis_sd / kDegToRad;
+    }
     for (int i : rim) hole.rim.push_back(static_cast<std::size_t>(i));
     holes.push_back(std::move(hole));
   }

@@ -112,6 +112,12 @@ struct Hole {
   double spacing = 0;            // local spacing h_local (mm)
   double coverage = 0;           // fraction of angular bins occupied
   std::vector<std::size_t> rim;  // indices (into the input cloud) of the rim points
+  // The recognition's own bound, in the input frame (see ExtractHoles): the covariance of the
+  // centre (mm^2) and the standard deviation of the axis direction (degrees, per axis across
+  // it). First-order, from the residuals of the fits that made the hole; it knows nothing of
+  // a remaining rim bias.
+  Eigen::Matrix3d center_covariance = Eigen::Matrix3d::Zero();
+  double axis_sd_deg = -1;
 };
 
 struct Summary {
@@ -153,6 +159,11 @@ const Registry<Pipeline>& Pipelines();
 
 // The last stage alone: rims from given boundary flags over `points` (finite) with unit
 // normals `normals` (zero: none), spacing h; summary->noise is the noise sigma.
+// Each hole's covariance: across the axis, the KCR bound of the circle through its rim points
+// (circle/kcr.h) at their observed radial RMS, or, for a centre from the bore wall, the wall
+// fit's (2 rms^2 / n for its axis point, plus the axis tilt's lever to the face); along the
+// axis, the face fit's rms^2 / n. The axis: the face plane's tilt, rms / (sqrt(n) rho_rms)
+// over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
 std::vector<Hole> ExtractHoles(const Points3& points, const Normals3& normals,
                                const std::vector<std::uint8_t>& boundary, double h,
                                const Options& options, Summary* summary);
