@@ -56,6 +56,42 @@ struct UnionFind {
   }
 };
 
+// The variance inflation of a fit to the rim points for the correlation of their residuals
+// along the rim (neighbouring rim samples come from the same few rows of the sampling, so
+// they err alike): tau = 1 + 2 sum_k rho_k over the radial residuals ordered by angle, the
+// autocorrelations summed in pairs while a pair's sum stays positive (Geyer's initial
+// positive sequence), so n / tau is the effective number of independent samples. Clamped to
+// [1, n / 3].
+double RimCorrelation(const Points2& q, double radius) {
+  const std::size_t n = q.size();
+  if (n < 8) return 1;
+  std::vector<std::pair<double, double>> ae;  // (angle, residual)
+  for (const auto& p : q) ae.emplace_back(std::atan2(p.y(), p.x()), p.norm() - radius);
+  std::sort(ae.begin(), ae.end());
+  double mean = 0;
+  for (const auto& x : ae) mean += x.second;
+  mean /= static_cast<double>(n);
+  std::vector<double> e(n);
+  double var = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    e[i] = ae[i].second - mean;
+    var += e[i] * e[i];
+  }
+  if (!(var > 0)) return 1;
+  auto rho = [&](std::size_t k) {
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += e[i] * e[(i + k) % n];  // the rim is closed
+    return s / var;
+  };
+  double tau = 1 + 2 * rho(1);
+  for (std::size_t m = 1; 2 * m + 1 < n / 2; ++m) {
+    const double pair = rho(2 * m) + rho(2 * m + 1);
+    if (!(pair > 0)) break;
+    tau += 2 * pair;
+  }
+  return std::clamp(tau, 1.0, static_cast<double>(n) / 3);
+}
+
 }  // namespace
 
 double DefaultBiasFraction() { return kDefaultBiasFraction; }
@@ -530,7 +566,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         for (const auto& p : pts) q2.emplace_back(u.dot(p - center), v.dot(p - center));
         const circle::KcrBound kcr = circle::CircleKcr(
             q2, circle::Circle2{Vec2::Zero(), cut.radius}, std::max(cut.rms, 1e-6));
-        if (kcr.valid) across = kcr.covariance.topLeftCorner<2, 2>();
+        if (kcr.valid) across = RimCorrelation(q2, cut.radius) * kcr.covariance.topLeftCorner<2, 2>();
         const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
         axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
       }

@@ -160,7 +160,8 @@ const Registry<Pipeline>& Pipelines();
 // The last stage alone: rims from given boundary flags over `points` (finite) with unit
 // normals `normals` (zero: none), spacing h; summary->noise is the noise sigma.
 // Each hole's covariance: across the axis, the KCR bound of the circle through its rim points
-// (circle/kcr.h) at their observed radial RMS, or, for a centre from the bore wall, the wall
+// (circle/kcr.h) at their observed radial RMS, inflated by the residuals' correlation along
+// the rim (n / tau independent samples, tau from their autocorrelation by angle), or, for a centre from the bore wall, the wall
 // fit's (2 rms^2 / n for its axis point, plus the axis tilt's lever to the face); along the
 // axis, the face fit's rms^2 / n. The axis: the face plane's tilt, rms / (sqrt(n) rho_rms)
 // over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
