@@ -4,6 +4,7 @@
 #include "algorithms/boundary/boundary.h"
 #include "algorithms/handeye/handeye.h"
 #include "algorithms/normals/normals.h"
+#include "algorithms/registration/registration.h"
 #include "algorithms/segment/segment.h"
 #include "apps/cli.h"
 #include "benchmarks/calibration_accuracy.h"
@@ -11,6 +12,7 @@
 #include "benchmarks/holes_accuracy.h"
 #include "benchmarks/holes_anywhere.h"
 #include "benchmarks/normals_accuracy.h"
+#include "benchmarks/registration_accuracy.h"
 #include "benchmarks/segmentation_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
@@ -27,7 +29,7 @@ struct EvalArgs {
   std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters, tilts, radii, view_angles,
       placements;
   bool no_specimen = false, instances_set = false, peer = false;
-  std::vector<int> sizes, samplings, views;
+  std::vector<int> sizes, samplings, views, levels;
   std::vector<double> pixel_sigmas, robot_sigmas;
   double accuracy_mm = 0;
   std::vector<std::uint64_t> seeds;
@@ -39,7 +41,7 @@ struct EvalArgs {
 
 const char* kSuites =
     "tour_comparison, tsplib, cylinder_arcs, holes, holes_anywhere, normals, calibration, "
-    "segmentation, fit4cad";
+    "segmentation, fit4cad, registration";
 
 void RunEvaluate(const EvalArgs& a) {
   const bench::Shard shard = a.shard.empty() ? bench::Shard{} : bench::ParseShard(a.shard);
@@ -149,6 +151,24 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunNormalsSuite(o, progress);
+  } else if (a.suite == "registration") {
+    bench::RegistrationSuiteOptions o;
+    if (!a.seeds.empty()) o.seeds = a.seeds;
+    if (!a.spacings.empty()) o.spacings = a.spacings;
+    if (!a.datasets.empty()) o.scenes = a.datasets;
+    if (!a.levels.empty()) o.levels = a.levels;
+    for (double v : o.spacings)
+      if (!(v >= 0.1 && v <= 1)) throw UsageError("--spacings must be in [0.1, 1] mm");
+    for (const auto& s : o.scenes)
+      if (s != "paper-specimen" && s != "casting")
+        throw UsageError("--datasets for registration: paper-specimen, casting (found '" + s +
+                         "')");
+    for (int v : o.levels)
+      if (v < 0 || v > 2) throw UsageError("--levels must be 0 (exact), 1 (robot) or 2 (bad)");
+    for (const auto& m : a.methods) registration::Registrars().Get(m);
+    o.methods = a.methods;
+    o.seed = a.seed;
+    recs = bench::RunRegistrationSuite(o, progress);
   } else if (a.suite == "calibration") {
     bench::CalibrationSuiteOptions o;
     if (!a.views.empty()) o.views = a.views;
@@ -216,7 +236,8 @@ void AddEvaluateVerb(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--sizes", a->sizes, "Feature counts (tour_comparison)")->delimiter(',');
   cmd->add_option("--methods", a->methods, "Methods (default: all)")->delimiter(',');
-  cmd->add_option("--datasets", a->datasets, "Catalogue datasets")->delimiter(',');
+  cmd->add_option("--datasets", a->datasets, "Catalogue datasets (registration: scenes)")
+      ->delimiter(',');
   cmd->add_option("--tsplib", a->tsplib, "TSPLIB instance names (tsplib)")->delimiter(',');
   cmd->add_option("--arcs", a->arcs, "Arc angles in degrees (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
@@ -245,7 +266,11 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--shard", a->shard,
                   "K/N: only the cases c with c mod N = K (0 <= K < N), written to "
                   "SUITE.shardKofN.jsonl; combine with 'castbench merge'");
-  cmd->add_option("--seeds", a->seeds, "Casting seeds (segmentation)")->delimiter(',');
+  cmd->add_option("--seeds", a->seeds, "Casting seeds (segmentation), scene seeds (registration)")
+      ->delimiter(',');
+  cmd->add_option("--levels", a->levels,
+                  "Prior error levels (registration): 0 exact, 1 the paper's robot, 2 bad")
+      ->delimiter(',');
   cmd->add_option("--placements", a->placements, "Part placements, mm (segmentation)")
       ->delimiter(',');
   cmd->add_option("--view-angles", a->view_angles, "View angles, degrees (segmentation)")

@@ -9,6 +9,7 @@
 #include "algorithms/holes/holes.h"
 #include "algorithms/normals/normals.h"
 #include "algorithms/plane/fitter.h"
+#include "algorithms/registration/registration.h"
 #include "algorithms/segment/segment.h"
 #include "algorithms/tour/solver.h"
 #include "apps/cli.h"
@@ -42,7 +43,8 @@ void AddListVerb(CLI::App& app) {
          FamilyJson(cylinder::Fitters()), FamilyJson(filter::Filters()),
          FamilyJson(normals::Estimators()), FamilyJson(boundary::Detectors()),
          FamilyJson(holes::Pipelines()), FamilyJson(segment::Segmenters()),
-         FamilyJson(calibration::CameraCalibrators()), FamilyJson(handeye::Solvers())});
+         FamilyJson(calibration::CameraCalibrators()), FamilyJson(handeye::Solvers()),
+         FamilyJson(registration::Registrars())});
     Json datasets = Json::array();
     for (const auto& d : datasets::TourDatasets()) {
       datasets.push_back({{"name", d.name}, {"family", "tour"}, {"description", d.description}});

@@ -11,6 +11,7 @@ void RegisterNormalsBenchmarks();
 void RegisterCalibrationBenchmarks();
 void RegisterHandEyeBenchmarks();
 void RegisterSegmentBenchmarks();
+void RegisterRegistrationBenchmarks();
 }  // namespace castbench::bench
 
 int main(int argc, char** argv) {
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   castbench::bench::RegisterCalibrationBenchmarks();
   castbench::bench::RegisterHandEyeBenchmarks();
   castbench::bench::RegisterSegmentBenchmarks();
+  castbench::bench::RegisterRegistrationBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

@@ -7,13 +7,15 @@ add_executable(castbench_tests test_core.cc test_tour.cc test_readers.cc test_re
   test_plane.cc test_circle.cc test_generators.cc test_cloud_io.cc test_cylinder.cc
   test_filter.cc test_boundary.cc test_holes.cc test_normals.cc
   test_generators_anywhere.cc test_calibration_camera.cc test_handeye.cc
-  test_reader_mutations.cc test_shards.cc test_segment.cc test_inspect.cc)
+  test_reader_mutations.cc test_shards.cc test_segment.cc test_inspect.cc
+  test_registration.cc)
 target_compile_definitions(castbench_tests PRIVATE
   CASTBENCH_SHARED_DATA="${CASTBENCH_SHARED_DATA_DIR}"
   CASTBENCH_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane castbench_circle
   castbench_cylinder castbench_segment castbench_normals castbench_filter castbench_boundary
   castbench_holes castbench_calibration castbench_handeye castbench_handeye_reference
+  castbench_registration
   castbench_datasets castbench_cloud_io castbench_generators
   nlohmann_json::nlohmann_json castbench_accuracy castbench_reports GTest::gtest_main
   Threads::Threads castbench_warnings)
