@@ -48,6 +48,7 @@ void AddFitCylinderVerb(CLI::App& app);
 void AddDetectHolesVerb(CLI::App& app);
 void AddMergeVerb(CLI::App& app);
 void AddDetectFeaturesVerb(CLI::App& app);
+void AddInspectVerb(CLI::App& app);
 
 // The `calibrate` verb: returns it, adding it on first use, so each calibrate subcommand
 // (camera, hand-eye, tcp) lives in its own verb_calibrate_*.cc and adds itself to it.

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::AddCalibrateHandEyeVerb(app);
   cli::AddMergeVerb(app);
   cli::AddDetectFeaturesVerb(app);
+  cli::AddInspectVerb(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,9 @@
 #include "benchmarks/holes_anywhere.h"
 #include "benchmarks/normals_accuracy.h"
 #include "benchmarks/registration_accuracy.h"
+#include "benchmarks/inspect_accuracy.h"
+#include "algorithms/registration/registration.h"
+#include "generators/scenes.h"
 #include "benchmarks/segmentation_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
 
@@ -34,21 +37,21 @@ struct EvalArgs {
   double accuracy_mm = 0;
   std::vector<std::uint64_t> seeds;
   bool no_splice = false;
-  std::vector<std::string> methods, datasets, tsplib;
+  std::vector<std::string> methods, datasets, tsplib, robots, calibrations, scenes;
   std::string shard;  // "K/N"
   bool quiet = false;
 };
 
 const char* kSuites =
     "tour_comparison, tsplib, cylinder_arcs, holes, holes_anywhere, normals, calibration, "
-    "segmentation, fit4cad, registration";
+    "segmentation, fit4cad, registration, inspect";
 
 void RunEvaluate(const EvalArgs& a) {
   const bench::Shard shard = a.shard.empty() ? bench::Shard{} : bench::ParseShard(a.shard);
   if (!a.shard.empty() && a.suite != "tour_comparison" && a.suite != "tsplib" &&
-      a.suite != "cylinder_arcs" && a.suite != "holes")
+      a.suite != "cylinder_arcs" && a.suite != "holes" && a.suite != "inspect")
     throw UsageError("--shard is not supported by suite '" + a.suite +
-                     "' yet (tour_comparison, tsplib, cylinder_arcs, holes)");
+                     "' yet (tour_comparison, tsplib, cylinder_arcs, holes, inspect)");
   std::filesystem::create_directories(a.out);
   std::ostream* progress = a.quiet ? nullptr : &std::cerr;
   std::vector<bench::Record> recs;
@@ -207,6 +210,29 @@ void RunEvaluate(const EvalArgs& a) {
     o.methods = a.methods;
     o.splice = !a.no_splice;
     recs = bench::RunSegmentationSuite(o, progress);
+  } else if (a.suite == "inspect") {
+    bench::InspectSuiteOptions o;
+    if (!a.robots.empty()) o.robots = a.robots;
+    if (!a.calibrations.empty()) o.calibrations = a.calibrations;
+    if (!a.scenes.empty()) o.scenes = a.scenes;
+    for (const auto& r : o.robots) {
+      bench::InspectCase c;
+      try {
+        bench::SetRobot(r, &c);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--robots: ") + e.what());
+      }
+    }
+    for (const auto& c : o.calibrations)
+      if (c != "exact" && c != "ml")
+        throw UsageError("--calibrations: unknown '" + c + "' (known: exact, ml)");
+    for (const auto& s : o.scenes)
+      if (!generators::FindScene(s)) throw UsageError("--scenes: unknown scene '" + s + "'");
+    for (const auto& m : a.methods) registration::Registrars().Get(m);
+    o.methods = a.methods;
+    o.instances = a.instances_set ? a.instances : 1;
+    o.seed = a.seed;
+    recs = bench::RunInspectSuite(o, progress, shard);
   } else if (a.suite == "fit4cad") {
     for (const auto& m : a.methods) segment::Segmenters().Get(m);
     recs = bench::RunFit4CadSuite(SharedDataDir() + "/fit4cad/training", a.methods, progress);
@@ -239,6 +265,11 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--datasets", a->datasets, "Catalogue datasets (registration: scenes)")
       ->delimiter(',');
   cmd->add_option("--tsplib", a->tsplib, "TSPLIB instance names (tsplib)")->delimiter(',');
+  cmd->add_option("--robots", a->robots, "Robot levels exact, repeat, paper (inspect)")
+      ->delimiter(',');
+  cmd->add_option("--calibrations", a->calibrations, "Calibrations exact, ml (inspect)")
+      ->delimiter(',');
+  cmd->add_option("--scenes", a->scenes, "Scenes (inspect)")->delimiter(',');
   cmd->add_option("--arcs", a->arcs, "Arc angles in degrees (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")->delimiter(',');

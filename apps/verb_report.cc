@@ -17,6 +17,8 @@ namespace {
 struct ReportArgs {
   std::string kind, out;
   std::vector<std::string> records;
+  int budget_runs = 200;
+  bool no_simulation = false;
 };
 
 // Every --records file, concatenated; a missing file or none given is a usage error.
@@ -38,7 +40,11 @@ std::string OutputPath(const ReportArgs& a, const std::string& file) {
 
 void RunReport(const ReportArgs& a) {
   if (a.kind == "paper") {
-    const std::string path = reports::WritePaperReport(a.out);
+    if (a.budget_runs < 1) throw UsageError("--budget-runs must be at least 1");
+    reports::PaperOptions po;
+    po.budget_runs = a.budget_runs;
+    po.simulation = !a.no_simulation;
+    const std::string path = reports::WritePaperReport(a.out, po);
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
@@ -101,6 +107,11 @@ void AddReportVerb(CLI::App& app) {
   cmd->add_option("kind", a->kind, "paper | tour | cylinder | normals | calibration")->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");
+  cmd->add_option("--budget-runs", a->budget_runs,
+                  "report paper: Monte Carlo runs per row of Table 1's error budget")
+      ->default_val(200);
+  cmd->add_flag("--no-simulation", a->no_simulation,
+                "report paper: skip Table 1's end-to-end simulation (minutes)");
   cmd->callback([a] { RunReport(*a); });
 }
 

@@ -4,10 +4,12 @@ target_link_libraries(castbench_bench_records PUBLIC nlohmann_json::nlohmann_jso
   PRIVATE castbench_warnings)
 
 add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc holes_accuracy.cc holes_anywhere.cc
-  normals_accuracy.cc calibration_accuracy.cc segmentation_accuracy.cc registration_accuracy.cc)
+  normals_accuracy.cc calibration_accuracy.cc segmentation_accuracy.cc registration_accuracy.cc
+  inspect_accuracy.cc)
 target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbench_tour
   castbench_cylinder castbench_datasets castbench_holes castbench_normals castbench_segment
-  castbench_registration PRIVATE castbench_generators castbench_circle castbench_calibration castbench_handeye
+  castbench_registration castbench_inspect
+  PRIVATE castbench_generators castbench_circle castbench_calibration castbench_handeye
   castbench_warnings)
 
 if(CASTBENCH_BUILD_BENCHMARKS)

@@ -5,7 +5,12 @@
 
 namespace castbench::reports {
 
+struct PaperOptions {
+  int budget_runs = 200;  // Table 1's Monte Carlo error budget: runs per row
+  bool simulation = true;  // Table 1's end-to-end simulation (minutes); false: skipped
+};
+
 // Writes dir/paper.md; returns its path. Throws std::runtime_error if it cannot write.
-std::string WritePaperReport(const std::string& dir);
+std::string WritePaperReport(const std::string& dir, const PaperOptions& options = {});
 
 }  // namespace castbench::reports

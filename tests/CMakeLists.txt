@@ -15,7 +15,7 @@ target_compile_definitions(castbench_tests PRIVATE
 target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane castbench_circle
   castbench_cylinder castbench_segment castbench_normals castbench_filter castbench_boundary
   castbench_holes castbench_calibration castbench_handeye castbench_handeye_reference
-  castbench_registration
+  castbench_registration castbench_inspect
   castbench_datasets castbench_cloud_io castbench_generators
   nlohmann_json::nlohmann_json castbench_accuracy castbench_reports GTest::gtest_main
   Threads::Threads castbench_warnings)
@@ -24,6 +24,10 @@ gtest_discover_tests(castbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
 add_test(NAME cli_handeye COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_handeye_test.sh
   $<TARGET_FILE:castbench>)
 set_tests_properties(cli_handeye PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli_inspect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_inspect_test.sh
+  $<TARGET_FILE:castbench>)
+set_tests_properties(cli_inspect PROPERTIES TIMEOUT 600)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
   $<TARGET_FILE:castbench> ${CASTBENCH_SHARED_DATA_DIR})

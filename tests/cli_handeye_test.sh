@@ -4,27 +4,7 @@
 # Usage: cli_handeye_test.sh path/to/castbench
 set -u
 BIN=$1
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-
-# expect CODE PATTERN -- command...   (PATTERN is grepped in stdout+stderr)
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" -eq "$code" ] && grep -qE -- "$pattern" <<<"$out"; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $* -> exit $rc (want $code), output:"
-    echo "$out" | head -5
-    echo "  (wanted /$pattern/)"
-  fi
-}
+source "$(dirname "$0")/cli_lib.sh"
 
 "$BIN" generate --scene calibration-session --seed 3 --out "$TMP/s" --param views=10 \
   --param accuracy_mm=0 --param accuracy_deg=0 >/dev/null || { echo "generate failed"; exit 1; }

@@ -4,27 +4,7 @@
 set -u
 BIN=$1
 DATA=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-
-# expect CODE PATTERN -- command...   (PATTERN is grepped in stdout+stderr)
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" -eq "$code" ] && grep -qE -- "$pattern" <<<"$out"; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $* -> exit $rc (want $code), output:"
-    echo "$out" | head -5
-    echo "  (wanted /$pattern/)"
-  fi
-}
+source "$(dirname "$0")/cli_lib.sh"
 
 printf '250 200 0\n600 150 0\n300 450 0\n' >"$TMP/abc.xyz"
 printf '1 2 3\n' >"$TMP/one.xyz"
@@ -68,8 +48,10 @@ expect 2 'castbench: error: .*unknown report' -- "$BIN" report nope --out "$TMP/
 expect 0 'wrote' -- "$BIN" evaluate --suite tour_comparison --sizes 4,6 --instances 1 --time-limit 0.05 --out "$TMP/e" --quiet
 expect 0 'wrote' -- "$BIN" report tour --records "$TMP/e/tour_comparison.jsonl" --out "$TMP/e"
 expect 0 'held_karp' -- cat "$TMP/e/tour_comparison.md"
-expect 0 'wrote' -- "$BIN" report paper --out "$TMP/p"
+expect 0 'wrote' -- "$BIN" report paper --out "$TMP/p" --no-simulation
 expect 0 'Table 3' -- cat "$TMP/p/paper.md"
+expect 0 'Table 1 .*Skipped' -- bash -c "tr -d '\n' <'$TMP/p/paper.md'"
+expect 2 'castbench: error: .*--budget-runs' -- "$BIN" report paper --out "$TMP/p" --budget-runs 0
 # fit-circle / fit-plane: the Gander-Golub-Strebel example, 3D circles, NIST planes.
 printf '1 7\n2 6\n5 8\n7 7\n9 5\n3 7\n' >"$TMP/ggs.xyz"
 printf '1,0,5\n0,1,5\n-1,0,5\n0,-1,5\n0.6,0.8,5\n' >"$TMP/ring.csv"

@@ -34,10 +34,12 @@ run() {
 
 for t in 1 2; do
   run $t generate -- "$BIN" generate --scene paper-specimen --seed 11 --out out $SMALL --json
+  run $t generate_views -- "$BIN" generate --scene paper-specimen --seed 12 --out out --param width=320 --param height=256 --param spacing=0.6 --param views=2 --param view_angle=15 --param robot_accuracy_mm=0.3 --param robot_accuracy_deg=0.03 --json
   run $t generate_threads -- "$BIN" generate --scene casting --seed 5 --out out $SMALL --param views=2 --threads $t --json
   run $t detect_holes -- "$BIN" detect-holes --input "$TMP/1/generate/out/spliced.ply" --json
   run $t detect_holes_threads -- "$BIN" detect-holes --input "$TMP/1/generate/out/spliced.ply" --threads $t --json
   run $t detect_holes_alpha -- "$BIN" detect-holes --input "$TMP/1/generate/out/spliced.ply" --method cgal_alpha_shape --json
+  run $t inspect -- "$BIN" inspect --scans "$TMP/1/generate_views/out" --calibration "$TMP/1/generate_views/out/calibration.json" --json
   run $t plan -- "$BIN" plan --input "$DATA/tsplib/burma14.tsp" --closed --json
   run $t plan_points -- "$BIN" plan --input "$TMP/1/generate/out/spliced.ply" --start 0,0,0 --method nearest_neighbor --json
   run $t fit_plane -- "$BIN" fit-plane --input "$DATA/nist/plane/pla1.ds" --json

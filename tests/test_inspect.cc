@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <unistd.h>
 
+#include "algorithms/calibration/chain.h"
 #include "algorithms/core/rng.h"
+#include "algorithms/inspect/inspect.h"
 #include "datasets/format_error.h"
 #include "datasets/inspect_session.h"
 #include "generators/robot_poses.h"
@@ -166,6 +169,219 @@ TEST_F(InspectFiles, BadFilesNameTheFieldAndProblem) {
                "expected 36 numbers", false);
   expect_error("{\"T_flange_camera\": " + I + ", \"t_flange_tcp\": [1, 2, \"x\"]}",
                "t_flange_tcp[2]: expected a number", false);
+}
+
+TEST(Placement, CommonErrorsMoveTheSpliceByThemselves) {
+  Rng rng(5);
+  std::vector<Isometry3> T;
+  for (int k = 0; k < 4; ++k) T.push_back(RandomPose(rng));
+  const Vec3 c(100, -50, 300);
+  // Every prior off by the same rigid error: the joint placement is off by it too.
+  inspect::Vector6 e;
+  e << 1e-4, -2e-4, 3e-4, 0.2, -0.1, 0.05;
+  const auto A = inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kPriorAverage,
+                                           0, {0, 1, 2, 3});
+  inspect::Vector6 g = inspect::Vector6::Zero();
+  Eigen::Matrix<double, 6, 6> sum = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const auto& a : A) {
+    g += a * e;
+    sum += a;
+  }
+  EXPECT_LT((g - e).norm(), 1e-12);
+  EXPECT_LT((sum - Eigen::Matrix<double, 6, 6>::Identity()).norm(), 1e-9);
+  // About the centroid of the camera centres, translations average.
+  Vec3 centroid = Vec3::Zero();
+  for (const auto& t : T) centroid += t.translation() / 4;
+  const auto B = inspect::PlacementWeights(T, centroid, 0.3, 0.03,
+                                           inspect::PlacementRule::kPriorAverage, 0, {});
+  Vec3 mean = Vec3::Zero();
+  inspect::Vector6 h = inspect::Vector6::Zero();
+  for (int k = 0; k < 4; ++k) {
+    inspect::Vector6 ek = inspect::Vector6::Zero();
+    ek.tail<3>() = Vec3(rng.Normal(), rng.Normal(), rng.Normal());
+    mean += ek.tail<3>() / 4;
+    h += B[k] * ek;
+  }
+  EXPECT_LT((h.tail<3>() - mean).norm(), 1e-9);
+  // The reference rule takes the reference view's error; per view the mean over `seen`.
+  const auto R = inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kReference, 2, {});
+  EXPECT_TRUE(R[2].isIdentity() && R[0].isZero() && R[1].isZero() && R[3].isZero());
+  const auto P = inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kPerView, 0, {1, 3});
+  EXPECT_TRUE(P[0].isZero() && P[2].isZero());
+  EXPECT_TRUE(P[1].isApprox(0.5 * Eigen::Matrix<double, 6, 6>::Identity()));
+}
+
+TEST(Placement, TwistOfAKnownErrorAndItsDisplacement) {
+  Isometry3 E = Isometry3::Identity();
+  E.linear() = generators::RotationExp(Vec3(0, 0, 1e-3));
+  E.translation() = Vec3(0.1, 0, 0);
+  const Vec3 c(10, 0, 0), x(10, 5, 0);
+  const inspect::Vector6 g = inspect::TwistAbout(E, c);
+  EXPECT_NEAR((inspect::Displace(g, c, x) - (E * x - x)).norm(), 0, 1e-5);  // first order
+}
+
+TEST(Plan, ClosestOrientationWithTheToolIntoTheHole) {
+  Rng rng(8);
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Matrix3d R0 = RandomPose(rng).linear();
+    const Vec3 z = Vec3(rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+    const Eigen::Matrix3d R = inspect::ClosestWithZ(R0, z);
+    EXPECT_LT((R.col(2) - z).norm(), 1e-12);
+    EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    // No other rotation with that z is closer: the angle to R0 equals the angle between the
+    // z axes (the minimal turn), and turning about z only moves away.
+    const double turn = Eigen::AngleAxisd(R * R0.transpose()).angle();
+    EXPECT_NEAR(turn, std::acos(std::clamp(R0.col(2).dot(z), -1.0, 1.0)), 1e-9);
+    const Eigen::Matrix3d Rz = R * Eigen::AngleAxisd(0.1, Vec3::UnitZ()).toRotationMatrix();
+    EXPECT_GT(Eigen::AngleAxisd(Rz * R0.transpose()).angle(), turn - 1e-12);
+  }
+}
+
+// A small specimen (640 x 512 pixels, 0.3 mm spacing): 3 views at 20 degrees.
+std::vector<inspect::Scan> SpecimenScans(const generators::SceneSetup** setup_out,
+                                         std::vector<std::pair<std::string, std::string>> over,
+                                         std::uint64_t seed) {
+  static std::map<std::string, generators::SceneScans> cache;
+  over.insert(over.end(), {{"views", "3"}, {"view_angle", "20"}, {"width", "640"},
+                           {"height", "512"}, {"spacing", "0.3"}});
+  std::string key = std::to_string(seed);
+  for (const auto& [k, v] : over) key += k + v;
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    const auto* info = generators::FindScene("paper-specimen");
+    it = cache
+             .emplace(key, generators::GenerateScene(
+                               generators::BuildScene("paper-specimen",
+                                                      generators::ResolveParams(*info, over), seed),
+                               seed, 2))
+             .first;
+  }
+  const auto& s = it->second;
+  *setup_out = &s.setup;
+  std::vector<inspect::Scan> scans;
+  for (std::size_t i = 0; i < s.scans.size(); ++i) {
+    inspect::Scan sc;
+    sc.name = "scan_" + std::to_string(i);
+    for (const auto& p : s.scans[i].xyz)
+      if (p.allFinite()) sc.points.push_back(p.cast<double>());
+    sc.T_base_flange = s.setup.views[i].T_base_flange_reported;
+    scans.push_back(std::move(sc));
+  }
+  return scans;
+}
+
+TEST(Inspect, ExactPosesFindEveryHoleOnceAndPlanTheProbe) {
+  const generators::SceneSetup* setup = nullptr;
+  const auto scans = SpecimenScans(&setup, {}, 3);
+  inspect::Calibration cal;
+  cal.T_flange_camera = setup->T_flange_camera;
+  cal.t_flange_tcp = generators::DefaultTcp();
+  inspect::Options o;
+  o.robot_sigma_mm = o.robot_sigma_deg = 0;
+  o.threads = 2;
+  const inspect::Result r = inspect::Inspect(scans, cal, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  const auto& truth = setup->part.holes();
+  ASSERT_EQ(r.holes.size(), truth.size());
+  std::vector<int> hit(truth.size(), 0);
+  for (const auto& f : r.holes) {
+    int best = 0;
+    for (std::size_t t = 1; t < truth.size(); ++t)
+      if ((truth[t].center - f.center).norm() < (truth[best].center - f.center).norm())
+        best = static_cast<int>(t);
+    ++hit[best];
+    // 0.3 mm spacing: the recognition alone, a few hundredths of a mm.
+    EXPECT_LT((truth[best].center - f.center).norm(), 0.08);
+    EXPECT_GT(f.axis.dot(truth[best].axis), std::cos(0.5 * kDeg));
+    EXPECT_EQ(f.views.size(), 3u);
+    EXPECT_GT(f.covariance.trace(), 0);
+  }
+  for (int h : hit) EXPECT_EQ(h, 1);
+  // The plan: every hole once, proven optimal, the tool into each hole.
+  EXPECT_TRUE(r.plan.optimal);
+  ASSERT_EQ(r.plan.poses.size(), truth.size());
+  std::vector<int> order = r.plan.order;
+  std::sort(order.begin(), order.end());
+  for (int k = 0; k < static_cast<int>(order.size()); ++k) EXPECT_EQ(order[k], k);
+  double len = (r.plan.poses[0].tool_point - r.plan.start).norm();
+  for (std::size_t k = 0; k < r.plan.poses.size(); ++k) {
+    const auto& pp = r.plan.poses[k];
+    if (k > 0) len += (pp.tool_point - r.plan.poses[k - 1].tool_point).norm();
+    EXPECT_LT((calibration::ToolPoint(pp.T_base_flange, *cal.t_flange_tcp) - pp.tool_point).norm(),
+              1e-9);
+    EXPECT_LT((pp.T_base_flange.linear().col(2) + r.holes[pp.feature].axis).norm(), 1e-9);
+  }
+  EXPECT_NEAR(len, r.plan.length, 1e-6);
+  EXPECT_LT((r.plan.start - calibration::ToolPoint(scans[0].T_base_flange, *cal.t_flange_tcp)).norm(),
+            1e-9);
+}
+
+TEST(Inspect, RegistrationKeepsThePartsGeometryUnderRobotError) {
+  const generators::SceneSetup* setup = nullptr;
+  const auto scans = SpecimenScans(
+      &setup, {{"robot_accuracy_mm", "0.3"}, {"robot_accuracy_deg", "0.03"}, {"robot_repeatability_mm", "0.06"},
+               {"robot_repeatability_deg", "0.005"}},
+      4);
+  inspect::Calibration cal;
+  cal.T_flange_camera = setup->T_flange_camera;
+  inspect::Options o;
+  o.robot_sigma_mm = std::hypot(0.3, 0.06);
+  o.robot_sigma_deg = std::hypot(0.03, 0.005);
+  o.threads = 2;
+  auto distances = [&](const inspect::Result& r) {
+    // Mean error of the hole-to-hole distances against the truth.
+    const auto& truth = setup->part.holes();
+    std::vector<int> match;
+    for (const auto& f : r.holes) {
+      int best = 0;
+      for (std::size_t t = 1; t < truth.size(); ++t)
+        if ((truth[t].center - f.center).norm() < (truth[best].center - f.center).norm())
+          best = static_cast<int>(t);
+      match.push_back(best);
+    }
+    double s = 0;
+    int n = 0;
+    for (std::size_t a = 0; a < r.holes.size(); ++a)
+      for (std::size_t b = a + 1; b < r.holes.size(); ++b, ++n)
+        s += std::abs((r.holes[a].center - r.holes[b].center).norm() -
+                      (truth[match[a]].center - truth[match[b]].center).norm());
+    return n ? s / n : 1e9;
+  };
+  o.registration = "pose_prior";
+  const auto prior = inspect::Inspect(scans, cal, o);
+  o.registration = "joint_ceres";
+  const auto joint = inspect::Inspect(scans, cal, o);
+  ASSERT_TRUE(IsUsable(joint.summary.termination)) << joint.summary.message;
+  EXPECT_EQ(joint.holes.size(), setup->part.holes().size());
+  // The robot's error does not merge the views' holes well; registration does.
+  EXPECT_LT(distances(joint), 0.03);
+  EXPECT_LT(distances(joint), distances(prior));
+}
+
+TEST(Inspect, BadInputIsReportedNotCrashed) {
+  inspect::Calibration cal;
+  inspect::Options o;
+  EXPECT_EQ(inspect::Inspect({}, cal, o).summary.termination, Termination::kInvalidInput);
+  inspect::Scan s;
+  s.name = "scan_007.ply";
+  s.points = {Vec3(0, 0, 400), Vec3(1, 0, 400), Vec3(0, 1, 400)};
+  s.T_base_flange.matrix()(0, 0) = 2;
+  const auto r = inspect::Inspect({s}, cal, o);
+  EXPECT_EQ(r.summary.termination, Termination::kInvalidInput);
+  EXPECT_NE(r.summary.message.find("scan_007.ply"), std::string::npos);
+  s.T_base_flange = Isometry3::Identity();
+  s.points = {Vec3::Constant(std::nan(""))};
+  EXPECT_EQ(inspect::Inspect({s}, cal, o).summary.termination, Termination::kInvalidInput);
+  o.robot_correlation = 2;
+  EXPECT_EQ(inspect::Inspect({s}, cal, o).summary.termination, Termination::kInvalidInput);
+  // A cloud without holes: no features, no plan, not an error.
+  inspect::Options ok;
+  s.points.clear();
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j) s.points.emplace_back(i * 0.3, j * 0.3, 400);
+  const auto none = inspect::Inspect({s}, cal, ok);
+  EXPECT_TRUE(IsUsable(none.summary.termination));
+  EXPECT_TRUE(none.holes.empty() && none.plan.poses.empty());
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ struct PreparedView {
   // normal: never a sample, never a match (Turk & Levoy 1994: pairs on a border bias the fit).
   std::vector<std::uint8_t> border;
   Isometry3 prior = Isometry3::Identity();
+  std::vector<Landmark> landmarks;  // finite, with a positive definite covariance
   double spacing = 0;             // median nearest-neighbour distance, mm
   double depth = 0;               // median distance of the points from the camera, mm
   std::vector<int> sample;        // indices into points: the voxel subsample (with a normal)

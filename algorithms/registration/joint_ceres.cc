@@ -3,10 +3,13 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include "algorithms/registration/internal.h"
@@ -92,6 +95,26 @@ struct PriorCost {
   }
 };
 
+// A landmark: W (T0 A(d) x - X), W the whitening of the landmark's covariance in the base
+// frame (R0 C R0^T = L L^T, W = L^-1), X its free base point.
+struct LandmarkCost {
+  Eigen::Matrix3d R0, W;
+  Vec3 t0, x, c;
+  template <typename T>
+  bool operator()(const T* d, const T* X, T* res) const {
+    T p[3] = {T(x(0) - c(0)), T(x(1) - c(1)), T(x(2) - c(2))}, q[3];
+    ceres::AngleAxisRotatePoint(d, p, q);
+    T a[3];
+    for (int k = 0; k < 3; ++k) a[k] = q[k] + T(c(k)) + d[3 + k];
+    T e[3];
+    for (int k = 0; k < 3; ++k)
+      e[k] = T(R0(k, 0)) * a[0] + T(R0(k, 1)) * a[1] + T(R0(k, 2)) * a[2] + T(t0(k)) - X[k];
+    for (int k = 0; k < 3; ++k)
+      res[k] = T(W(k, 0)) * e[0] + T(W(k, 1)) * e[1] + T(W(k, 2)) * e[2];
+    return true;
+  }
+};
+
 struct Pair {
   int i, j;
   std::vector<Match> matches;
@@ -164,6 +187,26 @@ Termination JointCeres::Compute(const Prepared& in, const Options& options, Resu
           P.linear().transpose() * (T[i].translation() - P.translation()),
           in.views[i].sample_centroid, inv_r, inv_t});
       problem.AddResidualBlock(cost, nullptr, delta[i].data());
+    }
+    // Landmarks seen by two views or more: a free base point each, started at the views' mean.
+    std::map<int, std::vector<std::pair<int, const Landmark*>>> marks;
+    for (int i = 0; i < n; ++i)
+      for (const auto& l : in.views[i].landmarks) marks[l.id].emplace_back(i, &l);
+    std::vector<std::array<double, 3>> X;
+    X.reserve(marks.size());
+    for (const auto& [id, seen] : marks) {
+      if (seen.size() < 2) continue;
+      Vec3 m = Vec3::Zero();
+      for (const auto& [i, l] : seen) m += T[i] * l->point / static_cast<double>(seen.size());
+      X.push_back({m.x(), m.y(), m.z()});
+      for (const auto& [i, l] : seen) {
+        const Eigen::Matrix3d R0 = T[i].linear();
+        const Eigen::Matrix3d C = R0 * l->covariance * R0.transpose();
+        const Eigen::Matrix3d L = Eigen::LLT<Eigen::Matrix3d>(C).matrixL();
+        auto* cost = new ceres::AutoDiffCostFunction<LandmarkCost, 3, 6, 3>(new LandmarkCost{
+            R0, L.inverse(), T[i].translation(), l->point, in.views[i].sample_centroid});
+        problem.AddResidualBlock(cost, nullptr, delta[i].data(), X.back().data());
+      }
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;

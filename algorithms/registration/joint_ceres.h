@@ -6,6 +6,8 @@
 //    sigma estimated from the current residuals (1.4826 MAD), under a Huber loss at 1.345
 //    sigma; correspondences re-found every outer iteration, the distance halved from the start
 //    distance to the final one;
+//  - the landmarks (View::landmarks) that two views or more hold: per view and landmark, the
+//    whitened offset between the view's landmark in the base frame and a free base point;
 //  - one prior residual per view: the rotation vector of R_prior^T R (radians over
 //    prior_sigma_deg) and R_prior^T (t - t_prior), the camera centre's offset in the prior's
 //    camera frame (over prior_sigma_mm): invariant under a rigid motion of the base.

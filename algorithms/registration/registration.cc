@@ -1,5 +1,7 @@
 #include "algorithms/registration/registration.h"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -124,6 +126,11 @@ Result Registrar::Register(const std::vector<View>& views, const Options& option
       PreparedView& pv = in.views[i];
       const View& v = views[i];
       pv.prior = v.T_base_camera_prior;
+      for (const auto& l : v.landmarks) {
+        const Eigen::LLT<Eigen::Matrix3d> llt(l.covariance);
+        if (l.point.allFinite() && l.covariance.allFinite() && llt.info() == Eigen::Success)
+          pv.landmarks.push_back(l);
+      }
       std::vector<std::size_t> idx;
       for (std::size_t k = 0; k < v.points.size(); ++k)
         if (v.points[k].allFinite()) idx.push_back(k);

@@ -37,10 +37,21 @@
 
 namespace castbench::registration {
 
+// A feature a view measured (a hole's centre): every view that holds the same `id` must put it
+// at one base point. Only joint_ceres uses landmarks (one residual per view and landmark
+// against a free base point, whitened by the covariance); the other methods ignore them. On a
+// plate seen from above the data leave the in-plane pose free and the landmarks fix it.
+struct Landmark {
+  int id = 0;
+  Vec3 point = Vec3::Zero();                                        // camera frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 1e-4;  // mm^2, camera frame
+};
+
 struct View {
   Points3 points;    // camera coordinates (non-finite points are skipped)
   Normals3 normals;  // optional: empty, or one unit normal per point (camera frame)
   Isometry3 T_base_camera_prior = Isometry3::Identity();
+  std::vector<Landmark> landmarks;  // optional
 };
 
 struct Options {

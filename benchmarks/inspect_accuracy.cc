@@ -1,0 +1,334 @@
+#include "benchmarks/inspect_accuracy.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "algorithms/core/rng.h"
+#include "algorithms/calibration/tcp.h"
+#include "algorithms/core/timer.h"
+#include "algorithms/handeye/handeye.h"
+#include "algorithms/registration/registration.h"
+#include "generators/calibration_session.h"
+#include "generators/robot_poses.h"
+#include "generators/scenes.h"
+
+namespace castbench::bench {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+std::string Num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+inspect::Calibration CalibrateRig(const InspectCase& c, std::uint64_t seed) {
+  generators::CalibrationSessionSpec spec;
+  spec.pixel_sigma = c.pixel_sigma;
+  spec.accuracy_mm = c.accuracy_mm;
+  spec.accuracy_deg = c.accuracy_deg;
+  spec.repeatability_mm = c.repeatability_mm;
+  spec.repeatability_deg = c.repeatability_deg;
+  spec.T_flange_camera = generators::DefaultHandEye();
+  const auto s = generators::GenerateCalibrationSession(
+      spec, seed);
+  handeye::Input in;
+  in.width = spec.width;
+  in.height = spec.height;
+  in.model = s.model;
+  for (std::size_t i = 0; i < s.image.size(); ++i) {
+    handeye::View v;
+    v.T_base_flange = s.T_base_flange[i];
+    v.image = s.image[i];
+    in.views.push_back(v);
+  }
+  handeye::Options ho;
+  ho.pixel_sigma = std::max(c.pixel_sigma, 1e-3);
+  ho.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
+  ho.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
+  if (ho.robot_sigma_mm == 0 || ho.robot_sigma_deg == 0) ho.robot_sigma_mm = ho.robot_sigma_deg = 0;
+  ho.model = spec.intrinsics.model;
+  const handeye::Result r = handeye::Solvers().Get("ml").Solve(in, ho);
+  if (!IsUsable(r.summary.termination))
+    throw std::runtime_error("inspect suite: hand-eye ml failed: " + r.summary.message);
+  inspect::Calibration cal;
+  cal.T_flange_camera = r.T_flange_camera;
+  if (r.has_covariance) cal.covariance = r.covariance;
+  cal.t_flange_tcp = generators::DefaultTcp();
+  return cal;
+}
+
+Vec3 EstimateTcp(const InspectCase& c, const Vec3& pivot, std::uint64_t robot_seed,
+                 std::uint64_t seed) {
+  const generators::RobotErrorModel robot(
+      {c.accuracy_mm, c.accuracy_deg, c.repeatability_mm, c.repeatability_deg}, robot_seed);
+  Rng rng(seed);
+  const Vec3 tcp = generators::DefaultTcp();
+  std::vector<Isometry3> reported;
+  for (int k = 0; k < 8; ++k) {
+    const double az = 2 * kPi * (k + rng.Uniform()) / 8, tilt = rng.Uniform(15, 30) * kDeg;
+    // Tool z pointing down at the pivot, tilted by `tilt` toward azimuth `az`, turned about
+    // itself.
+    const Vec3 z = -Vec3(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az),
+                         std::cos(tilt));
+    const Eigen::Matrix3d R =
+        inspect::ClosestWithZ(Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Vec3::UnitX())), z) *
+        Eigen::AngleAxisd(rng.Uniform(-kPi, kPi), Vec3::UnitZ()).toRotationMatrix();
+    Isometry3 T = Isometry3::Identity();
+    T.linear() = R;
+    T.translation() = pivot - R * tcp;
+    reported.push_back(robot.Reported(T, rng));
+  }
+  const calibration::TcpCalibration t = calibration::CalibrateTcp(reported);
+  if (!IsUsable(t.termination))
+    throw std::runtime_error("inspect suite: pivot calibration failed: " + t.message);
+  return t.t_flange_tcp;
+}
+
+std::string InspectCase::Name() const {
+  return scene + "_v" + std::to_string(views) + "_a" + Num(view_angle) + "_" + robot + "_" +
+         calibration;
+}
+
+void SetRobot(const std::string& level, InspectCase* c) {
+  c->robot = level;
+  if (level == "exact") {
+    c->accuracy_mm = c->accuracy_deg = c->repeatability_mm = c->repeatability_deg = 0;
+  } else if (level == "repeat") {
+    c->accuracy_mm = c->accuracy_deg = 0;
+    c->repeatability_mm = 0.06;
+    c->repeatability_deg = 0.005;
+  } else if (level == "paper") {
+    c->accuracy_mm = 0.3;
+    c->accuracy_deg = 0.03;
+    c->repeatability_mm = 0.06;
+    c->repeatability_deg = 0.005;
+  } else {
+    throw std::invalid_argument("unknown robot level '" + level +
+                                "' (known: exact, repeat, paper)");
+  }
+}
+
+InspectEvaluation EvaluateInspection(const inspect::Result& result,
+                                     const std::vector<generators::Hole>& truth,
+                                     const std::vector<Isometry3>& T_true,
+                                     const std::vector<Isometry3>& T_prior,
+                                     const inspect::Options& o,
+                                     const inspect::Calibration& cal) {
+  InspectEvaluation e;
+  e.holes_true = static_cast<int>(truth.size());
+  e.holes_found = static_cast<int>(result.holes.size());
+  std::vector<int> hits(truth.size(), 0);
+  const inspect::PlacementRule rule =
+      T_true.size() > 1 ? inspect::RuleOf(o.registration) : inspect::PlacementRule::kPerView;
+  double sigma_mm = 0, sigma_deg = 0;
+  inspect::PriorSigmas(o, cal, &sigma_mm, &sigma_deg);
+  for (int k = 0; k < e.holes_found; ++k) {
+    const auto& f = result.holes[static_cast<std::size_t>(k)];
+    int best = -1;
+    double bd = 0;
+    for (std::size_t t = 0; t < truth.size(); ++t) {
+      const double d = (truth[t].center - f.center).norm();
+      const double ang = std::acos(std::clamp(truth[t].axis.dot(f.axis), -1.0, 1.0)) / kDeg;
+      if (d < 0.5 * truth[t].diameter && ang < 20 && (best < 0 || d < bd)) {
+        best = static_cast<int>(t);
+        bd = d;
+      }
+    }
+    if (best < 0) {
+      ++e.spurious;
+      continue;
+    }
+    if (hits[static_cast<std::size_t>(best)]++ > 0) {
+      ++e.duplicates;
+      continue;
+    }
+    InspectHoleMatch m;
+    m.found = k;
+    m.truth = best;
+    const Vec3 x = truth[static_cast<std::size_t>(best)].center;
+    m.error = f.center - x;
+    const auto A = inspect::PlacementWeights(T_true, x, sigma_mm, sigma_deg, rule,
+                                             o.registration_options.reference, f.views);
+    inspect::Vector6 g = inspect::Vector6::Zero();
+    for (std::size_t i = 0; i < T_true.size(); ++i)
+      g += A[i] * inspect::TwistAbout(T_prior[i] * T_true[i].inverse(), x);
+    m.limit = g.tail<3>().norm();
+    m.nees = m.error.dot(f.covariance.inverse() * m.error) / 3;
+    e.matches.push_back(m);
+  }
+  for (int h : hits) e.missed += h == 0;
+  const double nm = static_cast<double>(e.matches.size());
+  for (const auto& m : e.matches) {
+    e.center_mean += m.error.norm() / nm;
+    e.center_max = std::max(e.center_max, m.error.norm());
+    e.limit_mean += m.limit / nm;
+    e.nees += m.nees / nm;
+  }
+  std::size_t pairs = 0;
+  for (std::size_t a = 0; a < e.matches.size(); ++a) {
+    for (std::size_t b = a + 1; b < e.matches.size(); ++b) {
+      const auto& fa = result.holes[static_cast<std::size_t>(e.matches[a].found)];
+      const auto& fb = result.holes[static_cast<std::size_t>(e.matches[b].found)];
+      const double d = std::abs((fa.center - fb.center).norm() -
+                                (truth[static_cast<std::size_t>(e.matches[a].truth)].center -
+                                 truth[static_cast<std::size_t>(e.matches[b].truth)].center)
+                                    .norm());
+      e.distance_mean += d;
+      e.distance_max = std::max(e.distance_max, d);
+      ++pairs;
+    }
+  }
+  if (pairs > 0) e.distance_mean /= static_cast<double>(pairs);
+  return e;
+}
+
+InspectRun RunInspectCase(const InspectCase& c, int threads) {
+  InspectRun run;
+  run.c = c;
+  const generators::SceneInfo* info = generators::FindScene(c.scene);
+  if (!info) throw std::invalid_argument("unknown scene '" + c.scene + "'");
+  const auto params = generators::ResolveParams(
+      *info, {{"views", std::to_string(c.views)},
+              {"view_angle", Num(c.view_angle)},
+              {"noise", Num(c.noise)},
+              {"robot_accuracy_mm", Num(c.accuracy_mm)},
+              {"robot_accuracy_deg", Num(c.accuracy_deg)},
+              {"robot_repeatability_mm", Num(c.repeatability_mm)},
+              {"robot_repeatability_deg", Num(c.repeatability_deg)}});
+  const std::uint64_t scene_seed = DeriveSeed(c.seed, "inspect/scene");
+  const auto scans = generators::GenerateScene(
+      generators::BuildScene(c.scene, params, scene_seed), scene_seed, threads);
+  const auto& setup = scans.setup;
+  run.scene_seed = scene_seed;
+  inspect::Calibration cal;
+  if (c.calibration == "ml") {
+    cal = CalibrateRig(c, DeriveSeed(c.seed, "inspect/calibration-session"));
+  } else if (c.calibration == "exact") {
+    cal.T_flange_camera = setup.T_flange_camera;
+    cal.t_flange_tcp = generators::DefaultTcp();
+  } else {
+    throw std::invalid_argument("unknown calibration '" + c.calibration + "' (exact, ml)");
+  }
+  std::vector<inspect::Scan> in;
+  for (std::size_t i = 0; i < scans.scans.size(); ++i) {
+    inspect::Scan s;
+    s.name = "scan_" + std::to_string(i);
+    for (const auto& p : scans.scans[i].xyz)
+      if (p.allFinite()) s.points.push_back(p.cast<double>());
+    s.T_base_flange = setup.views[i].T_base_flange_reported;
+    in.push_back(std::move(s));
+  }
+  inspect::Options o;
+  o.registration = c.registration;
+  o.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
+  o.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
+  // The absolute accuracy is a smooth function of the pose: nearby poses err alike.
+  const double total = o.robot_sigma_mm * o.robot_sigma_mm;
+  o.robot_correlation = total > 0 ? c.accuracy_mm * c.accuracy_mm / total : 0;
+  o.threads = threads;
+  run.result = inspect::Inspect(in, cal, o);
+  run.calibration = cal;
+
+  std::vector<Isometry3> T_true, T_prior;
+  for (std::size_t i = 0; i < setup.views.size(); ++i) {
+    T_true.push_back(setup.views[i].T_base_camera);
+    T_prior.push_back(setup.views[i].T_base_flange_reported * cal.T_flange_camera);
+  }
+  for (const auto& h : setup.part.holes()) run.truth_centers.push_back(h.center);
+  run.evaluation = EvaluateInspection(run.result, setup.part.holes(), T_true, T_prior, o, cal);
+  return run;
+}
+
+Record InspectRecord(const InspectRun& run) {
+  Record r;
+  r.family = "inspect";
+  r.method = run.c.registration;
+  r.dataset = run.c.Name();
+  r.seed = run.c.seed;
+  r.termination = std::string(ToString(run.result.summary.termination));
+  r.seconds = run.result.summary.seconds;
+  const auto& e = run.evaluation;
+  r.metrics["holes_true"] = e.holes_true;
+  r.metrics["holes_found"] = e.holes_found;
+  r.metrics["matched"] = static_cast<double>(e.matches.size());
+  r.metrics["missed"] = e.missed;
+  r.metrics["duplicates"] = e.duplicates;
+  r.metrics["spurious"] = e.spurious;
+  if (!e.matches.empty()) {
+    r.metrics["center_mean"] = e.center_mean;
+    r.metrics["center_max"] = e.center_max;
+    r.metrics["limit_mean"] = e.limit_mean;
+    if (e.limit_mean > 0.05) r.metrics["ratio_to_limit"] = e.center_mean / e.limit_mean;
+    r.metrics["nees"] = e.nees;
+    r.metrics["nees_n"] = static_cast<double>(e.matches.size());
+  }
+  if (e.matches.size() >= 2) {
+    r.metrics["distance_mean"] = e.distance_mean;
+    r.metrics["distance_max"] = e.distance_max;
+  }
+  r.metrics["plan_length"] = run.result.plan.length;
+  r.metrics["plan_optimal"] = run.result.plan.optimal ? 1 : 0;
+  r.metrics["seconds_registration"] = run.result.summary.seconds_registration;
+  r.metrics["seconds_holes"] = run.result.summary.seconds_holes;
+  r.metrics["seconds_plan"] = run.result.summary.seconds_plan;
+  r.labels["robot"] = run.c.robot;
+  r.labels["calibration"] = run.c.calibration;
+  r.labels["registration_termination"] = run.result.summary.registration_termination;
+  if (!run.result.summary.message.empty()) r.labels["message"] = run.result.summary.message;
+  return r;
+}
+
+std::vector<InspectCase> InspectSuiteCases(const InspectSuiteOptions& options) {
+  std::vector<std::string> methods = options.methods;
+  if (methods.empty()) methods = registration::Registrars().Names();
+  std::vector<InspectCase> cases;
+  for (const auto& scene : options.scenes)
+    for (const auto& robot : options.robots)
+      for (const auto& cal : options.calibrations)
+        for (int i = 0; i < options.instances; ++i)
+          for (const auto& m : methods) {
+            InspectCase c;
+            c.scene = scene;
+            SetRobot(robot, &c);
+            c.calibration = cal;
+            c.registration = m;
+            c.seed = DeriveSeed(options.seed, "inspect/" + scene, static_cast<std::uint64_t>(i));
+            cases.push_back(c);
+          }
+  return cases;
+}
+
+std::vector<Record> RunInspectSuite(const InspectSuiteOptions& options, std::ostream* progress,
+                                    const Shard& shard) {
+  const auto cases = InspectSuiteCases(options);
+  std::vector<Record> recs;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (!shard.Take(static_cast<long long>(k))) continue;
+    const InspectRun run = RunInspectCase(cases[k]);
+    Record r = InspectRecord(run);
+    r.instance = static_cast<long long>(k);
+    r.case_index = static_cast<long long>(k);
+    if (progress) {
+      *progress << "inspect " << r.dataset << " " << r.method << ": " << run.evaluation.matches.size()
+                << "/" << run.evaluation.holes_true << " holes, centre mean "
+                << run.evaluation.center_mean << " mm, limit " << run.evaluation.limit_mean
+                << ", distances " << run.evaluation.distance_mean << ", nees "
+                << run.evaluation.nees << ", " << r.seconds << " s\n";
+    }
+    recs.push_back(std::move(r));
+  }
+  SetCases(&recs, static_cast<long long>(cases.size()));
+  return recs;
+}
+
+}  // namespace castbench::bench

@@ -1,0 +1,151 @@
+#include "reports/inspect_report.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "reports/markdown.h"
+
+namespace castbench::reports {
+
+namespace {
+
+std::string Vec(const Vec3& v, int digits) {
+  return Fmt(v.x(), digits) + ", " + Fmt(v.y(), digits) + ", " + Fmt(v.z(), digits);
+}
+
+// Axes of the view: u, v across the mean hole axis (or base z when there is none).
+void ViewAxes(const inspect::Result& r, Vec3* u, Vec3* v) {
+  Vec3 a = Vec3::Zero();
+  for (const auto& h : r.holes) a += h.axis;
+  a = a.norm() > 1e-9 ? a.normalized() : Vec3::UnitZ();
+  *u = a.unitOrthogonal();
+  *v = a.cross(*u);
+}
+
+}  // namespace
+
+std::string InspectMarkdown(const inspect::Result& r, const std::vector<std::string>& files,
+                            const std::string& figure) {
+  std::ostringstream o;
+  o << "# Inspection\n\n";
+  o << r.holes.size() << " holes from " << r.summary.detections << " detections in "
+    << r.registration.size() << " scans; " << Fmt(r.summary.seconds, 2)
+    << " s (registration " << Fmt(r.summary.seconds_registration, 2) << " s, holes "
+    << Fmt(r.summary.seconds_holes, 2) << " s, plan " << Fmt(r.summary.seconds_plan, 3)
+    << " s).\n\n";
+  if (!r.summary.message.empty()) o << "Note: " << r.summary.message << "\n\n";
+  o << "## Registration (" << r.summary.registration_termination << ")\n\n";
+  Table reg({"scan", "holes", "rms (mm)", "iterations", "moved from the prior (mm)",
+             "turned (deg)"});
+  for (std::size_t i = 0; i < r.registration.size(); ++i) {
+    const auto& s = r.registration[i];
+    const Isometry3 d = s.T_base_camera * s.T_base_camera_prior.inverse();
+    const double ang = Eigen::AngleAxisd(d.linear()).angle() * 180 / 3.14159265358979323846;
+    reg.Row({i < files.size() ? files[i] : std::to_string(i), std::to_string(s.holes),
+             Fmt(s.rms, 4, true), std::to_string(s.iterations),
+             Fmt((s.T_base_camera.translation() - s.T_base_camera_prior.translation()).norm(), 3),
+             Fmt(ang, 4)});
+  }
+  o << reg.Markdown() << "\n";
+  o << "## Holes (base frame)\n\n";
+  Table t({"#", "centre (mm)", "axis", "diameter", "kind", "views", "sd x, y, z (mm)",
+           "axis sd (deg)"});
+  for (std::size_t k = 0; k < r.holes.size(); ++k) {
+    const auto& h = r.holes[k];
+    std::string views;
+    for (int v : h.views) views += (views.empty() ? "" : " ") + std::to_string(v);
+    const Vec3 sd = h.covariance.diagonal().cwiseMax(0).cwiseSqrt();
+    t.Row({std::to_string(k), Vec(h.center, 3), Vec(h.axis, 4), Fmt(h.diameter, 3),
+           holes::ToString(h.kind), views, Vec(sd, 3), Fmt(h.axis_sd_deg, 3)});
+  }
+  o << t.Markdown() << "\n";
+  if (!r.cylinders.empty()) {
+    o << "## Cylinders (base frame, from the splice)\n\n";
+    Table c({"#", "axis point (mm)", "axis", "radius (mm)", "kind", "points", "arc (deg)",
+             "rms (mm)"});
+    for (std::size_t k = 0; k < r.cylinders.size(); ++k) {
+      const auto& y = r.cylinders[k];
+      c.Row({std::to_string(k), Vec(y.point, 3), Vec(y.axis, 4), Fmt(y.radius, 3),
+             y.inner ? "inner" : "outer", std::to_string(y.points), Fmt(y.arc_deg, 0),
+             Fmt(y.rms, 4)});
+    }
+    o << c.Markdown() << "\n";
+  }
+  o << "## Plan\n\n";
+  o << "Method " << r.plan.method << ", length " << Fmt(r.plan.length, 1) << " mm, "
+    << (r.plan.optimal ? "proven optimal" : "not proven optimal") << "; start "
+    << Vec(r.plan.start, 2) << ".\n\n";
+  Table p({"step", "hole", "tool point (mm)", "flange position (mm)"});
+  for (std::size_t k = 0; k < r.plan.poses.size(); ++k) {
+    const auto& pp = r.plan.poses[k];
+    p.Row({std::to_string(k + 1), std::to_string(pp.feature), Vec(pp.tool_point, 3),
+           Vec(pp.T_base_flange.translation(), 3)});
+  }
+  o << p.Markdown() << "\n";
+  if (!figure.empty()) o << "![The plan](" << figure << ")\n";
+  return o.str();
+}
+
+std::string PlanSvg(const inspect::Result& r) {
+  Vec3 u, v;
+  ViewAxes(r, &u, &v);
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& pp : r.plan.poses) pts.emplace_back(u.dot(pp.tool_point), v.dot(pp.tool_point));
+  const Eigen::Vector2d s(u.dot(r.plan.start), v.dot(r.plan.start));
+  Eigen::Vector2d lo = s, hi = s;
+  for (const auto& q : pts) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double W = 640, H = 480, M = 40;
+  const double span = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1.0});
+  const double scale = std::min(W - 2 * M, H - 2 * M) / span;
+  auto X = [&](const Eigen::Vector2d& q) { return M + (q.x() - lo.x()) * scale; };
+  auto Y = [&](const Eigen::Vector2d& q) { return H - M - (q.y() - lo.y()) * scale; };
+  // Ellipses enlarged so that the largest 1-sigma semi-axis is 8 px.
+  double max_sd = 0;
+  for (const auto& h : r.holes) {
+    Eigen::Matrix2d C;
+    C << u.dot(h.covariance * u), u.dot(h.covariance * v), v.dot(h.covariance * u),
+        v.dot(h.covariance * v);
+    max_sd = std::max(max_sd, std::sqrt(std::max(C.trace(), 0.0)));
+  }
+  const double ell = max_sd > 0 ? 8 / max_sd : 0;
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H + 30
+    << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\"" << X(s) << ","
+    << Y(s);
+  for (const auto& q : pts) o << " " << X(q) << "," << Y(q);
+  o << "\"/>\n";
+  o << "<rect x=\"" << X(s) - 4 << "\" y=\"" << Y(s) - 4
+    << "\" width=\"8\" height=\"8\" fill=\"#d62728\"/><text x=\"" << X(s) + 6 << "\" y=\""
+    << Y(s) - 6 << "\">start</text>\n";
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const auto& h = r.holes[static_cast<std::size_t>(r.plan.poses[k].feature)];
+    Eigen::Matrix2d C;
+    C << u.dot(h.covariance * u), u.dot(h.covariance * v), v.dot(h.covariance * u),
+        v.dot(h.covariance * v);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+    const double a = std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * ell;
+    const double b = std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * ell;
+    const Eigen::Vector2d e = es.eigenvectors().col(1);
+    const double deg = -std::atan2(e.y(), e.x()) * 180 / 3.14159265358979323846;
+    o << "<ellipse cx=\"" << X(pts[k]) << "\" cy=\"" << Y(pts[k]) << "\" rx=\"" << std::max(a, 1.0)
+      << "\" ry=\"" << std::max(b, 1.0) << "\" transform=\"rotate(" << deg << " " << X(pts[k])
+      << " " << Y(pts[k]) << ")\" fill=\"none\" stroke=\"#2ca02c\"/>\n";
+    o << "<circle cx=\"" << X(pts[k]) << "\" cy=\"" << Y(pts[k])
+      << "\" r=\"2.5\" fill=\"black\"/><text x=\"" << X(pts[k]) + 5 << "\" y=\"" << Y(pts[k]) - 5
+      << "\">" << r.plan.poses[k].feature << "</text>\n";
+  }
+  o << "<text x=\"" << M << "\" y=\"" << H + 15 << "\">path " << Fmt(r.plan.length, 1)
+    << " mm (" << r.plan.method << (r.plan.optimal ? ", optimal" : "") << "); ellipses: 1 sigma x "
+    << Fmt(ell / scale, 0) << "</text>\n";
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace castbench::reports
