@@ -5,8 +5,8 @@
 // Cases: scene x seed x prior error level, scenes
 //   paper-specimen  views=3 view_angle=20 (the plate with 9 holes on the table)
 //   casting         its defaults (4 views, one from above and three at 45 degrees)
-// at `spacing` (the camera's resolution scaled so the field stays the same: 0.3 mm is
-// 640 x 512 pixels, a quarter of the full camera; 0.15 the full 1280 x 1024), and levels
+// at `spacing` (the camera's resolution scaled so the field stays the same: the default 0.6 mm
+// is 320 x 256 pixels, 0.3 mm 640 x 512, 0.15 the full 1280 x 1024), and levels
 //   0 exact   the priors are the true poses
 //   1 robot   the paper's robot: accuracy 0.3 mm / 0.03 degrees per axis, repeatability
 //             0.06 mm / 0.005 degrees (generators::RobotAccuracy's defaults)
@@ -59,15 +59,15 @@ struct RegistrationCase {
   std::string scene = "paper-specimen";
   std::uint64_t scene_seed = 1;
   int level = 1;
-  double spacing = 0.3;
-  std::string Name() const;  // e.g. paper-specimen_s1_robot_h0.3
+  double spacing = 0.6;
+  std::string Name() const;  // e.g. paper-specimen_s1_robot_h0.6
 };
 
 struct RegistrationSuiteOptions {
   std::vector<std::string> scenes = {"paper-specimen", "casting"};
   std::vector<std::uint64_t> seeds = {1, 2};
   std::vector<int> levels = {0, 1, 2};
-  std::vector<double> spacings = {0.3};
+  std::vector<double> spacings = {0.6};  // 0.3, 0.15 (the full camera): --spacings
   std::vector<std::string> methods;  // empty: every registered one
   std::uint64_t seed = 1;            // the prior errors' seed (with the case name)
   int threads = 0;

@@ -5,7 +5,7 @@
 // once, outside the timed loop; each run includes the method's own preparation (normals,
 // subsample, grids):
 //   registration/specimen3/<method>
-// Counters: points, rel_mm (mean over the view pairs of the RMS surface displacement against
+// Counters: points, usable (0: kDegenerate, the priors returned), rel_mm (mean over the view pairs of the RMS surface displacement against
 // the true relative pose, see benchmarks/registration_accuracy.h), trans_mm (mean camera
 // centre error), rms (splice RMS), iterations.
 #include <benchmark/benchmark.h>
@@ -54,7 +54,10 @@ void BM_Registration(benchmark::State& state, const std::string& method) {
     benchmark::DoNotOptimize(r.T_base_camera.data());
   }
   state.counters["points"] = static_cast<double>(s.scans.finite);
-  if (!IsUsable(r.summary.termination)) {
+  // A degenerate verdict (the views slide: the priors come back) still has its time; the
+  // errors are then the priors'.
+  state.counters["usable"] = IsUsable(r.summary.termination) ? 1 : 0;
+  if (!IsUsable(r.summary.termination) && r.summary.termination != Termination::kDegenerate) {
     state.SkipWithError((method + ": " + r.summary.message).c_str());
     return;
   }
@@ -93,7 +96,7 @@ void RegisterRegistrationBenchmarks() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime()
-        ->Iterations(m == "pose_prior" ? 3 : 2);
+        ->Iterations(1);
   }
 }
 

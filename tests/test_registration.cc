@@ -156,13 +156,17 @@ constexpr double kRelTolDeg = 0.01;
 // Measured shortfalls, skipped with the reason rather than hidden by a looser tolerance (the
 // conformance bar is the same for every method). Key: method/test.
 const char* Shortfall(const std::string& method, const std::string& test) {
-  if (method == "pcl_icp" && (test == "small" || test == "large" || test == "truth"))
-    return "pcl_icp (point-to-point) ends 0.2 mm from the truth started at the truth and "
-           "0.6-1.2 mm from the robot's errors on the smooth surface: point-to-point slides "
-           "along smooth bumps (measured)";
-  if (method == "pcl_gicp" && (test == "small" || test == "large"))
-    return "pcl_gicp stops 0.02-0.13 mm / 0.12 degrees from the truth from the robot's errors "
-           "(from the truth it stays within 0.005 mm; measured)";
+  if (method == "pcl_icp" && test == "truth")
+    return "pcl_icp (point-to-point) moves 0.18 mm / 0.07 degrees away from true priors on this "
+           "smooth surface (measured): point-to-point slides along smooth bumps";
+  if (method == "pcl_icp" && test == "small")
+    return "pcl_icp ends 0.6-1.2 mm from the true relative poses from the robot's errors "
+           "(measured)";
+  if (method == "pcl_gicp" && test == "small")
+    return "pcl_gicp ends up to 0.13 mm / 0.12 degrees from the true relative poses from the "
+           "robot's errors (measured; from true priors it stays within 0.005 mm)";
+  if ((method == "pcl_icp" || method == "pcl_gicp") && test == "large")
+    return "not run: the method already misses the tolerance from the small errors";
   return nullptr;
 }
 

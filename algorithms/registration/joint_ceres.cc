@@ -18,7 +18,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMinPairMatches = 20;  // fewer: the pair is not treated as overlapping
 constexpr double kHuber = 1.345;             // in noise sigmas
-constexpr int kInnerIterations = 10;
+constexpr int kInnerIterations = 5;  // the outer loop re-linearises anyway
 
 // The perturbation of a view's pose: A(x) = R(w) (x - c) + c + tau, parameters (w, tau),
 // T = T0 * A (camera frame, about the samples' centroid c).

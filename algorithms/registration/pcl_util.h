@@ -111,14 +111,15 @@ Termination RunStages(Reg& reg, const PairInput& in, const Vec3& origin, Converg
 }
 
 // The tolerance as PCL's ICP thresholds: the translation step against the samples' extent
-// (squared, mm^2) and the rotation step, floored at 1e-5 mm and 1e-6 rad (float resolution:
-// PCL computes the step in float), and the relative change of the mean squared error.
+// (squared, mm^2) and the rotation step, floored at 1e-4 mm and 1e-5 rad (PCL computes the step
+// in float, whose noise keeps finer tests from ever passing), and the relative change of the
+// mean squared error, floored at 1e-6.
 template <typename Icp>
 void SetIcpTolerance(Icp& icp, const PairInput& in) {
   const double radius = in.in->views[in.view].sample_radius;
-  icp.setTransformationEpsilon(std::pow(std::max(1e-5, in.tolerance * radius), 2));
-  icp.setTransformationRotationEpsilon(std::cos(std::max(1e-6, in.tolerance)));
-  icp.setEuclideanFitnessEpsilon(in.tolerance);
+  icp.setTransformationEpsilon(std::pow(std::max(1e-4, in.tolerance * radius), 2));
+  icp.setTransformationRotationEpsilon(std::cos(std::max(1e-5, in.tolerance)));
+  icp.setEuclideanFitnessEpsilon(std::max(1e-6, in.tolerance));
 }
 
 template <typename Icp>

@@ -226,7 +226,12 @@ Result Registrar::Register(const std::vector<View>& views, const Options& option
     const std::string free = ScoreSplice(in, &r);
     if (IsUsable(t) && !free.empty() && UsesData()) {
       if (UsesPriors()) return done(t, free + " (held by the priors)");
+      // The priors back, scored as such; the free directions found at the method's poses kept.
+      std::vector<int> unconstrained;
+      for (const auto& vs : s.views) unconstrained.push_back(vs.unconstrained);
       for (std::size_t k = 0; k < n; ++k) r.T_base_camera[k] = views[k].T_base_camera_prior;
+      ScoreSplice(in, &r);
+      for (std::size_t k = 0; k < n; ++k) s.views[k].unconstrained = unconstrained[k];
       return done(Termination::kDegenerate, free + " (priors returned)");
     }
     return done(t, "");
