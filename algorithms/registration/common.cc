@@ -18,7 +18,9 @@ namespace {
 // marks a pose direction the matches leave free. A plane's in-plane directions come out at
 // ~1e-5 (the normals' noise), the specimen's (walls of the holes and the plate) at ~1e-3.
 constexpr double kUnconstrainedRatio = 1e-4;
-const double kMinNormalCos = std::cos(45.0 * 3.14159265358979323846 / 180.0);
+// Matches whose normals differ by more than 20 degrees are dropped (45 let the rims' and
+// walls' blurred normals pull the casting's weak directions by 0.36 mm; 20: 0.11 mm).
+const double kMinNormalCos = std::cos(20.0 * 3.14159265358979323846 / 180.0);
 
 }  // namespace
 

@@ -39,7 +39,7 @@ struct Prepared {
 };
 
 // A match: sample `src` of view i (index into its points) and its nearest point `tgt` of view j
-// within the distance, with compatible normals (angle below 45 degrees).
+// within the distance, with compatible normals (angle below 20 degrees).
 struct Match {
   int src = 0, tgt = 0;
 };

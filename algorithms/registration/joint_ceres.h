@@ -2,7 +2,7 @@
 // once, by Ceres (Levenberg-Marquardt, dense normal Cholesky), from
 //  - point-to-plane residuals between every overlapping ordered pair (i, j): each voxel sample
 //    of view i against its nearest point of view j within the correspondence distance (normals
-//    within 45 degrees), on the target's normal (Chen & Medioni 1992), divided by the noise
+//    within 20 degrees), on the target's normal (Chen & Medioni 1992), divided by the noise
 //    sigma estimated from the current residuals (1.4826 MAD), under a Huber loss at 1.345
 //    sigma; correspondences re-found every outer iteration, the distance halved from the start
 //    distance to the final one;
