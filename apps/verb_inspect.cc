@@ -25,7 +25,8 @@ struct InspectArgs {
   std::string scans, calibration, start, out, robot_sigma = "0.06,0.005";
   std::string method = inspect::Options{}.registration, pipeline = "castbench", tour = "auto",
               cylinders = inspect::Options{}.cylinders;
-  double standoff = 0, robot_correlation = 0, registration_voxel = inspect::Options{}.registration_voxel;
+  double standoff = 0, robot_correlation = 0,
+         registration_voxel = inspect::Options{}.registration_voxel;
   int threads = 0;
   bool json = false;
 };
@@ -59,7 +60,8 @@ void RunInspect(const InspectArgs& a) {
   if (!fs::is_directory(a.scans)) throw UsageError("--scans: '" + a.scans + "' is not a directory");
   const fs::path poses_path = fs::path(a.scans) / "poses.json";
   if (!fs::exists(poses_path))
-    throw UsageError("--scans: " + poses_path.string() + " is missing (the robot's flange pose "
+    throw UsageError("--scans: " + poses_path.string() +
+                     " is missing (the robot's flange pose "
                      "per scan: {\"scans\": [{\"file\": ..., \"T_base_flange\": [16]}]})");
   const Stopwatch watch;
   std::vector<datasets::InspectionPose> poses;
@@ -73,7 +75,8 @@ void RunInspect(const InspectArgs& a) {
   std::vector<inspect::Scan> scans;
   std::vector<std::string> files;
   for (const auto& p : poses) {
-    const fs::path f = fs::path(p.file).is_absolute() ? fs::path(p.file) : fs::path(a.scans) / p.file;
+    const fs::path f =
+        fs::path(p.file).is_absolute() ? fs::path(p.file) : fs::path(a.scans) / p.file;
     if (!fs::is_regular_file(f))
       throw UsageError(poses_path.string() + ": scan file '" + f.string() + "' is missing");
     inspect::Scan s;
@@ -93,8 +96,8 @@ void RunInspect(const InspectArgs& a) {
   c.covariance = cal.covariance;
   const inspect::Result r = inspect::Inspect(scans, c, opt);
   if (!IsUsable(r.summary.termination)) {
-    const std::string m = "inspect: " + std::string(ToString(r.summary.termination)) + ": " +
-                          r.summary.message;
+    const std::string m =
+        "inspect: " + std::string(ToString(r.summary.termination)) + ": " + r.summary.message;
     if (r.summary.termination == Termination::kFailed) throw std::runtime_error(m);
     throw UsageError(m);
   }
@@ -158,14 +161,15 @@ void RunInspect(const InspectArgs& a) {
     j["registration"] = reg;
     j["registration_method"] = opt.registration;
     j["registration_termination"] = r.summary.registration_termination;
-    j["plan"] = {{"method", r.plan.method},
-                 {"order", r.plan.order},
-                 {"length", r.plan.length},
-                 {"optimal", r.plan.optimal},
-                 {"lower_bound", r.plan.lower_bound >= 0 ? Json(r.plan.lower_bound) : Json(nullptr)},
-                 {"start", ToJson(r.plan.start)},
-                 {"standoff", opt.standoff},
-                 {"poses", plan_poses}};
+    j["plan"] = {
+        {"method", r.plan.method},
+        {"order", r.plan.order},
+        {"length", r.plan.length},
+        {"optimal", r.plan.optimal},
+        {"lower_bound", r.plan.lower_bound >= 0 ? Json(r.plan.lower_bound) : Json(nullptr)},
+        {"start", ToJson(r.plan.start)},
+        {"standoff", opt.standoff},
+        {"poses", plan_poses}};
     j["t_flange_tcp"] = c.t_flange_tcp ? ToJson(*c.t_flange_tcp) : Json(nullptr);
     j["detections"] = r.summary.detections;
     if (!r.summary.message.empty()) j["message"] = r.summary.message;
@@ -188,8 +192,9 @@ void AddInspectVerb(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "inspect",
       "End to end: register the scans, find and merge the holes, base frame, plan the probe");
-  cmd->add_option("--scans", a->scans, "Folder of scan_NNN.ply/.pcd (camera coordinates) and "
-                                       "poses.json")
+  cmd->add_option("--scans", a->scans,
+                  "Folder of scan_NNN.ply/.pcd (camera coordinates) and "
+                  "poses.json")
       ->required();
   cmd->add_option("--calibration", a->calibration,
                   "Calibration JSON: T_flange_camera [16], optional t_flange_tcp [3] and "

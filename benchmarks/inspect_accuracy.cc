@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "algorithms/core/rng.h"
 #include "algorithms/calibration/tcp.h"
+#include "algorithms/core/rng.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/handeye/handeye.h"
 #include "algorithms/registration/registration.h"
@@ -39,8 +39,7 @@ inspect::Calibration CalibrateRig(const InspectCase& c, std::uint64_t seed) {
   spec.repeatability_mm = c.repeatability_mm;
   spec.repeatability_deg = c.repeatability_deg;
   spec.T_flange_camera = generators::DefaultHandEye();
-  const auto s = generators::GenerateCalibrationSession(
-      spec, seed);
+  const auto s = generators::GenerateCalibrationSession(spec, seed);
   handeye::Input in;
   in.width = spec.width;
   in.height = spec.height;
@@ -78,8 +77,8 @@ Vec3 EstimateTcp(const InspectCase& c, const Vec3& pivot, std::uint64_t robot_se
     const double az = 2 * kPi * (k + rng.Uniform()) / 8, tilt = rng.Uniform(15, 30) * kDeg;
     // Tool z pointing down at the pivot, tilted by `tilt` toward azimuth `az`, turned about
     // itself.
-    const Vec3 z = -Vec3(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az),
-                         std::cos(tilt));
+    const Vec3 z =
+        -Vec3(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
     const Eigen::Matrix3d R =
         inspect::ClosestWithZ(Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Vec3::UnitX())), z) *
         Eigen::AngleAxisd(rng.Uniform(-kPi, kPi), Vec3::UnitZ()).toRotationMatrix();
@@ -122,14 +121,12 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
                                      const std::vector<generators::Hole>& truth,
                                      const std::vector<Isometry3>& T_true,
                                      const std::vector<Isometry3>& T_prior,
-                                     const inspect::Options& o,
-                                     const inspect::Calibration& cal) {
+                                     const inspect::Options& o, const inspect::Calibration& cal) {
   InspectEvaluation e;
   e.holes_true = static_cast<int>(truth.size());
   e.holes_found = static_cast<int>(result.holes.size());
   std::vector<int> hits(truth.size(), 0);
-  const inspect::PlacementRule rule =
-      T_true.size() > 1 ? inspect::RuleOf(o.registration) : inspect::PlacementRule::kPerView;
+  const inspect::PlacementRule rule = result.placement;
   double sigma_mm = 0, sigma_deg = 0;
   inspect::PriorSigmas(o, cal, &sigma_mm, &sigma_deg);
   for (int k = 0; k < e.holes_found; ++k) {
@@ -197,17 +194,17 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
   run.c = c;
   const generators::SceneInfo* info = generators::FindScene(c.scene);
   if (!info) throw std::invalid_argument("unknown scene '" + c.scene + "'");
-  const auto params = generators::ResolveParams(
-      *info, {{"views", std::to_string(c.views)},
-              {"view_angle", Num(c.view_angle)},
-              {"noise", Num(c.noise)},
-              {"robot_accuracy_mm", Num(c.accuracy_mm)},
-              {"robot_accuracy_deg", Num(c.accuracy_deg)},
-              {"robot_repeatability_mm", Num(c.repeatability_mm)},
-              {"robot_repeatability_deg", Num(c.repeatability_deg)}});
+  const auto params =
+      generators::ResolveParams(*info, {{"views", std::to_string(c.views)},
+                                        {"view_angle", Num(c.view_angle)},
+                                        {"noise", Num(c.noise)},
+                                        {"robot_accuracy_mm", Num(c.accuracy_mm)},
+                                        {"robot_accuracy_deg", Num(c.accuracy_deg)},
+                                        {"robot_repeatability_mm", Num(c.repeatability_mm)},
+                                        {"robot_repeatability_deg", Num(c.repeatability_deg)}});
   const std::uint64_t scene_seed = DeriveSeed(c.seed, "inspect/scene");
-  const auto scans = generators::GenerateScene(
-      generators::BuildScene(c.scene, params, scene_seed), scene_seed, threads);
+  const auto scans = generators::GenerateScene(generators::BuildScene(c.scene, params, scene_seed),
+                                               scene_seed, threads);
   const auto& setup = scans.setup;
   run.scene_seed = scene_seed;
   inspect::Calibration cal;
@@ -319,11 +316,11 @@ std::vector<Record> RunInspectSuite(const InspectSuiteOptions& options, std::ost
     r.instance = static_cast<long long>(k);
     r.case_index = static_cast<long long>(k);
     if (progress) {
-      *progress << "inspect " << r.dataset << " " << r.method << ": " << run.evaluation.matches.size()
-                << "/" << run.evaluation.holes_true << " holes, centre mean "
-                << run.evaluation.center_mean << " mm, limit " << run.evaluation.limit_mean
-                << ", distances " << run.evaluation.distance_mean << ", nees "
-                << run.evaluation.nees << ", " << r.seconds << " s\n";
+      *progress << "inspect " << r.dataset << " " << r.method << ": "
+                << run.evaluation.matches.size() << "/" << run.evaluation.holes_true
+                << " holes, centre mean " << run.evaluation.center_mean << " mm, limit "
+                << run.evaluation.limit_mean << ", distances " << run.evaluation.distance_mean
+                << ", nees " << run.evaluation.nees << ", " << r.seconds << " s\n";
     }
     recs.push_back(std::move(r));
   }

@@ -73,7 +73,7 @@ struct InspectEvaluation {
 
 struct InspectRun {
   InspectCase c;
-  std::uint64_t scene_seed = 0;  // the scene's (scans, robot field)
+  std::uint64_t scene_seed = 0;      // the scene's (scans, robot field)
   inspect::Calibration calibration;  // as used
   inspect::Result result;
   InspectEvaluation evaluation;

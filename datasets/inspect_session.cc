@@ -26,8 +26,7 @@ std::vector<InspectionPose> ReadInspectionPoses(const std::string& path) {
     if (!s.is_object()) throw FormatError(path, 0, f + ": expected an object");
     if (!s.contains("file") || !s["file"].is_string() || s["file"].get<std::string>().empty())
       throw FormatError(path, 0, f + ".file: expected a file name");
-    if (!s.contains("T_base_flange"))
-      throw FormatError(path, 0, f + ".T_base_flange: missing");
+    if (!s.contains("T_base_flange")) throw FormatError(path, 0, f + ".T_base_flange: missing");
     InspectionPose p;
     p.file = s["file"].get<std::string>();
     p.T_base_flange = Transform(s["T_base_flange"], path, f + ".T_base_flange");
@@ -59,9 +58,9 @@ InspectionCalibration ReadInspectionCalibration(const std::string& path) {
     if (t.size() != 3)
       throw FormatError(path, 0,
                         "t_flange_tcp: expected 3 numbers, found " + std::to_string(t.size()));
-    c.t_flange_tcp = Vec3(Number(t[0], path, "t_flange_tcp[0]"),
-                          Number(t[1], path, "t_flange_tcp[1]"),
-                          Number(t[2], path, "t_flange_tcp[2]"));
+    c.t_flange_tcp =
+        Vec3(Number(t[0], path, "t_flange_tcp[0]"), Number(t[1], path, "t_flange_tcp[1]"),
+             Number(t[2], path, "t_flange_tcp[2]"));
   }
   if (j.contains("covariance_T_flange_camera") && !j["covariance_T_flange_camera"].is_null()) {
     const Json& a = Array(j["covariance_T_flange_camera"], path, "covariance_T_flange_camera");
@@ -71,13 +70,11 @@ InspectionCalibration ReadInspectionCalibration(const std::string& path) {
                             std::to_string(a.size()));
     Eigen::Matrix<double, 6, 6> C;
     for (int k = 0; k < 36; ++k)
-      C(k / 6, k % 6) =
-          Number(a[k], path, "covariance_T_flange_camera[" + std::to_string(k) + "]");
+      C(k / 6, k % 6) = Number(a[k], path, "covariance_T_flange_camera[" + std::to_string(k) + "]");
     if ((C - C.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1 + C.cwiseAbs().maxCoeff()))
       throw FormatError(path, 0, "covariance_T_flange_camera: not symmetric");
     for (int i = 0; i < 6; ++i)
-      if (C(i, i) < 0)
-        throw FormatError(path, 0, "covariance_T_flange_camera: negative variance");
+      if (C(i, i) < 0) throw FormatError(path, 0, "covariance_T_flange_camera: negative variance");
     c.covariance = C;
   }
   return c;
@@ -87,7 +84,8 @@ void WriteInspectionCalibration(const InspectionCalibration& c, const std::strin
   Json j;
   j["T_flange_camera"] = TransformJson(c.T_flange_camera);
   if (c.t_flange_tcp)
-    j["t_flange_tcp"] = Json::array({c.t_flange_tcp->x(), c.t_flange_tcp->y(), c.t_flange_tcp->z()});
+    j["t_flange_tcp"] =
+        Json::array({c.t_flange_tcp->x(), c.t_flange_tcp->y(), c.t_flange_tcp->z()});
   if (c.covariance) {
     Json a = Json::array();
     for (int k = 0; k < 36; ++k) a.push_back((*c.covariance)(k / 6, k % 6));

@@ -31,14 +31,13 @@ std::string InspectMarkdown(const inspect::Result& r, const std::vector<std::str
   std::ostringstream o;
   o << "# Inspection\n\n";
   o << r.holes.size() << " holes from " << r.summary.detections << " detections in "
-    << r.registration.size() << " scans; " << Fmt(r.summary.seconds, 2)
-    << " s (registration " << Fmt(r.summary.seconds_registration, 2) << " s, holes "
-    << Fmt(r.summary.seconds_holes, 2) << " s, plan " << Fmt(r.summary.seconds_plan, 3)
-    << " s).\n\n";
+    << r.registration.size() << " scans; " << Fmt(r.summary.seconds, 2) << " s (registration "
+    << Fmt(r.summary.seconds_registration, 2) << " s, holes " << Fmt(r.summary.seconds_holes, 2)
+    << " s, plan " << Fmt(r.summary.seconds_plan, 3) << " s).\n\n";
   if (!r.summary.message.empty()) o << "Note: " << r.summary.message << "\n\n";
   o << "## Registration (" << r.summary.registration_termination << ")\n\n";
-  Table reg({"scan", "holes", "rms (mm)", "iterations", "moved from the prior (mm)",
-             "turned (deg)"});
+  Table reg(
+      {"scan", "holes", "rms (mm)", "iterations", "moved from the prior (mm)", "turned (deg)"});
   for (std::size_t i = 0; i < r.registration.size(); ++i) {
     const auto& s = r.registration[i];
     const Isometry3 d = s.T_base_camera * s.T_base_camera_prior.inverse();
@@ -63,8 +62,8 @@ std::string InspectMarkdown(const inspect::Result& r, const std::vector<std::str
   o << t.Markdown() << "\n";
   if (!r.cylinders.empty()) {
     o << "## Cylinders (base frame, from the splice)\n\n";
-    Table c({"#", "axis point (mm)", "axis", "radius (mm)", "kind", "points", "arc (deg)",
-             "rms (mm)"});
+    Table c(
+        {"#", "axis point (mm)", "axis", "radius (mm)", "kind", "points", "arc (deg)", "rms (mm)"});
     for (std::size_t k = 0; k < r.cylinders.size(); ++k) {
       const auto& y = r.cylinders[k];
       c.Row({std::to_string(k), Vec(y.point, 3), Vec(y.axis, 4), Fmt(y.radius, 3),
@@ -141,8 +140,8 @@ std::string PlanSvg(const inspect::Result& r) {
       << "\" r=\"2.5\" fill=\"black\"/><text x=\"" << X(pts[k]) + 5 << "\" y=\"" << Y(pts[k]) - 5
       << "\">" << r.plan.poses[k].feature << "</text>\n";
   }
-  o << "<text x=\"" << M << "\" y=\"" << H + 15 << "\">path " << Fmt(r.plan.length, 1)
-    << " mm (" << r.plan.method << (r.plan.optimal ? ", optimal" : "") << "); ellipses: 1 sigma x "
+  o << "<text x=\"" << M << "\" y=\"" << H + 15 << "\">path " << Fmt(r.plan.length, 1) << " mm ("
+    << r.plan.method << (r.plan.optimal ? ", optimal" : "") << "); ellipses: 1 sigma x "
     << Fmt(ell / scale, 0) << "</text>\n";
   o << "</svg>\n";
   return o.str();

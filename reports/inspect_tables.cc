@@ -8,6 +8,7 @@
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/rng.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/filter/filter.h"
 #include "algorithms/tour/instance.h"
 #include "algorithms/tour/problem.h"
 #include "algorithms/tour/solver.h"
@@ -58,6 +59,8 @@ inspect::Options OptionsFor(const bench::InspectCase& c, int threads) {
   const double total = o.robot_sigma_mm * o.robot_sigma_mm;
   o.robot_correlation = total > 0 ? c.accuracy_mm * c.accuracy_mm / total : 0;
   o.threads = threads;
+  o.cylinders.clear();         // the budget measures the holes
+  o.registration_voxel = -1;  // the pool's scans are subsampled already (MakeEntry)
   return o;
 }
 
@@ -94,6 +97,19 @@ PoolEntry MakeEntry(std::uint64_t seed, bool clean, int threads) {
   inspect::Options o;
   o.threads = threads;
   e.detections = inspect::DetectPerScan(e.scans, o);
+  // What the registration would see (inspect::Options::registration_voxel), once: the runs
+  // that reuse this entry register these points and the detections above.
+  for (auto& s : e.scans) {
+    filter::Options fo;
+    fo.voxel = o.registration_voxel;
+    fo.threads = threads;
+    const filter::Result fr = filter::Filters().Get("voxel_grid").Apply(s.points, fo);
+    if (!IsUsable(fr.summary.termination) || fr.summary.kept < 100) continue;
+    Points3 kept;
+    for (std::size_t k = 0; k < s.points.size(); ++k)
+      if (fr.keep[k]) kept.push_back(s.points[k]);
+    s.points.swap(kept);
+  }
   return e;
 }
 
@@ -146,8 +162,7 @@ struct RowStats {
   std::vector<double> err;   // |e| per (run, hole)
   std::vector<double> pred;  // predicted variance per (run, hole)
   int runs = 0, missed = 0;
-  void Add(const std::vector<Vec3>& c, const std::vector<Vec3>& ref,
-           const std::vector<double>& p) {
+  void Add(const std::vector<Vec3>& c, const std::vector<Vec3>& ref, const std::vector<double>& p) {
     ++runs;
     for (std::size_t t = 0; t < c.size(); ++t) {
       if (!c[t].allFinite() || !ref[t].allFinite()) {
@@ -184,11 +199,11 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
   c.calibration = "ml";
   const bench::InspectRun run = bench::RunInspectCase(c, options.threads);
   *out = run;
-  const generators::SceneSetup setup = generators::BuildScene(
-      "paper-specimen",
-      generators::ResolveParams(*generators::FindScene("paper-specimen"),
-                                {{"views", "3"}, {"view_angle", "20"}}),
-      run.scene_seed);
+  const generators::SceneSetup setup =
+      generators::BuildScene("paper-specimen",
+                             generators::ResolveParams(*generators::FindScene("paper-specimen"),
+                                                       {{"views", "3"}, {"view_angle", "20"}}),
+                             run.scene_seed);
   const auto& truth_holes = setup.part.holes();
   const std::uint64_t robot_seed = DeriveSeed(run.scene_seed, "robot/accuracy");
   const Vec3 tcp_true = generators::DefaultTcp();
@@ -197,8 +212,8 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
   const generators::RobotErrorModel robot(
       {c.accuracy_mm, c.accuracy_deg, c.repeatability_mm, c.repeatability_deg}, robot_seed);
   std::string md;
-  Table t({"hole", "calibration value (mm)", "theoretical value (mm)", "deviation",
-           "truth (mm)", "|calibration − truth|", "reported sd (mm)"});
+  Table t({"hole", "calibration value (mm)", "theoretical value (mm)", "deviation", "truth (mm)",
+           "|calibration − truth|", "reported sd (mm)"});
   std::vector<double> dev, err;
   std::vector<const bench::InspectHoleMatch*> matches;
   for (const auto& m : run.evaluation.matches) matches.push_back(&m);
@@ -209,8 +224,8 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
     const auto& h = truth_holes[static_cast<std::size_t>(m->truth)];
     // The robot moved so that the probe's tip is at the true centre, tool z into the hole;
     // its forward kinematics then reports this tool centre.
-    const Eigen::Matrix3d R = inspect::ClosestWithZ(
-        Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Vec3::UnitX())), -h.axis);
+    const Eigen::Matrix3d R =
+        inspect::ClosestWithZ(Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Vec3::UnitX())), -h.axis);
     const Isometry3 T_true = calibration::FlangeForToolPoint(h.center, R, tcp_true);
     Rng rng(DeriveSeed(options.seed, "table1/theoretical", static_cast<std::uint64_t>(m->truth)));
     const Vec3 theoretical = calibration::ToolPoint(robot.Reported(T_true, rng), tcp);
@@ -234,14 +249,14 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
     pub.Row({std::to_string(k + 1), V3(kTable1[k].calibration, 3), V3(kTable1[k].theoretical, 2),
              Fmt(pdev.back(), 3)});
   }
-  md += "Recomputed (seed " + std::to_string(options.seed) + "): " +
-        std::to_string(run.evaluation.matches.size()) + " of " +
+  md += "Recomputed (seed " + std::to_string(options.seed) +
+        "): " + std::to_string(run.evaluation.matches.size()) + " of " +
         std::to_string(run.evaluation.holes_true) + " holes found, " +
         std::to_string(run.evaluation.duplicates) + " duplicates, " +
-        std::to_string(run.evaluation.spurious) + " spurious; registration " +
-        run.c.registration + " (" + run.result.summary.registration_termination + "); the tool " +
-        "by pivot calibration is off the truth by " + Fmt((tcp - tcp_true).norm(), 3) +
-        " mm.\n\n" + t.Markdown() + "\n";
+        std::to_string(run.evaluation.spurious) + " spurious; registration " + run.c.registration +
+        " (" + run.result.summary.registration_termination + "); the tool " +
+        "by pivot calibration is off the truth by " + Fmt((tcp - tcp_true).norm(), 3) + " mm.\n\n" +
+        t.Markdown() + "\n";
   Table s({"", "mean (mm)", "max (mm)", "published mean", "published max"});
   s.Row({"deviation calibration − theoretical", Fmt(mean(dev), 3), Fmt(max(dev), 3), "0.107",
          "0.266"});
@@ -339,8 +354,7 @@ std::string BudgetSection(const Table1Options& options) {
       "run on the same scans (the first row: that run against the truth); `all together` "
       "turns every source on against the truth. The scans cycle through " +
       std::to_string(P) + " scan sets of the specimen (3 views at 20 degrees), so the first " +
-      "two rows have " + std::to_string(P) +
-      " runs; the others " + std::to_string(N) +
+      "two rows have " + std::to_string(P) + " runs; the others " + std::to_string(N) +
       ". Predicted: the part of inspect's covariance that models the source (recognition, "
       "hand-eye, robot; the total for the last row), as an RMS of |e|. The tool's error does "
       "not move the centres (they come from the camera chain) but the probe's pose and the "
@@ -364,8 +378,8 @@ std::string RepeatabilitySection(const Table1Options& options) {
     const PoolEntry e =
         MakeEntry(DeriveSeed(options.seed, "repeat/scan", static_cast<std::uint64_t>(m)), false,
                   options.threads);
-    const auto scans = Reported(e, c, robot_seed,
-                                DeriveSeed(options.seed, "repeat/pose", static_cast<std::uint64_t>(m)));
+    const auto scans = Reported(
+        e, c, robot_seed, DeriveSeed(options.seed, "repeat/pose", static_cast<std::uint64_t>(m)));
     const auto r = inspect::Inspect(scans, cal, o, &e.detections);
     const auto& truth = e.setup.part.holes();
     if (truth_c.empty())
@@ -397,9 +411,8 @@ std::string RepeatabilitySection(const Table1Options& options) {
         far = std::max(far, (x - mean).norm());
       }
     var /= std::max(n - 1, 1);
-    t.Row({std::to_string(features[f] + 1), std::to_string(n), V3(mean, 3),
-           V3(var.cwiseSqrt(), 4), Fmt(far, 4),
-           Fmt((mean - truth_c[static_cast<std::size_t>(features[f])]).norm(), 3)});
+    t.Row({std::to_string(features[f] + 1), std::to_string(n), V3(mean, 3), V3(var.cwiseSqrt(), 4),
+           Fmt(far, 4), Fmt((mean - truth_c[static_cast<std::size_t>(features[f])]).norm(), 3)});
   }
   return "### Repeatability: 4 features, each measured 9 times (section 3.3)\n\nThe robot "
          "returns to the same three scan poses nine times (the paper robot: the same absolute "
@@ -421,9 +434,10 @@ std::string PathSection(const Table1Options& options) {
   std::string md = "### Path saving of the plans `inspect` makes on the casting\n\n";
   const int n = static_cast<int>(plan.poses.size());
   if (n < 2) {
-    return md + "The casting (seed " + std::to_string(options.seed) + ", 4 views at 45 degrees): " +
-           std::to_string(run.result.holes.size()) + " holes found of " +
-           std::to_string(run.evaluation.holes_true) + "; too few for a path.\n\n";
+    return md + "The casting (seed " + std::to_string(options.seed) +
+           ", 4 views at 45 degrees): " + std::to_string(run.result.holes.size()) +
+           " holes found of " + std::to_string(run.evaluation.holes_true) +
+           "; too few for a path.\n\n";
   }
   // Nodes: the start, then the tool points.
   Points3 pts = {plan.start};

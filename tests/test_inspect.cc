@@ -1,13 +1,13 @@
 // The end-to-end inspection (issue 12): the robot's pose error model, the inspect verb's input
 // files, and (with the registration family) the chain itself.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <unistd.h>
 
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/rng.h"
@@ -54,8 +54,8 @@ TEST(RobotErrorModel, AccuracyAndRepeatabilityHaveTheirStatedSizes) {
     Isometry3 T2 = T;
     T2.translation() += Vec3(10, 0, 0);
     const Isometry3 R2 = acc.Reported(T2, noise);
-    near += ((R2.translation() - T2.translation()) - (R.translation() - T.translation()))
-                .squaredNorm();
+    near +=
+        ((R2.translation() - T2.translation()) - (R.translation() - T.translation())).squaredNorm();
   }
   EXPECT_NEAR(std::sqrt(st / (3 * n)), 0.3, 0.03);
   EXPECT_NEAR(std::sqrt(sr / (3 * n)) / kDeg, 0.03, 0.004);
@@ -78,18 +78,21 @@ TEST(RobotErrorModel, ScenesReportTheTruePosesUnlessAsked) {
     return generators::BuildScene("paper-specimen", generators::ResolveParams(*info, over), 5);
   };
   const auto exact = build({});
-  for (const auto& v : exact.views) EXPECT_EQ(v.T_base_flange_reported.matrix(), v.T_base_flange.matrix());
-  const auto off = build({{"robot_accuracy_mm", "0.3"}, {"robot_accuracy_deg", "0.03"},
+  for (const auto& v : exact.views)
+    EXPECT_EQ(v.T_base_flange_reported.matrix(), v.T_base_flange.matrix());
+  const auto off = build({{"robot_accuracy_mm", "0.3"},
+                          {"robot_accuracy_deg", "0.03"},
                           {"robot_repeatability_mm", "0.06"}});
   for (std::size_t i = 0; i < off.views.size(); ++i) {
-    const double e =
-        (off.views[i].T_base_flange_reported.translation() - off.views[i].T_base_flange.translation())
-            .norm();
+    const double e = (off.views[i].T_base_flange_reported.translation() -
+                      off.views[i].T_base_flange.translation())
+                         .norm();
     EXPECT_GT(e, 1e-4);
     EXPECT_LT(e, 3.0);
     EXPECT_EQ(off.views[i].T_base_flange.matrix(), exact.views[i].T_base_flange.matrix());
   }
-  const auto again = build({{"robot_accuracy_mm", "0.3"}, {"robot_accuracy_deg", "0.03"},
+  const auto again = build({{"robot_accuracy_mm", "0.3"},
+                            {"robot_accuracy_deg", "0.03"},
                             {"robot_repeatability_mm", "0.06"}});
   for (std::size_t i = 0; i < off.views.size(); ++i)
     EXPECT_EQ(off.views[i].T_base_flange_reported.matrix(),
@@ -115,7 +118,8 @@ class InspectFiles : public ::testing::Test {
 TEST_F(InspectFiles, PosesAndCalibrationRoundTrip) {
   Rng rng(9);
   std::vector<datasets::InspectionPose> poses;
-  for (int k = 0; k < 3; ++k) poses.push_back({"scan_00" + std::to_string(k) + ".ply", RandomPose(rng)});
+  for (int k = 0; k < 3; ++k)
+    poses.push_back({"scan_00" + std::to_string(k) + ".ply", RandomPose(rng)});
   const std::string pp = (dir_ / "poses.json").string();
   datasets::WriteInspectionPoses(poses, pp);
   const auto back = datasets::ReadInspectionPoses(pp);
@@ -153,9 +157,10 @@ TEST_F(InspectFiles, BadFilesNameTheFieldAndProblem) {
     }
   };
   const std::string I = "[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]";
-  expect_error("{\"scans\": [{\"file\": \"a.ply\", \"T_base_flange\": [1,0,0,0, 0,2,0,0, 0,0,1,0, "
-               "0,0,0,1]}]}",
-               "scans[0].T_base_flange: not rigid", true);
+  expect_error(
+      "{\"scans\": [{\"file\": \"a.ply\", \"T_base_flange\": [1,0,0,0, 0,2,0,0, 0,0,1,0, "
+      "0,0,0,1]}]}",
+      "scans[0].T_base_flange: not rigid", true);
   expect_error("{\"scans\": [{\"file\": \"a.ply\"}]}", "scans[0].T_base_flange: missing", true);
   expect_error("{\"scans\": []}", "scans: empty", true);
   expect_error("{\"scans\": [{\"T_base_flange\": " + I + "}]}", "scans[0].file", true);
@@ -204,9 +209,11 @@ TEST(Placement, CommonErrorsMoveTheSpliceByThemselves) {
   }
   EXPECT_LT((h.tail<3>() - mean).norm(), 1e-9);
   // The reference rule takes the reference view's error; per view the mean over `seen`.
-  const auto R = inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kReference, 2, {});
+  const auto R =
+      inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kReference, 2, {});
   EXPECT_TRUE(R[2].isIdentity() && R[0].isZero() && R[1].isZero() && R[3].isZero());
-  const auto P = inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kPerView, 0, {1, 3});
+  const auto P =
+      inspect::PlacementWeights(T, c, 0.3, 0.03, inspect::PlacementRule::kPerView, 0, {1, 3});
   EXPECT_TRUE(P[0].isZero() && P[2].isZero());
   EXPECT_TRUE(P[1].isApprox(0.5 * Eigen::Matrix<double, 6, 6>::Identity()));
 }
@@ -242,8 +249,11 @@ std::vector<inspect::Scan> SpecimenScans(const generators::SceneSetup** setup_ou
                                          std::vector<std::pair<std::string, std::string>> over,
                                          std::uint64_t seed) {
   static std::map<std::string, generators::SceneScans> cache;
-  over.insert(over.end(), {{"views", "3"}, {"view_angle", "20"}, {"width", "640"},
-                           {"height", "512"}, {"spacing", "0.3"}});
+  over.insert(over.end(), {{"views", "3"},
+                           {"view_angle", "20"},
+                           {"width", "640"},
+                           {"height", "512"},
+                           {"spacing", "0.3"}});
   std::string key = std::to_string(seed);
   for (const auto& [k, v] : over) key += k + v;
   auto it = cache.find(key);
@@ -312,16 +322,19 @@ TEST(Inspect, ExactPosesFindEveryHoleOnceAndPlanTheProbe) {
     EXPECT_LT((pp.T_base_flange.linear().col(2) + r.holes[pp.feature].axis).norm(), 1e-9);
   }
   EXPECT_NEAR(len, r.plan.length, 1e-6);
-  EXPECT_LT((r.plan.start - calibration::ToolPoint(scans[0].T_base_flange, *cal.t_flange_tcp)).norm(),
-            1e-9);
+  EXPECT_LT(
+      (r.plan.start - calibration::ToolPoint(scans[0].T_base_flange, *cal.t_flange_tcp)).norm(),
+      1e-9);
 }
 
 TEST(Inspect, RegistrationKeepsThePartsGeometryUnderRobotError) {
   const generators::SceneSetup* setup = nullptr;
-  const auto scans = SpecimenScans(
-      &setup, {{"robot_accuracy_mm", "0.3"}, {"robot_accuracy_deg", "0.03"}, {"robot_repeatability_mm", "0.06"},
-               {"robot_repeatability_deg", "0.005"}},
-      4);
+  const auto scans = SpecimenScans(&setup,
+                                   {{"robot_accuracy_mm", "0.3"},
+                                    {"robot_accuracy_deg", "0.03"},
+                                    {"robot_repeatability_mm", "0.06"},
+                                    {"robot_repeatability_deg", "0.005"}},
+                                   4);
   inspect::Calibration cal;
   cal.T_flange_camera = setup->T_flange_camera;
   inspect::Options o;

@@ -33,8 +33,9 @@ Matrix6 Shift(const Vec3& a, const Vec3& c) {
 
 bool IsRigid(const Isometry3& T) {
   const Eigen::Matrix3d R = T.linear();
-  return T.matrix().allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
-         R.determinant() > 0 && T.matrix().row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
+  return T.matrix().allFinite() &&
+         (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 && R.determinant() > 0 &&
+         T.matrix().row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
 }
 
 // One hole as one scan saw it, in the base frame.
@@ -168,8 +169,8 @@ void PriorSigmas(const Options& options, const Calibration& calibration, double*
                  double* sigma_deg) {
   const double lever = calibration.T_flange_camera.translation().norm();
   const double rot = options.robot_sigma_deg * kDeg;
-  *sigma_mm = std::sqrt(options.robot_sigma_mm * options.robot_sigma_mm +
-                        (rot * lever) * (rot * lever));
+  *sigma_mm =
+      std::sqrt(options.robot_sigma_mm * options.robot_sigma_mm + (rot * lever) * (rot * lever));
   *sigma_deg = options.robot_sigma_deg;
   if (!(*sigma_mm > 0)) *sigma_mm = 1e-3;
   if (!(*sigma_deg > 0)) *sigma_deg = 1e-4;
@@ -241,8 +242,7 @@ std::vector<std::vector<holes::Hole>> DetectPerScan(const std::vector<Scan>& sca
 }
 
 Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
-               const Options& options,
-               const std::vector<std::vector<holes::Hole>>* detections) {
+               const Options& options, const std::vector<std::vector<holes::Hole>>* detections) {
   Stopwatch watch;
   Result r;
   auto fail = [&](Termination t, const std::string& m) {
@@ -262,8 +262,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
     if (!IsRigid(s.T_base_flange))
       return fail(Termination::kInvalidInput, s.name + ": T_base_flange is not a rigid transform");
   }
-  const registration::Registrar& registrar =
-      registration::Registrars().Get(options.registration);
+  const registration::Registrar& registrar = registration::Registrars().Get(options.registration);
   holes::Pipelines().Get(options.holes_pipeline);  // unknown names throw before any work
   const tour::Solver& solver = tour::Solvers().Get(options.tour);
   if (!options.cylinders.empty()) segment::Segmenters().Get(options.cylinders);
@@ -351,6 +350,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
   // A failed registration keeps the priors and says so; one scan needs none.
   const PlacementRule rule =
       reg_ok && n > 1 ? RuleOf(options.registration) : PlacementRule::kPerView;
+  r.placement = rule;
   if (!reg_ok) {
     r.summary.message = "registration " + options.registration + " " +
                         r.summary.registration_termination + " (" + reg.summary.message +
@@ -403,8 +403,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
     const Vec3 ref_axis = sign_vote >= 0 ? cl.axis : Vec3(-cl.axis);
     for (int m : cl.members) {
       const Detection& d = det[static_cast<std::size_t>(m)];
-      const Eigen::Matrix3d Ci =
-          (d.cov + 1e-8 * Eigen::Matrix3d::Identity()).inverse();
+      const Eigen::Matrix3d Ci = (d.cov + 1e-8 * Eigen::Matrix3d::Identity()).inverse();
       info += Ci;
       info_x += Ci * d.center;
       const double wa = 1 / (d.axis_sd * d.axis_sd);
@@ -429,9 +428,8 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
                                            : holes::HoleKind::kUnknown;
     f.depth = depth_n > 0 && f.kind == holes::HoleKind::kBlind ? depth_sum / depth_n : -1;
     // The placement's error at the centre, from the robot and the hand-eye.
-    const std::vector<Matrix6> A =
-        PlacementWeights(T, f.center, ro.prior_sigma_mm, ro.prior_sigma_deg, rule, reference,
-                         f.views);
+    const std::vector<Matrix6> A = PlacementWeights(T, f.center, ro.prior_sigma_mm,
+                                                    ro.prior_sigma_deg, rule, reference, f.views);
     Matrix6 cov_robot = Matrix6::Zero();
     Matrix6 B = Matrix6::Zero();  // hand-eye twist (flange frame) -> placement twist about c
     std::vector<Matrix6> N(n);
@@ -457,8 +455,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
     f.covariance_hand_eye = cov_he.block<3, 3>(3, 3);
     f.covariance = f.covariance_recognition + f.covariance_robot + f.covariance_hand_eye;
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - f.axis * f.axis.transpose();
-    const double rot_var =
-        (P * (cov_robot + cov_he).block<3, 3>(0, 0) * P).trace() / 2;
+    const double rot_var = (P * (cov_robot + cov_he).block<3, 3>(0, 0) * P).trace() / 2;
     f.axis_sd_deg = std::sqrt(1 / axis_info + rot_var) / kDeg;
     r.holes.push_back(std::move(f));
   }
@@ -531,8 +528,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
   }
   r.summary.seconds_plan = plan_watch.Seconds();
   r.summary.termination = Termination::kFeasible;
-  if (r.holes.empty() && r.summary.message.empty())
-    r.summary.message = "no hole found in any scan";
+  if (r.holes.empty() && r.summary.message.empty()) r.summary.message = "no hole found in any scan";
   r.summary.seconds = watch.Seconds();
   return r;
 }

@@ -147,7 +147,17 @@ struct Summary {
          seconds = 0;
 };
 
+// How a registration method places the splice in the base frame.
+enum class PlacementRule {
+  kPerView,       // each view where its prior puts it (pose_prior)
+  kReference,     // the reference view's prior (pairwise methods anchored there)
+  kPriorAverage,  // the priors' weighted mean (joint methods)
+};
+
 struct Result {
+  PlacementRule placement =
+      PlacementRule::kPerView;  // how the splice was placed (the method's rule, or per view when
+                                // the registration failed)
   std::vector<HoleFeature> holes;
   std::vector<CylinderFeature> cylinders;
   std::vector<RegisteredScan> registration;  // one per scan
@@ -170,12 +180,6 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
 
 // --- the placement of a splice (also the accuracy suite's limit) -----------------------------
 
-// How a registration method places the splice in the base frame.
-enum class PlacementRule {
-  kPerView,       // each view where its prior puts it (pose_prior)
-  kReference,     // the reference view's prior (pairwise methods anchored there)
-  kPriorAverage,  // the priors' weighted mean (joint methods)
-};
 PlacementRule RuleOf(const std::string& registration_method);
 
 // A rigid error as a twist about the base point c: a point x moves by w x (x - c) + u;
