@@ -189,6 +189,32 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
   return e;
 }
 
+inspect::Options CaseOptions(const InspectCase& c, int threads) {
+  inspect::Options o;
+  o.registration = c.registration;
+  o.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
+  o.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
+  const double total = o.robot_sigma_mm * o.robot_sigma_mm;
+  o.robot_correlation = total > 0 ? c.accuracy_mm * c.accuracy_mm / total : 0;
+  o.threads = threads;
+  return o;
+}
+
+std::vector<inspect::Scan> ScansOf(const generators::SceneScans& s, bool reported) {
+  std::vector<inspect::Scan> out;
+  for (std::size_t i = 0; i < s.scans.size(); ++i) {
+    inspect::Scan sc;
+    sc.name = "scan_" + std::to_string(i);
+    sc.points.reserve(s.scans[i].valid);
+    for (const auto& p : s.scans[i].xyz)
+      if (p.allFinite()) sc.points.push_back(p.cast<double>());
+    sc.T_base_flange =
+        reported ? s.setup.views[i].T_base_flange_reported : s.setup.views[i].T_base_flange;
+    out.push_back(std::move(sc));
+  }
+  return out;
+}
+
 InspectRun RunInspectCase(const InspectCase& c, int threads) {
   InspectRun run;
   run.c = c;
@@ -216,23 +242,8 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
   } else {
     throw std::invalid_argument("unknown calibration '" + c.calibration + "' (exact, ml)");
   }
-  std::vector<inspect::Scan> in;
-  for (std::size_t i = 0; i < scans.scans.size(); ++i) {
-    inspect::Scan s;
-    s.name = "scan_" + std::to_string(i);
-    for (const auto& p : scans.scans[i].xyz)
-      if (p.allFinite()) s.points.push_back(p.cast<double>());
-    s.T_base_flange = setup.views[i].T_base_flange_reported;
-    in.push_back(std::move(s));
-  }
-  inspect::Options o;
-  o.registration = c.registration;
-  o.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
-  o.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
-  // The absolute accuracy is a smooth function of the pose: nearby poses err alike.
-  const double total = o.robot_sigma_mm * o.robot_sigma_mm;
-  o.robot_correlation = total > 0 ? c.accuracy_mm * c.accuracy_mm / total : 0;
-  o.threads = threads;
+  const std::vector<inspect::Scan> in = ScansOf(scans);
+  const inspect::Options o = CaseOptions(c, threads);
   run.result = inspect::Inspect(in, cal, o);
   run.calibration = cal;
 

@@ -33,6 +33,7 @@
 #include "algorithms/inspect/inspect.h"
 #include "benchmarks/records.h"
 #include "generators/part.h"
+#include "generators/scenes.h"
 
 namespace castbench::bench {
 
@@ -79,6 +80,15 @@ struct InspectRun {
   InspectEvaluation evaluation;
   std::vector<Vec3> truth_centers;  // the part's holes
 };
+
+// The inspect options a case implies: its registration method, the robot's sigmas (accuracy
+// and repeatability combined per axis) and their correlation between views (the accuracy's
+// share of the variance: nearby poses err alike).
+inspect::Options CaseOptions(const InspectCase& c, int threads);
+
+// Generated scans as inspect's input: the finite points in camera coordinates and the flange
+// poses the robot reported (or the true ones).
+std::vector<inspect::Scan> ScansOf(const generators::SceneScans& s, bool reported = true);
 
 // Generates, calibrates, inspects and evaluates one case. Throws std::invalid_argument for a
 // bad scene or parameters.

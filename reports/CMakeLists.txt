@@ -3,4 +3,4 @@ add_library(castbench_reports markdown.cc tour_tables.cc cylinder_tables.cc hole
 target_link_libraries(castbench_reports PUBLIC castbench_bench_records castbench_datasets
   castbench_tour castbench_cylinder castbench_accuracy castbench_generators castbench_holes
   castbench_inspect
-  PRIVATE castbench_filter castbench_warnings)
+  PRIVATE castbench_warnings)

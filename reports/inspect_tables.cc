@@ -8,7 +8,6 @@
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/rng.h"
 #include "algorithms/core/timer.h"
-#include "algorithms/filter/filter.h"
 #include "algorithms/tour/instance.h"
 #include "algorithms/tour/problem.h"
 #include "algorithms/tour/solver.h"
@@ -52,14 +51,8 @@ bench::InspectCase SpecimenCase(std::uint64_t seed) {
 }
 
 inspect::Options OptionsFor(const bench::InspectCase& c, int threads) {
-  inspect::Options o;
-  o.registration = c.registration;
-  o.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
-  o.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
-  const double total = o.robot_sigma_mm * o.robot_sigma_mm;
-  o.robot_correlation = total > 0 ? c.accuracy_mm * c.accuracy_mm / total : 0;
-  o.threads = threads;
-  o.cylinders.clear();         // the budget measures the holes
+  inspect::Options o = bench::CaseOptions(c, threads);
+  o.cylinders.clear();        // the budget measures the holes
   o.registration_voxel = -1;  // the pool's scans are subsampled already (MakeEntry)
   return o;
 }
@@ -85,31 +78,14 @@ PoolEntry MakeEntry(std::uint64_t seed, bool clean, int threads) {
   auto scans = generators::GenerateScene(
       generators::BuildScene("paper-specimen", generators::ResolveParams(*info, over), seed), seed,
       threads);
-  for (std::size_t i = 0; i < scans.scans.size(); ++i) {
-    inspect::Scan s;
-    s.name = "scan_" + std::to_string(i);
-    for (const auto& p : scans.scans[i].xyz)
-      if (p.allFinite()) s.points.push_back(p.cast<double>());
-    s.T_base_flange = scans.setup.views[i].T_base_flange;
-    e.scans.push_back(std::move(s));
-  }
+  e.scans = bench::ScansOf(scans, false);
   e.setup = std::move(scans.setup);
   inspect::Options o;
   o.threads = threads;
   e.detections = inspect::DetectPerScan(e.scans, o);
   // What the registration would see (inspect::Options::registration_voxel), once: the runs
   // that reuse this entry register these points and the detections above.
-  for (auto& s : e.scans) {
-    filter::Options fo;
-    fo.voxel = o.registration_voxel;
-    fo.threads = threads;
-    const filter::Result fr = filter::Filters().Get("voxel_grid").Apply(s.points, fo);
-    if (!IsUsable(fr.summary.termination) || fr.summary.kept < 100) continue;
-    Points3 kept;
-    for (std::size_t k = 0; k < s.points.size(); ++k)
-      if (fr.keep[k]) kept.push_back(s.points[k]);
-    s.points.swap(kept);
-  }
+  for (auto& s : e.scans) s.points = inspect::RegistrationPoints(s.points, o);
   return e;
 }
 

@@ -12,6 +12,7 @@
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/rng.h"
 #include "algorithms/inspect/inspect.h"
+#include "benchmarks/inspect_accuracy.h"
 #include "datasets/format_error.h"
 #include "datasets/inspect_session.h"
 #include "generators/robot_poses.h"
@@ -266,18 +267,8 @@ std::vector<inspect::Scan> SpecimenScans(const generators::SceneSetup** setup_ou
                                seed, 2))
              .first;
   }
-  const auto& s = it->second;
-  *setup_out = &s.setup;
-  std::vector<inspect::Scan> scans;
-  for (std::size_t i = 0; i < s.scans.size(); ++i) {
-    inspect::Scan sc;
-    sc.name = "scan_" + std::to_string(i);
-    for (const auto& p : s.scans[i].xyz)
-      if (p.allFinite()) sc.points.push_back(p.cast<double>());
-    sc.T_base_flange = s.setup.views[i].T_base_flange_reported;
-    scans.push_back(std::move(sc));
-  }
-  return scans;
+  *setup_out = &it->second.setup;
+  return bench::ScansOf(it->second);
 }
 
 TEST(Inspect, ExactPosesFindEveryHoleOnceAndPlanTheProbe) {

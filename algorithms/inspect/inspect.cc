@@ -222,6 +222,20 @@ Eigen::Matrix3d ClosestWithZ(const Eigen::Matrix3d& R_prev, const Vec3& z) {
   return qr.normalized().toRotationMatrix();
 }
 
+Points3 RegistrationPoints(const Points3& points, const Options& options) {
+  if (options.registration_voxel < 0) return points;
+  filter::Options fo;
+  fo.voxel = options.registration_voxel;
+  fo.threads = options.threads;
+  const filter::Result fr = filter::Filters().Get("voxel_grid").Apply(points, fo);
+  if (!IsUsable(fr.summary.termination) || fr.summary.kept < 100) return points;
+  Points3 kept;
+  kept.reserve(fr.summary.kept);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (fr.keep[k]) kept.push_back(points[k]);
+  return kept;
+}
+
 std::vector<std::vector<holes::Hole>> DetectPerScan(const std::vector<Scan>& scans,
                                                     const Options& options) {
   const holes::Pipeline& pipeline = holes::Pipelines().Get(options.holes_pipeline);
@@ -292,19 +306,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
       if (p.allFinite()) views[i].points.push_back(p);
     if (views[i].points.empty())
       return fail(Termination::kInvalidInput, scans[i].name + ": no finite points");
-    if (options.registration_voxel >= 0) {
-      filter::Options fo;
-      fo.voxel = options.registration_voxel;
-      fo.threads = options.threads;
-      const filter::Result fr = filter::Filters().Get("voxel_grid").Apply(views[i].points, fo);
-      if (IsUsable(fr.summary.termination) && fr.summary.kept >= 100) {
-        Points3 kept;
-        kept.reserve(fr.summary.kept);
-        for (std::size_t k = 0; k < views[i].points.size(); ++k)
-          if (fr.keep[k]) kept.push_back(views[i].points[k]);
-        views[i].points.swap(kept);
-      }
-    }
+    views[i].points = RegistrationPoints(views[i].points, options);
     views[i].T_base_camera_prior =
         calibration::BaseFromCamera(scans[i].T_base_flange, calibration.T_flange_camera);
     for (std::size_t k = 0; k < per_scan[i].size(); ++k) {

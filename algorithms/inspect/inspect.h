@@ -171,6 +171,10 @@ struct Result {
 std::vector<std::vector<holes::Hole>> DetectPerScan(const std::vector<Scan>& scans,
                                                     const Options& options);
 
+// What the registration sees of a scan's (finite) points: the voxel_grid subsample at
+// options.registration_voxel (every point when it is negative or the filter keeps < 100).
+Points3 RegistrationPoints(const Points3& points, const Options& options);
+
 // Never throws for bad data: an empty or unusable input is a failure Termination with a
 // message naming the scan or the field. Unknown method names throw UnknownNameError.
 // `detections`: DetectPerScan's result for these scans, or null to detect here.
