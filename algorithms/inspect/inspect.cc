@@ -152,9 +152,9 @@ bool Options::IsValid(std::string* why) const {
 }
 
 PlacementRule RuleOf(const std::string& method) {
-  if (method == "pose_prior") return PlacementRule::kPerView;
-  if (method == "joint_ceres") return PlacementRule::kPriorAverage;
-  return PlacementRule::kReference;
+  const registration::Registrar& r = registration::Registrars().Get(method);
+  if (!r.RegistersData()) return PlacementRule::kPerView;
+  return r.WeighsPriors() ? PlacementRule::kPriorAverage : PlacementRule::kReference;
 }
 
 Vector6 TwistAbout(const Isometry3& T_error, const Vec3& c) {

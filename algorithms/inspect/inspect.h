@@ -184,6 +184,7 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
 
 // --- the placement of a splice (also the accuracy suite's limit) -----------------------------
 
+// From the method's registrar (RegistersData, WeighsPriors); UnknownNameError for a bad name.
 PlacementRule RuleOf(const std::string& registration_method);
 
 // A rigid error as a twist about the base point c: a point x moves by w x (x - c) + u;

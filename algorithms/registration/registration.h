@@ -104,6 +104,11 @@ class Registrar {
   // finite points (kDegenerate) unless the method uses no data, prepares the views (normals,
   // subsample, grids), runs the method and scores the splice.
   [[nodiscard]] Result Register(const std::vector<View>& views, const Options& options) const;
+  // How the method places the splice in the base frame: false/false = each view at its prior
+  // (no data used); data without priors = the reference view's prior (the pairwise methods);
+  // data and priors = the priors' weighted mean (joint_ceres).
+  bool RegistersData() const { return UsesData(); }
+  bool WeighsPriors() const { return UsesPriors(); }
 
  protected:
   // `in`: at least 2 views, each with finite points; r->T_base_camera holds the priors. Sets
