@@ -1,6 +1,8 @@
 // castbench: the command line (thin: parse, call, print). DESIGN.md holds the contract:
 // --json prints one JSON object on stdout; errors go to stderr as "castbench: error: ..."
 // with exit code 2 (bad input or usage) or 1 (internal failure).
+#include <glog/logging.h>
+
 #include <iostream>
 
 #include "apps/cli.h"
@@ -8,6 +10,10 @@
 
 int main(int argc, char** argv) {
   using namespace castbench;
+  // Ceres logs some terminations through glog at ERROR whatever its logging_type; every method
+  // reads the solver's summary and reports its own termination, so glog stays quiet.
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  google::InitGoogleLogging(argv[0]);
   CLI::App app{"castbench: point-cloud feature recognition and inspection planning benchmark"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every verb");

@@ -166,6 +166,40 @@ TEST(SweepRollingBand, ContainsTheRollingCircle) {
   }
 }
 
+// The automatic band follows the sampling's local gap across its rows: on a square lattice
+// it is the global band_spacings x h; on a lattice whose rows lie three times farther apart
+// than its columns (a steep view, a line scanner) it is band_spacings x the row gap, which
+// reaches the set-back rim samples the column spacing's band leaves out (marked 2).
+TEST(SweepRollingBand, BandFollowsTheLocalGap) {
+  const auto& band = boundary::Detectors().Get("sweep_rolling_band");
+  auto fixed = [&](const Points3& P, double b) {
+    boundary::Options o;
+    o.band = b;
+    return band.Detect(P, UpNormals(P.size()), o).boundary;
+  };
+  const auto square = SamplePlate(5, 0.15, 2.0, 0, 0, 0, 1);
+  EXPECT_EQ(band.Detect(square.points, UpNormals(square.points.size()), {}).boundary,
+            fixed(square.points, 0.75 * 0.15));
+  Points3 rows;
+  for (int i = -33; i <= 33; ++i)
+    for (int j = -11; j <= 11; ++j) {
+      const Vec3 p(0.15 * i, 0.45 * j, 5.0);
+      if (std::hypot(p.x(), p.y()) >= 2.0) rows.push_back(p);
+    }
+  // Marks 1 where the global band (0.75 x the column spacing, the cloud's h) reaches, 2 where
+  // only the local band does; together, the marks of the row gap's band.
+  const auto local = band.Detect(rows, UpNormals(rows.size()), {}).boundary;
+  const auto wide = fixed(rows, 0.75 * 0.45);
+  const auto narrow = fixed(rows, 0.75 * 0.15);
+  std::size_t more = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(local[i] != 0, wide[i] != 0) << i;
+    EXPECT_EQ(local[i] == 1, narrow[i] != 0) << i;
+    more += local[i] == 2;
+  }
+  EXPECT_GT(more, 0u);
+}
+
 // Against a brute force: for each point, 3600 centre directions at distance alpha and at
 // alpha + band, each tested against every point. Sampled directions can only miss a gap, so
 // brute-force marks must be a subset of the sweep's; gaps narrower than the sampling are rare.

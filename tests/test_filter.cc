@@ -83,6 +83,41 @@ TEST(Filter, GridRadiusAgreesWithPclRadius) {
   EXPECT_LE(diff, a.keep.size() / 1000) << "float ties only";
 }
 
+// A face sampled more sparsely than the cloud's spacing says (its rows 0.6 mm apart, as a
+// steep view spreads a lattice; the dense plate sets the spacing at 0.15 mm): the count within
+// 3 spacings drops it; the second chance keeps it and still drops the outliers 2-5 mm off
+// either face.
+TEST(Filter, GridRadiusKeepsASparselySampledFace) {
+  auto s = SamplePlate(6, 0.15, 2, 0.01, 0, 40, 3);
+  Rng rng(9);
+  std::size_t sparse = 0;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 20; ++j) {
+      s.points.emplace_back(20 + 0.2 * i, 0.6 * j, 5.0 + 0.01 * rng.Normal());
+      s.surface.push_back(1);
+      ++sparse;
+    }
+  for (int k = 0; k < 20; ++k) {
+    s.points.emplace_back(20 + rng.Uniform(0, 12), rng.Uniform(0, 12), 5.0 + rng.Uniform(2, 5));
+    s.surface.push_back(-1);
+  }
+  auto kept_of = [&](const filter::Result& r, int label) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < s.points.size(); ++i) n += s.surface[i] == label && r.keep[i];
+    return n;
+  };
+  const auto& grid_radius = filter::Filters().Get("grid_radius");
+  filter::Options count_only;
+  count_only.density_ratio = 0;
+  const auto before = grid_radius.Apply(s.points, count_only);
+  EXPECT_LT(kept_of(before, 1), sparse / 2) << "the count alone drops the sparse face";
+  const auto r = grid_radius.Apply(s.points, filter::Options{});
+  EXPECT_EQ(kept_of(r, 1), sparse);
+  EXPECT_EQ(kept_of(r, -1), 0u);
+  EXPECT_GE(static_cast<double>(kept_of(r, 0)), 0.99 * static_cast<double>(kept_of(before, 0)));
+  EXPECT_GT(r.summary.rescued, 0u);
+}
+
 // Four overlapping views of the casting, spliced: the samples of different views interleave,
 // so the median nearest-neighbour distance falls well below one view's spacing. grid_radius
 // must still keep the part (its radius comes from the upper quartile, see grid_radius.cc).

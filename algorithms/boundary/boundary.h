@@ -6,7 +6,7 @@
 //   sweep_rolling_circle  ours: the same answer, by an exact octant prefilter and an angular
 //                         sweep of blocked circle-centre intervals, O(k log k), threads
 //   sweep_rolling_band    ours: the rolling circle's points plus those an empty alpha-disc
-//                         passes within a clearance of (0.75 spacing): the border band
+//                         passes within a clearance of (0.75 local gap): the border band
 //   pcl_angle             pcl::BoundaryEstimation (largest angular gap > threshold)
 //   cgal_alpha_shape      CGAL Alpha_shape_2 (alpha = squared radius) per 10 mm tile
 #pragma once
@@ -29,7 +29,13 @@ struct Options {
   int pcl_k = 30;                                   // pcl_angle: neighbours
   double tile = 10;                                 // cgal_alpha_shape: tile edge, mm
   double tile_normal_deg = 30;  // cgal_alpha_shape: normal cone of one projection
-  double band = 0;              // sweep_rolling_band: clearance, mm (<= 0: band_spacings h)
+  // sweep_rolling_band: clearance, mm; <= 0: band_spacings x the cloud's spacing h, and per
+  // point also band_spacings x the local gap across the sampling's rows where that exceeds
+  // 1.25 h (in the tangent plane, the nearest neighbour more than 60 degrees off the direction
+  // of the nearest, within min(alpha, 4 h); the median of three points per alpha/2 cell;
+  // marks 2). A lattice seen head-on has gap h; a steep view or a line scanner spreads its
+  // rows apart, and rim samples sit back from the edge by up to that gap.
+  double band = 0;
   // sweep_rolling_band: clearance in point spacings. 0.75 maximised the mean F1 (part, away
   // from the image edge) over the specimen and nine sweep plates of seed 1 among 0.5, 0.6,
   // 0.75, 0.9, 1 (0.927 0.943 0.955 0.906 0.828; pcl_angle 0.926), and again on seed 7.
@@ -56,7 +62,9 @@ struct Summary {
 };
 
 struct Result {
-  std::vector<std::uint8_t> boundary;  // one per point; valid iff IsUsable(termination)
+  // One per point, valid iff IsUsable(termination): 0 interior, 1 boundary; sweep_rolling_band
+  // marks 2 the points that only its local band (wider than the global one) reaches.
+  std::vector<std::uint8_t> boundary;
   Summary summary;
 };
 

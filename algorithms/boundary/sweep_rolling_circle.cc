@@ -123,21 +123,90 @@ void Subtract(const Vec2& q, double alpha, double rho, double k,
   arcs->swap(*tmp);
 }
 
-// The sweep over every point for the circles of centres at distances `rhos` (each >= alpha):
-// a point is marked if any of them leaves a gap.
-Result Sweep(const Points3& P, const Normals3& N, const Options& options,
-             const std::vector<double>& rhos) {
+// The sampling's gap at a point: in p's tangent plane, among its same-surface neighbours
+// within a, the distance d1 to the nearest and d2 to the nearest in a direction more than
+// 60 degrees from the first (the next row of a lattice, whose rows a steep view or a line
+// scanner spreads apart); a where none is found. 0 without a normal.
+double AcrossGap(const Points3& P, const Normals3& N, const spatial::Grid& grid,
+                 const internal::SameSurface& same, double a, std::size_t i) {
+  if (N[i].squaredNorm() == 0) return 0;
+  Vec3 u, v;
+  internal::Basis(N[i], &u, &v);
+  const Vec3& p = P[i];
+  std::vector<std::pair<double, Vec2>> q;
+  grid.ForEachInBox(p, a, [&](int j) {
+    const Vec3 d = P[j] - p;
+    if (static_cast<std::size_t>(j) == i || d.squaredNorm() > a * a || !same(N[i], d)) return true;
+    const Vec2 e(u.dot(d), v.dot(d));
+    if (e.squaredNorm() > internal::kCoincident2) q.emplace_back(e.squaredNorm(), e);
+    return true;
+  });
+  if (q.empty()) return a;
+  const auto first = std::min_element(
+      q.begin(), q.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  const Vec2 e1 = first->second / std::sqrt(first->first);
+  double best = a * a;
+  for (const auto& [d2, e] : q)
+    if (d2 < best && std::abs(e1.dot(e)) < 0.5 * std::sqrt(d2)) best = d2;
+  return std::sqrt(best);
+}
+
+// The local band of every point for sweep_rolling_band: band_spacings x the local gap, the
+// median of AcrossGap (within min(alpha, 4 h): rows up to 4 spacings apart, a view 75 degrees
+// off) over up to three points of each cell of `grid`, where that gap exceeds 1.25 h; 0
+// elsewhere (the global band applies: a lattice seen head-on has gap h, and smaller excesses
+// are the estimate's scatter over noise and perspective, not the sampling's rows).
+std::vector<double> LocalBands(const Points3& P, const Normals3& N, const spatial::Grid& grid,
+                               const internal::SameSurface& same, const Options& options,
+                               double h) {
+  std::vector<double> band(P.size(), 0.0);
+  const double reach = std::min(options.alpha, 4 * h);
+  const auto& runs = grid.runs();
+  const auto& order = grid.order();
+  spatial::ParallelFor(runs.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t k = lo; k < hi; ++k) {
+      const auto& run = runs[k];
+      double g[3];
+      int n = 0;
+      const double cut = 1.25 * h;
+      for (std::uint32_t t = run.begin; t < run.end && n < 3; ++t) {
+        const double gap = AcrossGap(P, N, grid, same, reach, order[t]);
+        if (gap > 0) g[n++] = gap;
+        // Two on the same side of the cut: the median of three is too, and only its side
+        // matters below the cut.
+        if (n == 2 && g[0] <= cut && g[1] <= cut) break;
+      }
+      if (n == 0) continue;
+      // The median of n <= 3 (the lower middle of two).
+      const double mid = n == 1 ? g[0]
+                         : n == 2
+                             ? std::min(g[0], g[1])
+                             : std::max(std::min(g[0], g[1]), std::min(std::max(g[0], g[1]), g[2]));
+      if (!(mid > cut)) continue;
+      const double b = options.band_spacings * mid;
+      for (std::uint32_t t = run.begin; t < run.end; ++t) band[order[t]] = b;
+    }
+  });
+  return band;
+}
+
+// The sweep over every point for the circle of centres at distance alpha and, with_band, the
+// ones at alpha + the global band and alpha + the local band (LocalBands, unless options.band
+// is set): a point is marked 1 if one of the first two leaves a gap, 2 if only the third does.
+Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool with_band,
+             double h) {
   Result r;
   if (!CheckInput(P, N, options, &r)) return r;
   r.boundary.assign(P.size(), 0);
   const double a = options.alpha;
-  const double reach = rhos.back() + a;  // farthest neighbour that can block (3D)
-  const double pre_r = a / 2;            // prefilter box: every point in it is within 0.87 alpha
+  const double pre_r = a / 2;  // prefilter box: every point in it is within 0.87 alpha
   const spatial::Grid grid(P, a / 2);
   const internal::SameSurface same(options.same_surface_deg, options.same_surface_tolerance);
-  const std::size_t m = std::min<std::size_t>(rhos.size(), 2);
-  std::vector<double> k(m);
-  for (std::size_t t = 0; t < m; ++t) k[t] = rhos[t] * rhos[t] - a * a;
+  // Circles of centres per point: alpha; alpha + the global band (options.band, else
+  // band_spacings x h); alpha + the point's local band where that is wider (marks 2).
+  const double global_band = options.band > 0 ? options.band : options.band_spacings * h;
+  std::vector<double> bands;
+  if (with_band && !(options.band > 0)) bands = LocalBands(P, N, grid, same, options, h);
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<Vec2> Q1;
@@ -146,13 +215,19 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
     std::size_t local_tested = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       if (N[i].squaredNorm() == 0) continue;
+      const double local = bands.empty() ? 0.0 : bands[i];
+      const double rhos[3] = {a, a + global_band, a + local};
+      const std::size_t m = !with_band ? 1 : local > global_band ? 3 : 2;
+      double k[3];
+      for (std::size_t t = 0; t < 3; ++t) k[t] = rhos[t] * rhos[t] - a * a;
+      const double reach = rhos[m - 1] + a;  // farthest neighbour that can block (3D)
       Vec3 u, v;
       internal::Basis(N[i], &u, &v);
       const Vec3& p = P[i];
       // Prefilter, per circle of centres: a neighbour with w > 45 degrees in each of the 8
       // octants covers it. w > 45 degrees iff rho^2 - alpha^2 + s^2 < sqrt(2) rho s (s the
       // projected distance; for rho = alpha, s < sqrt(2) alpha).
-      unsigned mask[2] = {0, 0};
+      unsigned mask[3] = {0, 0, 0};
       unsigned full = 0;
       grid.ForEachInBox(p, pre_r, [&](int j) {
         const Vec3 d = P[j] - p;
@@ -190,7 +265,8 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
       });
       bool found = false;
       bool have_far = false;
-      for (std::size_t t = 0; t < m && !found; ++t) {
+      std::size_t t = 0;
+      for (; t < m && !found; ++t) {
         if (mask[t] == 0xFFu) continue;
         FreeArcs(Q1, a, rhos[t], &iv, &arcs);
         if (arcs.empty()) continue;
@@ -215,8 +291,9 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
         for (std::size_t f = 0; f < Far.size() && !arcs.empty(); ++f)
           if (Far[f].second <= member2) Subtract(Far[f].first, a, rhos[t], k[t], &arcs, &tmp);
         found = !arcs.empty();
+        if (found) break;
       }
-      r.boundary[i] = found ? 1 : 0;
+      r.boundary[i] = !found ? 0 : t < 2 ? 1 : 2;
     }
     tested += local_tested;
   });
@@ -229,14 +306,14 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options,
 
 Result SweepRollingCircle::Detect(const Points3& P, const Normals3& N,
                                   const Options& options) const {
-  return Sweep(P, N, options, {options.alpha});
+  return Sweep(P, N, options, false, 0);
 }
 
 Result SweepRollingBand::Detect(const Points3& P, const Normals3& N, const Options& options) const {
-  double band = options.band;
-  if (!(band > 0)) band = options.band_spacings * spatial::EstimateSpacing(P);
-  if (!(band > 0)) return Sweep(P, N, options, {options.alpha});
-  return Sweep(P, N, options, {options.alpha, options.alpha + band});
+  if (options.band > 0) return Sweep(P, N, options, true, 0);
+  const double h = spatial::EstimateSpacing(P);
+  if (!(h > 0)) return Sweep(P, N, options, false, 0);
+  return Sweep(P, N, options, true, h);
 }
 
 }  // namespace castbench::boundary

@@ -12,6 +12,8 @@ bool Options::IsValid(std::string* why) const {
   if (!(spacing >= 0) || !std::isfinite(spacing)) return fail("spacing must be >= 0");
   if (!(radius_factor > 0)) return fail("radius_factor must be > 0");
   if (min_neighbors < 0) return fail("min_neighbors must be >= 0");
+  if (!(density_ratio >= 0)) return fail("density_ratio must be >= 0");
+  if (!(max_radius_factor >= 1)) return fail("max_radius_factor must be >= 1");
   if (paper_min_count < 0) return fail("paper_min_count must be >= 0");
   if (!(paper_sigma_factor > 0)) return fail("paper_sigma_factor must be > 0");
   if (sor_k < 1) return fail("sor_k must be >= 1");

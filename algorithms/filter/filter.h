@@ -3,7 +3,8 @@
 // method drops non-finite points. Methods:
 //   invalid             non-finite coordinates only
 //   grid_radius         ours: at least `min_neighbors` other points within `radius_factor`
-//                       point spacings (uniform grid, multi-threaded)
+//                       point spacings (uniform grid, multi-threaded), with a second chance
+//                       by local density for the points it drops (density_ratio)
 //   paper_radius_count  formulas 1-2 as written: R = 5 sigma_d, D_rmin = 50 (see below)
 //   pcl_statistical     pcl::StatisticalOutlierRemoval (mean k-NN distance, mean + m sigma)
 //   pcl_radius          pcl::RadiusOutlierRemoval with grid_radius's radius and count
@@ -26,7 +27,17 @@ struct Options {
                              // for grid_radius, see grid_radius.cc)
   double radius_factor = 3;  // grid_radius, pcl_radius: R = factor x spacing
   int min_neighbors = 6;     // grid_radius, pcl_radius
-  int paper_min_count = 50;  // paper_radius_count: D_rmin
+  // grid_radius, a second chance for the points the count drops: kept if the distance to
+  // their min_neighbors-th nearest neighbour (searched within max_radius_factor x R) is at
+  // most density_ratio x the median of that distance at those neighbours. A surface sampled
+  // more sparsely than the cloud's spacing says (a steep view spreads a lattice's rows; a
+  // far part of the image) keeps its points; an outlier off the surface has a distance of
+  // about its offset, its neighbours on the surface a small one. 2: a point at a face's
+  // convex corner has about twice the distance of the face inside (a quarter of the disc).
+  // 0: off (the count alone, as pcl_radius).
+  double density_ratio = 2;
+  double max_radius_factor = 4;
+  int paper_min_count = 50;       // paper_radius_count: D_rmin
   double paper_sigma_factor = 5;  // paper_radius_count: R = factor x sigma_d
   int sor_k = 50;                 // pcl_statistical: neighbours (PCL tutorial value)
   double sor_stddev = 1.0;        // pcl_statistical: multiplier (PCL tutorial value)
@@ -38,9 +49,10 @@ struct Summary {
   Termination termination = Termination::kNotRun;
   std::string message;
   std::size_t kept = 0, removed = 0;
-  double spacing = -1;  // spacing used (mm)
-  double radius = -1;   // search radius used (mm), radius methods
-  double sigma_d = -1;  // paper_radius_count: the sigma_d of formula 2
+  std::size_t rescued = 0;  // grid_radius: kept by the second chance (density_ratio)
+  double spacing = -1;      // spacing used (mm)
+  double radius = -1;       // search radius used (mm), radius methods
+  double sigma_d = -1;      // paper_radius_count: the sigma_d of formula 2
 };
 
 struct Result {

@@ -271,20 +271,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const Vec3 c = fit.circle.center;
     Vec3 n = fit.circle.normal;
     // In-plane radial RMS (the rim of a hole in a curved face is a saddle: out of plane, but a
-    // circle seen along the axis) and the rim points' normals along the rim's axis.
-    double ss = 0, along = 0, along_abs = 0;
+    // circle seen along the axis); the axis oriented like the rim points' normals.
+    double ss = 0, along = 0;
     for (std::size_t t = 0; t < pts.size(); ++t) {
       const Vec3 d = pts[t] - c;
       const double e = (d - n * n.dot(d)).norm() - r;
       ss += e * e;
       along += n.dot(N[rim[t]]);
-      along_abs += std::abs(n.dot(N[rim[t]]));
     }
     const double radial_rms = std::sqrt(ss / static_cast<double>(pts.size()));
-    if (along < 0) n = -n;  // orient like the rim's normals
+    if (along < 0) n = -n;
     if (!(2 * r >= options.min_diameter && 2 * r <= options.max_diameter) ||
-        !(radial_rms <= options.max_rms_spacings * h + 3 * sigma) ||
-        !(along_abs / static_cast<double>(pts.size()) >= cos_rim)) {
+        !(radial_rms <= options.max_rms_spacings * h + 3 * sigma)) {
       ++summary->rejected_fit;
       continue;
     }
@@ -332,6 +330,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         }
       }
     }
+    // A face rim: the circle lies in the face around it. Not tested on the rim points' own
+    // normals: a rim is a crease or a jump edge, and in a steep view the far wall, seen
+    // densely, pulls the normals of the face's last samples across the axis.
+    if (std::abs(face.NormalAt(c).dot(n)) < cos_rim) {
+      ++summary->rejected_fit;
+      continue;
+    }
     // Material outside and none inside, on the face.
     const double area_out = kPi * (ann_out * ann_out - ann_in * ann_in);
     const double disc = 0.7 * r, area_in = kPi * disc * disc;
@@ -350,14 +355,20 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       continue;
     }
     // The cutter on the face, fitted to the rim samples (circle on a plane, saddle on a
-    // cylinder).
+    // cylinder): those the boundary method marks 1 if enough (sweep_rolling_band marks 2 the
+    // points only its local band reaches, set back farther than the rim-bias calibration
+    // assumes; they close the rim but do not size it).
+    Points3 core;
+    for (std::size_t t = 0; t < pts.size(); ++t)
+      if (boundary[rim[t]] == 1) core.push_back(pts[t]);
+    const Points3& sized = static_cast<int>(core.size()) >= options.min_rim_points ? core : pts;
     internal::Cutter cut;
     if (face.type == internal::FaceType::kPlane) {
       Vec3 fu, fv;
       circle::PlaneBasis(face.normal, &fu, &fv);
       const Vec3 o = face.point;
       Points2 q2;
-      for (const auto& p : pts) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
+      for (const auto& p : sized) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
       const circle::Result f2 = fitter2.Fit(q2, circle::Options{});
       if (IsUsable(f2.summary.termination)) {
         cut.center = o + fu * f2.circle.center.x() + fv * f2.circle.center.y();
@@ -367,7 +378,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         cut.ok = true;
       }
     } else {
-      cut = internal::FitCutter(face, pts, c, r);
+      cut = internal::FitCutter(face, sized, c, r);
     }
     if (!cut.ok ||
         !(2 * cut.radius >= options.min_diameter && 2 * cut.radius <= options.max_diameter) ||
@@ -510,8 +521,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           }
           m /= static_cast<double>(wall_depth.size());
           wall_depth_mean = m;
-          wall_depth_sd = std::sqrt(std::max(m2 / static_cast<double>(wall_depth.size()) - m * m,
-                                             1e-12));
+          wall_depth_sd =
+              std::sqrt(std::max(m2 / static_cast<double>(wall_depth.size()) - m * m, 1e-12));
         }
       }
     }
@@ -559,14 +570,15 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
         axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
         const double lever = wall_depth_mean * axis_sd;
-        across = (2 * hole.wall_rms * hole.wall_rms / nw + lever * lever) *
-                 Eigen::Matrix2d::Identity();
+        across =
+            (2 * hole.wall_rms * hole.wall_rms / nw + lever * lever) * Eigen::Matrix2d::Identity();
       } else {
         Points2 q2;
-        for (const auto& p : pts) q2.emplace_back(u.dot(p - center), v.dot(p - center));
+        for (const auto& p : sized) q2.emplace_back(u.dot(p - center), v.dot(p - center));
         const circle::KcrBound kcr = circle::CircleKcr(
             q2, circle::Circle2{Vec2::Zero(), cut.radius}, std::max(cut.rms, 1e-6));
-        if (kcr.valid) across = RimCorrelation(q2, cut.radius) * kcr.covariance.topLeftCorner<2, 2>();
+        if (kcr.valid)
+          across = RimCorrelation(q2, cut.radius) * kcr.covariance.topLeftCorner<2, 2>();
         const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
         axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
       }
@@ -671,7 +683,6 @@ Result DetectHoles(const Points3& points, const Options& options) {
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;
   bo.threads = options.threads;
-  if (!(bo.band > 0)) bo.band = bo.band_spacings * h;  // the spacing is known here
   if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
     bo.same_surface_deg = options.same_surface_deg;
     bo.same_surface_tolerance = options.same_surface_sigmas * r.summary.noise;

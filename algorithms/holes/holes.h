@@ -71,18 +71,18 @@ struct Options {
   // Same-surface tests across creases (a face and the bore wall below its rim):
   double link_normal_deg = 30;  // rim points link only if their normals agree this well
   double face_normal_deg = 30;  // face points: normal within this of the rim's axis
-  // rim: the mean |cos| of its points' normals to its axis at least cos(rim_normal_deg) (a
-  // face rim, not the edge of a bore wall, whose normals are across the axis)
+  // rim: its circle's axis within this of the normal of the face fitted around it (a face
+  // rim, not the edge of a bore wall, which does not lie in the face)
   double rim_normal_deg = 45;
   // boundary test: neighbours off p's tangent plane by more than tan(deg) t + sigmas x the
   // estimated noise are another surface (boundary::Options::same_surface_*); 0: off
   double same_surface_deg = 20, same_surface_sigmas = 4;
-  double min_face_radius = 20;  // mm: the most curved face the annulus slab allows for
-  double min_density = 0.15;    // material around the rim: points per h^2 at least
-  double max_depth = 50;        // mm: how far behind the face to look for wall and bottom
-  int min_wall_points = 60;     // bore wall used for axis and diameter if seen over
-  double min_wall_arc_deg = 90;    // this arc,
-  double max_wall_tilt_deg = 15;   // and its axis within this of the face normal
+  double min_face_radius = 20;    // mm: the most curved face the annulus slab allows for
+  double min_density = 0.15;      // material around the rim: points per h^2 at least
+  double max_depth = 50;          // mm: how far behind the face to look for wall and bottom
+  int min_wall_points = 60;       // bore wall used for axis and diameter if seen over
+  double min_wall_arc_deg = 90;   // this arc,
+  double max_wall_tilt_deg = 15;  // and its axis within this of the face normal
   bool IsValid(std::string* why) const;
 };
 
@@ -91,17 +91,17 @@ const char* ToString(HoleKind k);
 enum class FaceKind { kPlane, kCylinder };
 
 struct Hole {
-  Vec3 center = Vec3::Zero();  // where the axis pierces the undrilled face
-  Vec3 axis = Vec3::UnitZ();   // unit, out of the material
-  double diameter = 0;         // from the wall if seen (axis_source "wall"), else the rim
-                               // fit, bias-corrected
+  Vec3 center = Vec3::Zero();       // where the axis pierces the undrilled face
+  Vec3 axis = Vec3::UnitZ();        // unit, out of the material
+  double diameter = 0;              // from the wall if seen (axis_source "wall"), else the rim
+                                    // fit, bias-corrected
   double diameter_uncorrected = 0;  // the plain rim fit
-  double diameter_area = 0;  // from the face's sample count about the axis (0: not measured)
+  double diameter_area = 0;         // from the face's sample count about the axis (0: not measured)
   HoleKind kind = HoleKind::kUnknown;
   double depth = -1;         // blind: depth of the bottom below the face (mm); -1 unseen
   double bottom_depth = -1;  // depth of a layer seen along the axis (bottom or background)
   FaceKind face = FaceKind::kPlane;
-  Vec3 face_point = Vec3::Zero();   // plane: a point; cylinder: a point on its axis
+  Vec3 face_point = Vec3::Zero();    // plane: a point; cylinder: a point on its axis
   Vec3 face_normal = Vec3::UnitZ();  // plane: unit normal; cylinder: its axis
   double face_radius = 0;            // cylinder face radius
   double face_rms = 0;
@@ -157,14 +157,15 @@ class Pipeline {
 };
 const Registry<Pipeline>& Pipelines();
 
-// The last stage alone: rims from given boundary flags over `points` (finite) with unit
+// The last stage alone: rims from given boundary flags over `points` (finite; 1 or 2, see
+// boundary::Result: both link and close a rim, the cutter is sized on the 1s if enough) with unit
 // normals `normals` (zero: none), spacing h; summary->noise is the noise sigma.
 // Each hole's covariance: across the axis, the KCR bound of the circle through its rim points
 // (circle/kcr.h) at their observed radial RMS, inflated by the residuals' correlation along
-// the rim (n / tau independent samples, tau from their autocorrelation by angle), or, for a centre from the bore wall, the wall
-// fit's (2 rms^2 / n for its axis point, plus the axis tilt's lever to the face); along the
-// axis, the face fit's rms^2 / n. The axis: the face plane's tilt, rms / (sqrt(n) rho_rms)
-// over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
+// the rim (n / tau independent samples, tau from their autocorrelation by angle), or, for a centre
+// from the bore wall, the wall fit's (2 rms^2 / n for its axis point, plus the axis tilt's lever to
+// the face); along the axis, the face fit's rms^2 / n. The axis: the face plane's tilt, rms /
+// (sqrt(n) rho_rms) over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
 std::vector<Hole> ExtractHoles(const Points3& points, const Normals3& normals,
                                const std::vector<std::uint8_t>& boundary, double h,
                                const Options& options, Summary* summary);
