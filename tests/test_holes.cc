@@ -24,6 +24,32 @@ TEST(Holes, HandMadePlateOneHole) {
   EXPECT_GT(std::abs(r.holes[0].axis.z()), 0.99999);
 }
 
+// A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart
+// and 30 % dropouts, as a steep view gives, beside a face at 0.15 mm that sets the cloud's
+// spacing): the filter keeps the sparse face, the band closes its rim, and the material test
+// compares the annulus with that face, not with the cloud's spacing.
+TEST(Holes, HoleInAFaceSampledSparserThanTheCloud) {
+  Points3 P;
+  for (int i = 0; i <= 133; ++i)
+    for (int j = 0; j <= 133; ++j) P.emplace_back(-10 + 0.15 * i, -10 + 0.15 * j, 0.0);
+  Rng rng(17);
+  for (int i = 0; i <= 100; ++i)
+    for (int j = -18; j <= 18; ++j) {
+      const Vec3 p(30 + 0.2 * i, 0.55 * j, 0.005 * rng.Normal());
+      const bool dropped = rng.Uniform() < 0.3;
+      if (!dropped && std::hypot(p.x() - 40, p.y()) >= 4) P.push_back(p);
+    }
+  const auto r = holes::DetectHoles(P);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  EXPECT_NEAR(r.summary.spacing, 0.15, 0.01);
+  ASSERT_EQ(r.holes.size(), 1u) << r.summary.message;
+  // Rim samples sit back from the edge by up to a row gap g = 0.55 mm, differently on each side
+  // with the dropouts: the centre scatters by about g / sqrt(rows crossed, 2 x 8 / 0.55) = 0.1.
+  EXPECT_LT((r.holes[0].center - Vec3(40, 0, 0)).norm(), 0.15);
+  EXPECT_NEAR(r.holes[0].diameter, 8.0, 0.15);
+  EXPECT_GT(std::abs(r.holes[0].axis.z()), 0.9999);
+}
+
 TEST(Holes, EmptyCloudIsDegenerate) {
   const auto r = holes::DetectHoles({});
   EXPECT_EQ(r.summary.termination, Termination::kDegenerate);

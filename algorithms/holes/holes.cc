@@ -348,9 +348,31 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       if ((d - hn * n).norm() < disc && std::abs(face.Offset(P[j])) <= face_tol) ++inside;
       return true;
     });
+    // Material in the annulus and in the ring beyond it (as wide), each at least min_density
+    // of the denser of the two (capped at a lattice of the cloud's spacing seen head-on): a
+    // steep view and its dropouts thin a face well below 1 / h^2, but a hole in a face has
+    // the face around it at one density; a circle inside a bore (its bottom seen through the
+    // mouth) has no face beyond it.
+    const double ring_in = ann_out, ring_out = ann_out + ann_w;
+    const double face_ring_tol = std::max({4 * face.rms, 4 * sigma, 0.05});
+    std::size_t beyond = 0;
+    grid.ForEachInBox(c, ring_out + slab, [&](int j) {
+      const Vec3 d = P[j] - c;
+      const double hn = n.dot(d);
+      if (std::abs(hn) > slab + ring_out * ring_out / (2 * options.min_face_radius)) return true;
+      const double rho = (d - hn * n).norm();
+      if (rho > ring_in && rho < ring_out && N[j].squaredNorm() > 0 &&
+          std::abs(N[j].dot(n)) >= cos_face && std::abs(face.Offset(P[j])) <= face_ring_tol)
+        ++beyond;
+      return true;
+    });
+    const double dens_beyond =
+        static_cast<double>(beyond) / (kPi * (ring_out * ring_out - ring_in * ring_in));
     const double dens_out = static_cast<double>(annulus.size()) / area_out;
     const double dens_in = static_cast<double>(inside) / area_in;
-    if (dens_out < options.min_density / (h * h) || dens_in > 0.05 * dens_out) {
+    const double dens_ref = std::min(1 / (h * h), std::max(dens_out, dens_beyond));
+    if (!(std::min(dens_out, dens_beyond) >= options.min_density * dens_ref) ||
+        dens_in > 0.05 * dens_out) {
       ++summary->rejected_material;
       continue;
     }

@@ -9,8 +9,10 @@
 // then geometric circle) with a diameter in range and an RMS within `max_rms_spacings`
 // spacings, (3) is closed (at least `min_coverage` of 36 angular bins occupied), and (4) has
 // material outside and none inside in its plane: in a slab of +-max(4h, 0.5 mm) about the
-// rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least 0.3
-// points per h^2 and the disc of radius 0.7 r at most 5 % of the annulus density. Outer
+// rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least
+// min_density of the density of the ring beyond it and the ring at least that of the
+// annulus (the denser capped at 1 / h^2) and the disc
+// of radius 0.7 r at most 5 % of the annulus density. Outer
 // borders fail (2) or (3); the background seen through a hole (the table) has material inside
 // and none outside in its plane, so fails (4).
 //
@@ -77,8 +79,10 @@ struct Options {
   // boundary test: neighbours off p's tangent plane by more than tan(deg) t + sigmas x the
   // estimated noise are another surface (boundary::Options::same_surface_*); 0: off
   double same_surface_deg = 20, same_surface_sigmas = 4;
-  double min_face_radius = 20;    // mm: the most curved face the annulus slab allows for
-  double min_density = 0.15;      // material around the rim: points per h^2 at least
+  double min_face_radius = 20;  // mm: the most curved face the annulus slab allows for
+  // material around the rim: the annulus and the ring beyond it each at least this fraction
+  // as dense as the denser of the two (or as a lattice of spacing h seen head-on, if sparser)
+  double min_density = 0.15;
   double max_depth = 50;          // mm: how far behind the face to look for wall and bottom
   int min_wall_points = 60;       // bore wall used for axis and diameter if seen over
   double min_wall_arc_deg = 90;   // this arc,
