@@ -126,14 +126,16 @@ void Subtract(const Vec2& q, double alpha, double rho, double k,
 // The sampling's gap at a point: in p's tangent plane, among its same-surface neighbours
 // within a, the distance d1 to the nearest and d2 to the nearest in a direction more than
 // 60 degrees from the first (the next row of a lattice, whose rows a steep view or a line
-// scanner spreads apart); a where none is found. 0 without a normal.
+// scanner spreads apart); a where none is found. 0 without a normal; `scratch` is reused.
 double AcrossGap(const Points3& P, const Normals3& N, const spatial::Grid& grid,
-                 const internal::SameSurface& same, double a, std::size_t i) {
+                 const internal::SameSurface& same, double a, std::size_t i,
+                 std::vector<std::pair<double, Vec2>>* scratch) {
   if (N[i].squaredNorm() == 0) return 0;
   Vec3 u, v;
   internal::Basis(N[i], &u, &v);
   const Vec3& p = P[i];
-  std::vector<std::pair<double, Vec2>> q;
+  auto& q = *scratch;
+  q.clear();
   grid.ForEachInBox(p, a, [&](int j) {
     const Vec3 d = P[j] - p;
     if (static_cast<std::size_t>(j) == i || d.squaredNorm() > a * a || !same(N[i], d)) return true;
@@ -164,13 +166,14 @@ std::vector<double> LocalBands(const Points3& P, const Normals3& N, const spatia
   const auto& runs = grid.runs();
   const auto& order = grid.order();
   spatial::ParallelFor(runs.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
+    std::vector<std::pair<double, Vec2>> scratch;
     for (std::size_t k = lo; k < hi; ++k) {
       const auto& run = runs[k];
       double g[3];
       int n = 0;
       const double cut = 1.25 * h;
       for (std::uint32_t t = run.begin; t < run.end && n < 3; ++t) {
-        const double gap = AcrossGap(P, N, grid, same, reach, order[t]);
+        const double gap = AcrossGap(P, N, grid, same, reach, order[t], &scratch);
         if (gap > 0) g[n++] = gap;
         // Two on the same side of the cut: the median of three is too, and only its side
         // matters below the cut.

@@ -297,17 +297,24 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double ann_in = r + 2 * h, ann_w = std::min(std::max(r, 1.0), 3.0);
     const double ann_out = ann_in + ann_w;
     const double slab = std::max(4 * h, 0.5) + ann_out * ann_out / (2 * options.min_face_radius);
+    // fn(j) for every point at rho_in < rho < rho_out about the rim's axis, within the slab
+    // such a ring needs, whose normal agrees with the axis.
+    auto for_each_in_ring = [&](double rho_in, double rho_out, auto&& fn) {
+      const double ring_slab =
+          std::max(4 * h, 0.5) + rho_out * rho_out / (2 * options.min_face_radius);
+      grid.ForEachInBox(c, std::max(rho_out, ring_slab), [&](int j) {
+        const Vec3 d = P[j] - c;
+        const double hn = n.dot(d);
+        if (std::abs(hn) > ring_slab) return true;
+        const double rho = (d - hn * n).norm();
+        if (rho > rho_in && rho < rho_out && N[j].squaredNorm() > 0 &&
+            std::abs(N[j].dot(n)) >= cos_face)
+          fn(j);
+        return true;
+      });
+    };
     Points3 annulus;
-    grid.ForEachInBox(c, std::max(ann_out, slab), [&](int j) {
-      const Vec3 d = P[j] - c;
-      const double hn = n.dot(d);
-      if (std::abs(hn) > slab) return true;
-      const double rho = (d - hn * n).norm();
-      if (rho > ann_in && rho < ann_out && N[j].squaredNorm() > 0 &&
-          std::abs(N[j].dot(n)) >= cos_face)
-        annulus.push_back(P[j]);
-      return true;
-    });
+    for_each_in_ring(ann_in, ann_out, [&](int j) { annulus.push_back(P[j]); });
     internal::Face face;
     if (annulus.size() < 10 ||
         !internal::FitFace(annulus, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
@@ -356,15 +363,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double ring_in = ann_out, ring_out = ann_out + ann_w;
     const double face_ring_tol = std::max({4 * face.rms, 4 * sigma, 0.05});
     std::size_t beyond = 0;
-    grid.ForEachInBox(c, ring_out + slab, [&](int j) {
-      const Vec3 d = P[j] - c;
-      const double hn = n.dot(d);
-      if (std::abs(hn) > slab + ring_out * ring_out / (2 * options.min_face_radius)) return true;
-      const double rho = (d - hn * n).norm();
-      if (rho > ring_in && rho < ring_out && N[j].squaredNorm() > 0 &&
-          std::abs(N[j].dot(n)) >= cos_face && std::abs(face.Offset(P[j])) <= face_ring_tol)
-        ++beyond;
-      return true;
+    for_each_in_ring(ring_in, ring_out, [&](int j) {
+      if (std::abs(face.Offset(P[j])) <= face_ring_tol) ++beyond;
     });
     const double dens_beyond =
         static_cast<double>(beyond) / (kPi * (ring_out * ring_out - ring_in * ring_in));
