@@ -128,6 +128,25 @@ TEST_P(CylinderConformance, DegenerateInputIsReported) {
   EXPECT_EQ(r.summary.termination, Termination::kInvalidInput);
 }
 
+// A method that reports an inlier subset (the RANSAC methods) must report the rms of the
+// points that lie on its cylinder: with a fifth of the points scattered millimetres
+// off, inliers at 0.02 mm noise have an rms far below the inlier threshold, while a wrong
+// subset (indices into a reordered range) mixes in outliers.
+TEST_P(CylinderConformance, ReportedInliersLieOnTheCylinder) {
+  const Cylinder truth{Vec3(2, -4, 9), Vec3(0.3, 0.1, 1).normalized(), 30};
+  const auto s = SampleCylinder(truth, 180, 60, 4000, 0.02, 0.2, 41);
+  const Options options;
+  const Result r = fitter().Fit(s.points, &s.normals, options);
+  const bool ransac = GetParam() == "cgal_ransac" || GetParam() == "pcl_ransac";
+  if (ransac)
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << GetParam() << ": " << r.summary.message;
+  // A minimax or plain least-squares fit may give up on this input; not what is tested here.
+  if (!IsUsable(r.summary.termination)) return;
+  if (r.summary.inliers >= static_cast<long long>(s.points.size())) return;  // no subset
+  EXPECT_GE(r.summary.inliers, 0.6 * static_cast<double>(s.points.size())) << GetParam();
+  EXPECT_LE(r.summary.rms, 0.5 * options.inlier_threshold) << GetParam();
+}
+
 TEST_P(CylinderConformance, Deterministic) {
   const Cylinder truth{Vec3(5, 5, 5), Vec3(1, 1, 0).normalized(), 25};
   const auto s = SampleCylinder(truth, 120, 60, 3000, 0.02, 0.02, 5);

@@ -84,7 +84,12 @@ Result CgalRansac::Fit(const Points3& P, const Normals3* N, const Options& optio
   r.summary.termination = Termination::kFeasible;
   Points3 used;
   used.reserve(best_count);
-  for (std::size_t i : best->indices_of_assigned_points()) used.push_back(P[i]);
+  // The indices refer to `pts`, which Efficient_RANSAC reorders (its octree sorts the range
+  // in place), not to P.
+  for (std::size_t i : best->indices_of_assigned_points()) {
+    const auto& q = pts[i].first;
+    used.push_back(Vec3(q.x(), q.y(), q.z()) + c);
+  }
   Finish(P, used, options, &r);
   r.summary.seconds = watch.Seconds();
   return r;
