@@ -164,6 +164,17 @@ TEST_P(SegmentConformance, SinglePlaneIsOneRegion) {
   EXPECT_GT(r.regions[0].indices.size(), c.points.size() * 99 / 100);
 }
 
+// A library inside a method must not write to stdout: `detect-features --json` prints its
+// JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
+TEST_P(SegmentConformance, WritesNothingToStdout) {
+  const LabelledCloud c = TwoPlanes(90, 0.02, 4);
+  ::testing::internal::CaptureStdout();
+  const Result r = method().Segment(c.points, nullptr, TestOptions());
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  EXPECT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  EXPECT_EQ(printed, "") << GetParam();
+}
+
 TEST_P(SegmentConformance, DegenerateInputIsReported) {
   Options o = TestOptions();
   // A line.

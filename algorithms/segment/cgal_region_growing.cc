@@ -6,6 +6,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iterator>
 #include <mutex>
@@ -20,19 +21,30 @@ namespace castbench::segment {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// CGAL 5.5's region growing takes its square roots through Traits::Sqrt when the traits has
+// one; its default prints "- wrong value: nan" to std::cout for every NaN (a leftover debug
+// line, hit when a neighbourhood's cylinder fit degenerates: parallel normals give a zero
+// mean axis). That corrupts a --json stdout. Same arithmetic here, quiet: a NaN stays NaN and
+// the region tests reject it as before (is_part_of_region checks isnan).
+struct QuietKernel : Kernel {
+  struct Sqrt {
+    Kernel::FT operator()(Kernel::FT v) const { return v < 0 ? 0 : std::sqrt(v); }
+  };
+  Sqrt sqrt_object() const { return {}; }
+};
 using PointWithNormal = std::pair<Kernel::Point_3, Kernel::Vector_3>;
 using PwnVector = std::vector<PointWithNormal>;
 using PointMap = CGAL::First_of_pair_property_map<PointWithNormal>;
 using NormalMap = CGAL::Second_of_pair_property_map<PointWithNormal>;
 namespace PS = CGAL::Shape_detection::Point_set;
 using NeighborQuery = PS::K_neighbor_query<Kernel, PwnVector, PointMap>;
-using PlaneRegion = PS::Least_squares_plane_fit_region<Kernel, PwnVector, PointMap, NormalMap>;
+using PlaneRegion = PS::Least_squares_plane_fit_region<QuietKernel, PwnVector, PointMap, NormalMap>;
 using PlaneSorting =
-    PS::Least_squares_plane_fit_sorting<Kernel, PwnVector, NeighborQuery, PointMap>;
+    PS::Least_squares_plane_fit_sorting<QuietKernel, PwnVector, NeighborQuery, PointMap>;
 using CylinderRegion =
-    PS::Least_squares_cylinder_fit_region<Kernel, PwnVector, PointMap, NormalMap>;
-using CylinderSorting =
-    PS::Least_squares_cylinder_fit_sorting<Kernel, PwnVector, NeighborQuery, PointMap, NormalMap>;
+    PS::Least_squares_cylinder_fit_region<QuietKernel, PwnVector, PointMap, NormalMap>;
+using CylinderSorting = PS::Least_squares_cylinder_fit_sorting<QuietKernel, PwnVector,
+                                                               NeighborQuery, PointMap, NormalMap>;
 
 // The cylinder region shuffles its points with std::rand: one run at a time, reseeded.
 std::mutex& RandMutex() {
