@@ -164,6 +164,33 @@ TEST_P(SegmentConformance, SinglePlaneIsOneRegion) {
   EXPECT_GT(r.regions[0].indices.size(), c.points.size() * 99 / 100);
 }
 
+// A cone band (half-angle 25 degrees, radius 12-21 mm, 0.4 mm jittered samples), exact like
+// a CAD model's samples (Fit4CAD), with a tolerance of 0.1 mm: strips of it lie within the
+// tolerance of cylinders, but none is a cylinder. Before the cone test, region_growing
+// reported 10 such strips (rms 0.012-0.037 mm). With noise, a strip whose cylinder is within
+// about twice the noise stays a cylinder: nothing in the points tells the two apart.
+TEST_P(SegmentConformance, ConeIsNotACylinder) {
+  Rng rng(17);
+  Points3 pts;
+  const double t = 25 * kPi / 180, step = 0.4;
+  for (double z = 25; z < 45; z += step * std::cos(t)) {
+    const double rho = z * std::tan(t);
+    for (double phi = 0; phi < 2 * kPi; phi += step / rho) {
+      const double zz = z + rng.Uniform(-0.1, 0.1), ph = phi + rng.Uniform(-0.1, 0.1) * step / rho;
+      pts.push_back(Vec3(zz * std::tan(t) * std::cos(ph), zz * std::tan(t) * std::sin(ph), zz));
+    }
+  }
+  Options o = TestOptions();
+  o.epsilon = 0.1;
+  o.min_points = 100;
+  const Result r = method().Segment(pts, nullptr, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  for (const Region& g : r.regions)
+    EXPECT_NE(g.type, PrimitiveType::kCylinder)
+        << GetParam() << ": " << g.indices.size() << " points, r = " << g.cylinder.radius
+        << ", rms " << g.rms;
+}
+
 // A library inside a method must not write to stdout: `detect-features --json` prints its
 // JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
 TEST_P(SegmentConformance, WritesNothingToStdout) {

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "algorithms/core/rng.h"
@@ -117,6 +118,133 @@ bool InnerFromNormals(const cylinder::Cylinder& c, const Points3& P, const Norma
   }
   return toward > away;
 }
+
+// The alternatives that nest a region's primitive, for model selection after the refit.
+// Points: at most kAlternativePoints of the region's, by a fixed stride.
+constexpr std::size_t kAlternativePoints = 2000;
+
+std::vector<int> Strided(const std::vector<int>& idx) {
+  const std::size_t stride = std::max<std::size_t>(1, idx.size() / kAlternativePoints);
+  std::vector<int> out;
+  out.reserve(idx.size() / stride + 1);
+  for (std::size_t t = 0; t < idx.size(); t += stride) out.push_back(idx[t]);
+  return out;
+}
+
+// The cone that nests a cylinder: radius R + s h at height h along the axis from the axis
+// point p (s = tan of the half-angle; s = 0 is the cylinder), fitted by Levenberg-Marquardt
+// (numeric Jacobian; 6 parameters: p and the axis each tilt in the two directions normal to
+// the start axis, R, s). Returns the orthogonal RMS, (rho - R - s h) / sqrt(1 + s^2).
+struct ConeStart {
+  Vec3 axis, point;
+  double radius, slope;
+};
+
+double FitConeFrom(const Points3& P, const std::vector<int>& idx, const ConeStart& start) {
+  const Vec3 a0 = start.axis.normalized(), u = a0.unitOrthogonal(), v = a0.cross(u);
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  auto residuals = [&](const Vec6& q, Eigen::VectorXd* r) {
+    const Vec3 a = (a0 + q(0) * u + q(1) * v).normalized();
+    const Vec3 p = start.point + q(2) * u + q(3) * v;
+    const double R = q(4), sl = q(5), scale = 1 / std::sqrt(1 + sl * sl);
+    for (std::size_t t = 0; t < idx.size(); ++t) {
+      const Vec3 d = P[idx[t]] - p;
+      const double h = d.dot(a);
+      (*r)(static_cast<Eigen::Index>(t)) = ((d - h * a).norm() - R - sl * h) * scale;
+    }
+  };
+  const auto n = static_cast<Eigen::Index>(idx.size());
+  Eigen::VectorXd r(n), rt(n);
+  Eigen::MatrixXd J(n, 6);
+  Vec6 q = Vec6::Zero();
+  q(4) = start.radius;
+  q(5) = start.slope;
+  residuals(q, &r);
+  double cost = r.squaredNorm(), lambda = 1e-3;
+  for (int it = 0; it < 100; ++it) {
+    for (int c = 0; c < 6; ++c) {
+      const double step = 1e-7 * std::max(1.0, std::fabs(q(c)));
+      Vec6 qp = q, qm = q;
+      qp(c) += step;
+      qm(c) -= step;
+      residuals(qp, &rt);
+      J.col(c) = rt;
+      residuals(qm, &rt);
+      J.col(c) = (J.col(c) - rt) / (2 * step);
+    }
+    const Eigen::Matrix<double, 6, 6> H = J.transpose() * J;
+    const Vec6 g = J.transpose() * r;
+    bool improved = false;
+    double gain = 0;
+    for (int tries = 0; tries < 10 && !improved; ++tries) {
+      Eigen::Matrix<double, 6, 6> A = H;
+      A.diagonal() += lambda * H.diagonal().cwiseMax(1e-12);
+      const Vec6 dq = A.ldlt().solve(-g);
+      if (!dq.allFinite()) break;
+      residuals(q + dq, &rt);
+      const double c2 = rt.squaredNorm();
+      if (std::isfinite(c2) && c2 < cost) {
+        gain = cost - c2;
+        q += dq;
+        r = rt;
+        cost = c2;
+        lambda = std::max(1e-9, lambda / 10);
+        improved = true;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved || gain <= 1e-12 * cost) break;
+  }
+  return std::sqrt(cost / static_cast<double>(n));
+}
+
+// The best cone over a few starts: the cylinder with half-angles of either sign, and the cone
+// of the normals (a cone's normals all make the same angle with its axis, n . a = sin(theta):
+// the axis is the direction of least variance of the normals; every tangent plane passes
+// through the apex, n . (apex - x) = 0, linear in the apex).
+double ConeRms(const Points3& P, const Normals3& N, const std::vector<int>& idx,
+               const cylinder::Cylinder& cyl) {
+  std::vector<ConeStart> starts;
+  for (double s0 : {0.0, 0.2, -0.2, 1.0, -1.0})
+    starts.push_back({cyl.axis, cyl.point, cyl.radius, s0});
+  {
+    Vec3 mean_n = Vec3::Zero(), centroid = Vec3::Zero();
+    for (int i : idx) {
+      mean_n += N[i];
+      centroid += P[i];
+    }
+    mean_n /= static_cast<double>(idx.size());
+    centroid /= static_cast<double>(idx.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero(), A = Eigen::Matrix3d::Zero();
+    Vec3 b = Vec3::Zero();
+    for (int i : idx) {
+      C += (N[i] - mean_n) * (N[i] - mean_n).transpose();
+      A += N[i] * N[i].transpose();
+      b += N[i] * N[i].dot(P[i]);
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    const Vec3 a = es.eigenvectors().col(0);
+    const Vec3 apex = A.ldlt().solve(b);
+    const double sin_t = std::clamp(std::fabs(mean_n.dot(a)), 0.0, 0.99);
+    const double h = (centroid - apex).dot(a);
+    const double slope = std::copysign(sin_t / std::sqrt(1 - sin_t * sin_t), h);
+    const Vec3 p = apex + h * a;
+    if (apex.allFinite() && a.allFinite() && std::isfinite(slope))
+      starts.push_back({a, p, std::fabs(h * slope), slope});
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const ConeStart& s : starts) best = std::min(best, FitConeFrom(P, idx, s));
+  return best;
+}
+
+// A nesting alternative must cut the RMS by half to win. An extra parameter fitted to noise
+// cuts it by a fraction of order (parameters / points), never by half; a wrong primitive's
+// systematic residual (a cone's strip within the tolerance of a cylinder) is removed by the
+// right one. Tested on at least kAlternativeMin points (fewer leave the cone's six
+// parameters too little to be held to).
+constexpr double kAlternativeGain = 0.5;
+constexpr std::size_t kAlternativeMin = 30;
 
 }  // namespace
 
@@ -379,11 +507,28 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
   for (std::size_t j = 0; j < w.points.size(); ++j)
     if (wlabel[j] >= 0) wmembers[wlabel[j]].push_back(static_cast<int>(j));
   // Refit on all points; drop small regions.
+  std::vector<int> working_of(P.size(), -1);
+  for (std::size_t j = 0; j < w.source.size(); ++j) working_of[w.source[j]] = static_cast<int>(j);
   std::vector<Region> out;
   for (std::size_t c = 0; c < cand.size(); ++c) {
     if (members[c].size() < options.min_points) continue;
     Region r;
     if (!FitPrimitive(P, nullptr, members[c], cand[c].type, options, &r)) continue;
+    // Model selection against the cone, which nests the cylinder: a cylinder region that a
+    // cone explains far better is a strip of a cone within the tolerance, not a cylinder, and
+    // is not reported.
+    if (r.type == PrimitiveType::kCylinder && r.rms > 0) {
+      // On the region's points that are in the working set (they carry normals).
+      std::vector<int> final_working;
+      for (int i : members[c])
+        if (working_of[i] >= 0) final_working.push_back(working_of[i]);
+      if (final_working.size() >= kAlternativeMin) {
+        const std::vector<int> sub = Strided(final_working);
+        if (ConeRms(w.points, w.normals, sub, r.cylinder) <
+            kAlternativeGain * RegionRms(r, w.points, sub))
+          continue;
+      }
+    }
     if (r.type == PrimitiveType::kCylinder)
       r.inner = InnerFromNormals(r.cylinder, w.points, w.normals, wmembers[c]);
     r.indices = std::move(members[c]);

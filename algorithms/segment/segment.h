@@ -13,7 +13,9 @@
 //    labelled: a point takes the region, among those of its working neighbours within two
 //    working spacings, whose primitive it lies closest to, if within options.epsilon (auto:
 //    4 noise sigmas); each region is refitted on all its points; regions with fewer than
-//    options.min_points points are dropped (their points unlabelled).
+//    options.min_points points are dropped (their points unlabelled), and so are cylinders
+//    that a cone fits with less than half their RMS (a strip of a cone within the tolerance
+//    of a cylinder: Fit4CAD's cones gave such strips).
 //
 // A cylinder's kind is `inner` when most of its points' normals point toward the axis (the
 // scanner sees the wall from the void: a bore), `outer` otherwise; its arc is 360 degrees
