@@ -21,7 +21,7 @@ struct DetectFeaturesArgs {
   double epsilon = 0;
   int min_points = 500, threads = 0;
   std::uint64_t seed = 0;
-  bool json = false, no_holes = false;
+  bool json = false, no_holes = false, connected_faces = false;
 };
 
 void RunDetectFeatures(const DetectFeaturesArgs& a) {
@@ -30,6 +30,7 @@ void RunDetectFeatures(const DetectFeaturesArgs& a) {
   opt.seed = a.seed;
   opt.epsilon = a.epsilon;
   opt.threads = a.threads;
+  opt.merge_disjoint = !a.connected_faces;
   if (a.min_points < 6) throw UsageError("--min-points must be >= 6");
   opt.min_points = static_cast<std::size_t>(a.min_points);
   if (!a.viewpoint.empty()) opt.viewpoint = ParseVec3(a.viewpoint, "--viewpoint");
@@ -138,6 +139,8 @@ void AddDetectFeaturesVerb(CLI::App& app) {
   cmd->add_option("--min-points", a->min_points, "Smallest region reported")->default_val(500);
   cmd->add_option("--seed", a->seed, "Seed of the randomised steps")->default_val(0);
   cmd->add_option("--threads", a->threads, "Threads (0: all cores)")->default_val(0);
+  cmd->add_flag("--connected-faces", a->connected_faces,
+                "Keep regions of one primitive that do not touch apart (a B-rep's faces)");
   cmd->add_flag("--no-holes", a->no_holes, "Skip the hole pipeline");
   cmd->add_flag("--json", a->json, "Print one JSON object");
   cmd->callback([a] { RunDetectFeatures(*a); });

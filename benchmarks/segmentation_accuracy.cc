@@ -221,6 +221,30 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
       ++s.background_regions;
       continue;
     }
+    // A true surface too small to be scored, found: its majority surface, IoU >= 0.5, the
+    // same primitive. Not spurious (a 6 mm bore with 1,900 points in the view is a find).
+    {
+      int major = -1;
+      std::size_t major_cnt = 0;
+      for (const auto& [t, cnt] : rtruth[r])
+        if (t >= 0 && cnt > major_cnt) {
+          major = t;
+          major_cnt = cnt;
+        }
+      const TruthPrimitive* tp = nullptr;
+      for (const auto& t : cloud.truth)
+        if (t.id == major) tp = &t;
+      if (tp != nullptr) {
+        const double ts = static_cast<double>(tsize.find(major)->second);
+        const double cnt = static_cast<double>(major_cnt);
+        const bool same_type =
+            (result.regions[r].type == segment::PrimitiveType::kCylinder) == tp->cylinder;
+        if (same_type && cnt / (ts + static_cast<double>(rsize[r]) - cnt) >= 0.5) {
+          ++s.small_surfaces;
+          continue;
+        }
+      }
+    }
     ++s.spurious;
     s.spurious_max_points = std::max(s.spurious_max_points, rsize[r]);
   }
@@ -257,6 +281,7 @@ Record SegmentationRecord(const std::string& method, const std::string& dataset,
   m["over_segmented"] = s.over_segmented;
   m["under_segmented"] = s.under_segmented;
   m["spurious"] = s.spurious;
+  m["small_surfaces"] = s.small_surfaces;
   m["spurious_max_points"] = static_cast<double>(s.spurious_max_points);
   m["background_regions"] = s.background_regions;
   m["kind_errors"] = s.kind_errors;
@@ -305,8 +330,9 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
                 if (progress)
                   *progress << m << " " << ds << ": " << s.recovered << "/" << s.true_surfaces
                             << " recovered, spurious " << s.spurious << " (max "
-                            << s.spurious_max_points << "), ari " << s.ari << ", "
-                            << r.summary.seconds << " s\n";
+                            << s.spurious_max_points << "), small surfaces found "
+                            << s.small_surfaces << ", ari " << s.ari << ", " << r.summary.seconds
+                            << " s\n";
               }
             }
             ++instance;
@@ -350,6 +376,9 @@ segment::Options Fit4CadOptions(const LabelledCloud& cloud) {
   }
   o.epsilon = cloud.points.empty() ? 0 : 1e-3 * (hi - lo).norm();
   o.min_points = std::max<std::size_t>(20, cloud.points.size() / 100);
+  // Fit4CAD's primitives are the CAD model's faces: coplanar faces are separate primitives
+  // (PC36 has four such pairs), so regions that do not touch stay apart.
+  o.merge_disjoint = false;
   return o;
 }
 

@@ -8,7 +8,10 @@
 //   under_segmented  regions holding >= 10 % of each of two or more true surfaces
 //   spurious         regions that are nobody's match, except planes whose majority is the
 //                    background (label -1: the machine table is a plane like any other;
-//                    counted as background_regions); spurious_max_points their largest size
+//                    counted as background_regions) and regions of the same primitive as
+//                    their majority true surface with IoU >= 0.5 with it, that surface below
+//                    min_points (small_surfaces: a small bore found); spurious_max_points
+//                    their largest size
 //   ari              the adjusted Rand index (Hubert & Arabie 1985) over all points, the
 //                    unlabelled points (-1) one class on either side
 // Primitive errors of every recovered surface (the fitted primitive of its match):
@@ -59,7 +62,7 @@ struct SurfaceScore {
 
 struct SegmentationScore {
   int true_surfaces = 0, recovered = 0, over_segmented = 0, under_segmented = 0;
-  int spurious = 0, background_regions = 0, kind_errors = 0, type_errors = 0;
+  int spurious = 0, background_regions = 0, small_surfaces = 0, kind_errors = 0, type_errors = 0;
   std::size_t spurious_max_points = 0;
   double ari = 0, iou_min = 1, iou_mean = 0;
   double plane_deg_max = 0, plane_offset_max = 0;

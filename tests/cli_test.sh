@@ -193,6 +193,7 @@ expect 2 'castbench: error: .*not rigid' -- "$BIN" calibrate tcp --input "$TMP/t
 expect 0 '"planes": \[\s*\{\s*"point"' -- bash -c "'$BIN' detect-features --input '$TMP/dh/spliced.ply' --json | tr -d '\n'"
 expect 0 '"holes": \[\s*\{\s*"center"' -- bash -c "'$BIN' detect-features --input '$TMP/dh/spliced.ply' --json | tr -d '\n'"
 expect 0 '"cylinders":\[\]' -- bash -c "'$BIN' detect-features --input '$TMP/plane.xyz' --json --no-holes | tr -d '\n '"
+expect 0 '"cylinders":\[\]' -- bash -c "'$BIN' detect-features --input '$TMP/plane.xyz' --json --no-holes --connected-faces | tr -d '\n '"
 expect 0 '"termination": "degenerate"' -- "$BIN" detect-features --input "$TMP/line5.xyz" --json
 expect 0 '"planes":\[\]' -- bash -c "'$BIN' detect-features --input '$TMP/line5.xyz' --json | tr -d '\n '"
 expect 2 'castbench: error: .*unknown segment method' -- "$BIN" detect-features --input "$TMP/plane.xyz" --method nope

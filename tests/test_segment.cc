@@ -239,15 +239,47 @@ TEST_P(SegmentConformance, Deterministic) {
 }
 
 TEST_P(SegmentConformance, SubsampledLargeInputLabelsEveryPoint) {
-  // More points than the working set: the completion labels the points not in it too.
+  // More points than the working set (by 6 and 15 times): the completion labels the points
+  // not in it too.
   const LabelledCloud c = TwoPlanes(90, 0.02, 13);
-  Options o = TestOptions();
-  o.max_working_points = 5000;
-  const Result r = method().Segment(c.points, nullptr, o);
-  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-  EXPECT_EQ(r.summary.working_points, 5000u);
-  const auto s = bench::ScoreSegmentation(c, r, 1000, false);
-  EXPECT_EQ(s.recovered, 2) << GetParam() << ": iou_min " << s.iou_min;
+  for (std::size_t working : {5000u, 2000u}) {
+    Options o = TestOptions();
+    o.max_working_points = working;
+    const Result r = method().Segment(c.points, nullptr, o);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    EXPECT_EQ(r.summary.working_points, working);
+    const auto s = bench::ScoreSegmentation(c, r, 1000, false);
+    EXPECT_EQ(s.recovered, 2) << GetParam() << ": iou_min " << s.iou_min;
+    // A uniform subsample leaves 6 % of the discs of radius two median spacings empty; the
+    // second pass at four leaves 1.5e-5. Labelling within two spacings only left 92-96 % of
+    // these points labelled (every method).
+    EXPECT_GE(static_cast<double>(r.summary.labelled_points),
+              0.98 * static_cast<double>(c.points.size()))
+        << GetParam() << " working " << working;
+  }
+}
+
+// Two coplanar 30 x 40 mm patches 10 mm apart and a third 0.5 mm above the plane: the two
+// are one plane by default and two with merge_disjoint off; the raised one stays apart.
+TEST_P(SegmentConformance, CoplanarPatchesAreOnePlane) {
+  Rng rng(23);
+  LabelledCloud c;
+  AddRect(&c, 0, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 30, 40, 0.4, 0.01, &rng);
+  AddRect(&c, 0, Vec3(40, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 30, 40, 0.4, 0.01, &rng);
+  c.truth.pop_back();  // one surface, two patches
+  AddRect(&c, 1, Vec3(0, 50, 0.5), Vec3(1, 0, 0), Vec3(0, 1, 0), 70, 30, 0.4, 0.01, &rng);
+  for (bool merge : {true, false}) {
+    Options o = TestOptions();
+    o.merge_disjoint = merge;
+    const Result r = method().Segment(c.points, nullptr, o);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    EXPECT_EQ(r.regions.size(), merge ? 2u : 3u) << GetParam() << " merge " << merge;
+    for (const Region& g : r.regions) EXPECT_EQ(g.type, PrimitiveType::kPlane) << GetParam();
+    if (merge && r.regions.size() == 2) {
+      const auto s = bench::ScoreSegmentation(c, r, 1000, false);
+      EXPECT_EQ(s.recovered, 2) << GetParam() << ": iou_min " << s.iou_min;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSegmenters, SegmentConformance,

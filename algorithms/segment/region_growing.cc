@@ -23,16 +23,6 @@ struct Grown {
   bool has_model = false;
 };
 
-bool Compatible(const Region& a, const Region& b) {
-  const double cos2 = std::cos(2.0 * kPi / 180);
-  if (a.type != b.type) return false;
-  if (a.type == PrimitiveType::kPlane) return std::fabs(a.plane.normal.dot(b.plane.normal)) >= cos2;
-  const double ra = a.cylinder.radius, rb = b.cylinder.radius;
-  return std::fabs(a.cylinder.axis.dot(b.cylinder.axis)) >= cos2 &&
-         std::fabs(ra - rb) <= 0.05 * std::max(ra, rb) &&
-         cylinder::DistanceToAxis(a.cylinder, b.cylinder.point) <= 0.05 * std::max(ra, rb);
-}
-
 }  // namespace
 
 Result RegionGrowing::Segment(const Points3& P, const Normals3* N, const Options& options) const {
@@ -155,7 +145,7 @@ Result RegionGrowing::Segment(const Points3& P, const Normals3* N, const Options
     if (a == b) continue;
     Grown& ga = regions[a];
     Grown& gb = regions[b];
-    if (!Compatible(ga.model, gb.model)) continue;
+    if (!SamePrimitive(ga.model, gb.model)) continue;
     std::vector<int> uni = ga.idx;
     uni.insert(uni.end(), gb.idx.begin(), gb.idx.end());
     Region m;

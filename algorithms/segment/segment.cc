@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numeric>
 
@@ -270,6 +271,16 @@ bool Options::IsValid(std::string* why) const {
   return true;
 }
 
+bool SamePrimitive(const Region& a, const Region& b) {
+  const double cos2 = std::cos(2.0 * kPi / 180);
+  if (a.type != b.type) return false;
+  if (a.type == PrimitiveType::kPlane) return std::fabs(a.plane.normal.dot(b.plane.normal)) >= cos2;
+  const double ra = a.cylinder.radius, rb = b.cylinder.radius;
+  return std::fabs(a.cylinder.axis.dot(b.cylinder.axis)) >= cos2 &&
+         std::fabs(ra - rb) <= 0.05 * std::max(ra, rb) &&
+         cylinder::DistanceToAxis(a.cylinder, b.cylinder.point) <= 0.05 * std::max(ra, rb);
+}
+
 double Distance(const Region& r, const Vec3& x) {
   if (r.type == PrimitiveType::kPlane) return std::fabs(r.plane.SignedDistance(x));
   return std::fabs(cylinder::Residual(r.cylinder, x));
@@ -470,32 +481,43 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       if (wlabel[i] < 0) wlabel[i] = id;
     cand.push_back(std::move(r));
   }
-  // Label every input point from its working neighbours' regions.
+  // Label every input point from its working neighbours' regions: within two working
+  // spacings, then, for the points left over when the working set is a random subsample,
+  // within four. A uniform subsample is a Poisson sample of the surface: with the median
+  // nearest-neighbour distance d, a disc of radius r holds no working point with probability
+  // exp(-ln 2 (r / d)^2): 6 % at r = 2d (more where only some working points carry a region's
+  // label; on the 4.1 M-point casting splice a quarter of the outer cylinder stayed
+  // unlabelled), 1.5e-5 at 4d. The distance test (within epsilon of the region's primitive)
+  // is the same in both passes.
   std::vector<int> label(P.size(), -1);
   if (!cand.empty()) {
-    const double r = 2.0 * w.spacing;
-    const double r2 = r * r;
-    const spatial::Grid grid(w.points, r);
+    const bool subsampled = w.points.size() < P.size();
+    const double r_near = 2.0 * w.spacing, r_far = (subsampled ? 4.0 : 2.0) * w.spacing;
+    const spatial::Grid grid(w.points, r_near);
+    auto label_of = [&](const Vec3& q, double r, std::vector<int>* seen) {
+      const double r2 = r * r;
+      seen->clear();
+      int best = -1;
+      double best_d = w.epsilon;
+      grid.ForEachInBox(q, r, [&](int j) {
+        const int l = wlabel[j];
+        if (l < 0 || (w.points[j] - q).squaredNorm() > r2) return true;
+        if (std::find(seen->begin(), seen->end(), l) != seen->end()) return true;
+        seen->push_back(l);
+        const double d = Distance(cand[l], q);
+        if (d <= best_d) {
+          best_d = d;
+          best = l;
+        }
+        return true;
+      });
+      return best;
+    };
     spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
       std::vector<int> seen;
       for (std::size_t i = lo; i < hi; ++i) {
-        const Vec3& q = P[i];
-        seen.clear();
-        int best = -1;
-        double best_d = w.epsilon;
-        grid.ForEachInBox(q, r, [&](int j) {
-          const int l = wlabel[j];
-          if (l < 0 || (w.points[j] - q).squaredNorm() > r2) return true;
-          if (std::find(seen.begin(), seen.end(), l) != seen.end()) return true;
-          seen.push_back(l);
-          const double d = Distance(cand[l], q);
-          if (d <= best_d) {
-            best_d = d;
-            best = l;
-          }
-          return true;
-        });
-        label[i] = best;
+        label[i] = label_of(P[i], r_near, &seen);
+        if (label[i] < 0 && r_far > r_near) label[i] = label_of(P[i], r_far, &seen);
       }
     });
   }
@@ -534,6 +556,36 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
     r.indices = std::move(members[c]);
     out.push_back(std::move(r));
   }
+  // Regions of one primitive, adjacent or not, are one region (largest first; a region
+  // takes every later one that passes the joint refit).
+  std::stable_sort(out.begin(), out.end(), [](const Region& a, const Region& b) {
+    return a.indices.size() > b.indices.size();
+  });
+  for (std::size_t a = 0; options.merge_disjoint && a < out.size(); ++a) {
+    if (out[a].indices.empty()) continue;
+    for (std::size_t b = a + 1; b < out.size(); ++b) {
+      if (out[b].indices.empty() || !SamePrimitive(out[a], out[b])) continue;
+      std::vector<int> uni;
+      uni.reserve(out[a].indices.size() + out[b].indices.size());
+      std::merge(out[a].indices.begin(), out[a].indices.end(), out[b].indices.begin(),
+                 out[b].indices.end(), std::back_inserter(uni));
+      Region m;
+      if (!FitPrimitive(P, nullptr, uni, out[a].type, options, &m)) continue;
+      if (m.rms > 1.25 * std::max({out[a].rms, out[b].rms, w.noise})) continue;
+      if (m.type == PrimitiveType::kCylinder) {
+        std::vector<int> working;
+        for (int i : uni)
+          if (working_of[i] >= 0) working.push_back(working_of[i]);
+        m.inner = InnerFromNormals(m.cylinder, w.points, w.normals, working);
+      }
+      m.indices = std::move(uni);
+      out[a] = std::move(m);
+      out[b].indices.clear();
+    }
+  }
+  out.erase(
+      std::remove_if(out.begin(), out.end(), [](const Region& r) { return r.indices.empty(); }),
+      out.end());
   std::stable_sort(out.begin(), out.end(), [](const Region& a, const Region& b) {
     return a.indices.size() > b.indices.size();
   });

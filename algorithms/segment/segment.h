@@ -15,7 +15,10 @@
 //    4 noise sigmas); each region is refitted on all its points; regions with fewer than
 //    options.min_points points are dropped (their points unlabelled), and so are cylinders
 //    that a cone fits with less than half their RMS (a strip of a cone within the tolerance
-//    of a cylinder: Fit4CAD's cones gave such strips).
+//    of a cylinder: Fit4CAD's cones gave such strips). With options.merge_disjoint, regions
+//    of one primitive are then merged, adjacent or not (a face parted by a boss or a groove
+//    is one plane): SamePrimitive, and their joint refit's RMS within 1.25 times the larger
+//    of theirs and the noise.
 //
 // A cylinder's kind is `inner` when most of its points' normals point toward the axis (the
 // scanner sees the wall from the void: a bore), `outer` otherwise; its arc is 360 degrees
@@ -58,7 +61,11 @@ struct Options {
   double normal_angle_deg = 20;   // normal deviation from the primitive's allowed in a region
   std::size_t min_points = 500;   // smallest region reported (input points)
   double min_radius = 0.5, max_radius = 1000;  // mm, cylinders outside are rejected
-  int threads = 0;                             // 0: all cores
+  // Regions of one primitive that do not touch are merged (a face parted by a boss or a
+  // groove is one plane, as the generator labels it); false keeps each connected face apart
+  // (a B-rep's faces, as Fit4CAD labels them: coplanar faces are separate primitives).
+  bool merge_disjoint = true;
+  int threads = 0;  // 0: all cores
   bool IsValid(std::string* why) const;
 };
 
@@ -130,6 +137,9 @@ bool FitPrimitive(const Points3& points, const Normals3* normals, const std::vec
 bool FitBest(const Points3& points, const Normals3* normals, const std::vector<int>& idx,
              double noise, const Options& options, Region* out);
 
+// A candidate pair for merging: the same type, normals or axes within 2 degrees, and for
+// cylinders radii and axes within 5 % of the radius (offsets are left to a joint refit).
+bool SamePrimitive(const Region& a, const Region& b);
 // Orthogonal distance of x to the region's primitive.
 double Distance(const Region& r, const Vec3& x);
 // Unit surface normal of the primitive at x (sign arbitrary).
