@@ -191,6 +191,33 @@ TEST_P(SegmentConformance, ConeIsNotACylinder) {
         << ", rms " << g.rms;
 }
 
+// The casting seen at 30 degrees with 0.04 mm noise (seed 3, view 1, 1.1 M points): the walls
+// of its 6 mm bores (about 2,100 points each) are seen as narrow slanted bands whose strips
+// lie within the noise of their tangent planes, and grow as planes; the outer cylinder's
+// grazing flanks scatter their normals. region_growing joins strips that fit one cylinder no
+// worse than their planes, and the completion extends regions over the free points on their
+// primitive. Before, this view gave 6 of its 8 surfaces (two bores as a cylinder plus plane
+// strips, IoU 0.40 and 0.44); the segmentation suite over seeds 2 and 3, 30 and 60 degrees,
+// 0.01 and 0.04 mm noise has every surface of every view.
+TEST(RegionGrowing, CastingAtThirtyDegreesWithNoise) {
+  const auto clouds = bench::CastingClouds({{"placement", "5"},
+                                            {"view_angle", "30"},
+                                            {"noise", "0.04"},
+                                            {"spacing", "0.2"},
+                                            {"views", "2"}},
+                                           3, true, false);
+  ASSERT_EQ(clouds.size(), 2u);
+  const LabelledCloud& c = clouds[1];
+  Options o;
+  o.seed = 3;
+  const Result r = Segmenters().Get("region_growing").Segment(c.points, &c.normals, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  const auto s = bench::ScoreSegmentation(c, r, 2000, false);
+  EXPECT_EQ(s.true_surfaces, 8);
+  EXPECT_EQ(s.recovered, s.true_surfaces) << "iou_min " << s.iou_min;
+  EXPECT_EQ(s.spurious, 0);
+}
+
 // A library inside a method must not write to stdout: `detect-features --json` prints its
 // JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
 TEST_P(SegmentConformance, WritesNothingToStdout) {

@@ -145,12 +145,35 @@ Result RegionGrowing::Segment(const Points3& P, const Normals3* N, const Options
     if (a == b) continue;
     Grown& ga = regions[a];
     Grown& gb = regions[b];
-    if (!SamePrimitive(ga.model, gb.model)) continue;
+    PrimitiveType type = ga.model.type;
+    if (!SamePrimitive(ga.model, gb.model)) {
+      // Strips of a cylinder's wall narrow enough to lie within the noise of their tangent
+      // planes (a small bore seen at a slant with 0.04 mm noise) grow as planes. A plane
+      // beside a cylinder whose points lie on it, or two planes beside each other, are tried
+      // as one cylinder; the joint refit below decides.
+      if (ga.model.type == PrimitiveType::kCylinder && gb.model.type == PrimitiveType::kCylinder)
+        continue;
+      if (ga.model.type != gb.model.type) {
+        const Grown& gc = ga.model.type == PrimitiveType::kCylinder ? ga : gb;
+        const Grown& gp = ga.model.type == PrimitiveType::kCylinder ? gb : ga;
+        double sum = 0;
+        for (int i : gp.idx) sum += Distance(gc.model, w.points[i]);
+        if (sum > w.epsilon * static_cast<double>(gp.idx.size())) continue;
+      }
+      type = PrimitiveType::kCylinder;
+    }
     std::vector<int> uni = ga.idx;
     uni.insert(uni.end(), gb.idx.begin(), gb.idx.end());
     Region m;
-    if (!FitPrimitive(w.points, nullptr, uni, ga.model.type, options, &m)) continue;
-    if (m.rms > 1.25 * std::max({ga.model.rms, gb.model.rms, w.noise})) continue;
+    if (!FitPrimitive(w.points, nullptr, uni, type, options, &m)) continue;
+    // The same primitive: within a quarter more than the worse part (or the noise). Planes
+    // taken as one cylinder: no worse than the worse part, with no allowance (strips of a
+    // cylinder fit it better than their tangent planes; a plane and a strip of another
+    // surface do not).
+    const double bound = type == ga.model.type && type == gb.model.type
+                             ? 1.25 * std::max({ga.model.rms, gb.model.rms, w.noise})
+                             : std::max(ga.model.rms, gb.model.rms);
+    if (m.rms > bound) continue;
     ga.idx = std::move(uni);
     ga.model = std::move(m);
     gb.idx.clear();

@@ -481,6 +481,28 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       if (wlabel[i] < 0) wlabel[i] = id;
     cand.push_back(std::move(r));
   }
+  // Extend each region over the working neighbour graph to the free working points that lie
+  // within epsilon of its primitive: the methods' own tests (normal smoothness above all)
+  // stop where noisy or grazing normals scatter, not where the surface ends (a fifth of the
+  // outer cylinder of the casting splice at 30 degrees and 0.04 mm noise stayed free). The
+  // same distance test as the labelling below; breadth first, so the result is fixed by the
+  // proposals' order.
+  {
+    std::vector<int> queue;
+    for (std::size_t j = 0; j < w.points.size(); ++j)
+      if (wlabel[j] >= 0) queue.push_back(static_cast<int>(j));
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int i = queue[head];
+      const Region& region = cand[wlabel[i]];
+      for (int t = 0; t < w.k; ++t) {
+        const int j = w.nbr[static_cast<std::size_t>(i) * w.k + t];
+        if (j < 0) break;
+        if (wlabel[j] >= 0 || Distance(region, w.points[j]) > w.epsilon) continue;
+        wlabel[j] = wlabel[i];
+        queue.push_back(j);
+      }
+    }
+  }
   // Label every input point from its working neighbours' regions: within two working
   // spacings, then, for the points left over when the working set is a random subsample,
   // within four. A uniform subsample is a Poisson sample of the surface: with the median
