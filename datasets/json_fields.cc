@@ -15,7 +15,9 @@ Json ParseFile(const std::string& path) {
   ss << in.rdbuf();
   try {
     return Json::parse(ss.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double ("1e5240093039": found by
+    // fuzz_inspect_poses; it ended the process).
     throw FormatError(path, 0, std::string("not valid JSON: ") + e.what());
   }
 }

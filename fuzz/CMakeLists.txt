@@ -9,7 +9,7 @@ endif()
 # The readers built again with coverage instrumentation (the project's own libraries are not
 # instrumented unless CMAKE_CXX_FLAGS carries -fsanitize=fuzzer-no-link, as scripts/fuzz.sh sets).
 add_library(castbench_fuzz_text STATIC ${PROJECT_SOURCE_DIR}/datasets/tsplib.cc
-  ${PROJECT_SOURCE_DIR}/datasets/point_file.cc)
+  ${PROJECT_SOURCE_DIR}/datasets/point_file.cc ${PROJECT_SOURCE_DIR}/datasets/file_text.cc)
 target_link_libraries(castbench_fuzz_text PUBLIC castbench_tour)
 add_library(castbench_fuzz_cloud STATIC ${PROJECT_SOURCE_DIR}/datasets/ply_pcd.cc
   ${PROJECT_SOURCE_DIR}/datasets/point_cloud.cc)
@@ -28,10 +28,15 @@ foreach(t fuzz_tsplib fuzz_xyz fuzz_nist_ds fuzz_ply fuzz_pcd)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The calibration session JSON reader (issues 8, 9), once it exists.
-if(EXISTS ${PROJECT_SOURCE_DIR}/datasets/calibration_session.cc)
-  add_executable(fuzz_session fuzz_session.cc ${PROJECT_SOURCE_DIR}/datasets/calibration_session.cc)
-  target_link_libraries(fuzz_session PRIVATE castbench_fuzz_text nlohmann_json::nlohmann_json)
-  target_compile_options(fuzz_session PRIVATE -fsanitize=fuzzer)
-  target_link_options(fuzz_session PRIVATE -fsanitize=fuzzer)
-endif()
+# The JSON readers: the calibration session (calibrate), and inspect's poses.json and
+# calibration file.
+add_library(castbench_fuzz_json STATIC ${PROJECT_SOURCE_DIR}/datasets/json_fields.cc
+  ${PROJECT_SOURCE_DIR}/datasets/calibration_session.cc
+  ${PROJECT_SOURCE_DIR}/datasets/inspect_session.cc)
+target_link_libraries(castbench_fuzz_json PUBLIC castbench_fuzz_text nlohmann_json::nlohmann_json)
+foreach(t fuzz_session fuzz_inspect_poses fuzz_inspect_calibration)
+  add_executable(${t} ${t}.cc)
+  target_link_libraries(${t} PRIVATE castbench_fuzz_json)
+  target_compile_options(${t} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+endforeach()

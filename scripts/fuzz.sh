@@ -19,8 +19,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install-fuzz-deps.sh
 BUILD_DIR=${CASTBENCH_FUZZ_BUILD_DIR:-build-fuzz}
 SECONDS_PER_TARGET=${FUZZ_SECONDS:-600}
-ALL=(fuzz_tsplib fuzz_xyz fuzz_nist_ds fuzz_ply fuzz_pcd)
-[ -f datasets/calibration_session.cc ] && ALL+=(fuzz_session)
+ALL=(fuzz_tsplib fuzz_xyz fuzz_nist_ds fuzz_ply fuzz_pcd fuzz_session fuzz_inspect_poses
+  fuzz_inspect_calibration)
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL[@]}")
 

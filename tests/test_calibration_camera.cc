@@ -460,6 +460,7 @@ TEST_F(SessionFiles, BadSessionsRejected) {
   };
   const std::vector<Case> cases = {
       {"not_json", "{\"model\": [", "not valid JSON"},
+      {"number_beyond_double", "{\"model\": [[44e4000000000000, 0]]}", "not valid JSON"},
       {"two_views", session(model, v + "," + v), "at least 3"},
       {"three_points", session("[[0,0,0],[10,0,0],[0,10,0]]", v + "," + v + "," + v), "at least 4"},
       {"view_three_points", session(model, v + "," + v + "," + view(id, "[[1,1],[2,2],[3,1]]")),

@@ -168,6 +168,10 @@ TEST_F(InspectFiles, BadFilesNameTheFieldAndProblem) {
   expect_error("{\"scans\": [{\"file\": \"a.ply\", \"T_base_flange\": [1,0,0]}]}",
                "expected 16 numbers", true);
   expect_error("{\"scans\": [", "not valid JSON", true);
+  // A number beyond double (nlohmann's out_of_range, not a parse_error; fuzz finding).
+  expect_error("{\"scans\": [{\"file\": \"a.ply\", \"T_base_flange\": [5e5240093039]}]}",
+               "not valid JSON", true);
+  expect_error("{\"T_flange_camera\": [1e999999]}", "not valid JSON", false);
   expect_error("{\"K\": null}", "T_flange_camera: missing", false);
   expect_error("{\"T_flange_camera\": " + I + ", \"t_flange_tcp\": [1, 2]}",
                "t_flange_tcp: expected 3 numbers", false);

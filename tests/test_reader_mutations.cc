@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include "algorithms/core/rng.h"
+#include "datasets/calibration_session.h"
+#include "datasets/inspect_session.h"
 #include "datasets/point_cloud.h"
 #include "datasets/point_file.h"
 #include "datasets/tsplib.h"
@@ -289,6 +291,12 @@ TEST(ReaderMutations, FuzzFindingsStayFixed) {
         ParseNistDs(text, file);
       } else if (reader == "ply" || reader == "pcd") {
         ParseCloudData(text, file);
+      } else if (reader == "session") {
+        ReadCalibrationSession(root + "/" + file);
+      } else if (reader == "poses") {
+        ReadInspectionPoses(root + "/" + file);
+      } else if (reader == "calibration") {
+        ReadInspectionCalibration(root + "/" + file);
       } else {
         FAIL() << "unknown reader " << reader;
       }
