@@ -504,17 +504,18 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
     }
   }
   // Label every input point from its working neighbours' regions: within two working
-  // spacings, then, for the points left over when the working set is a random subsample,
-  // within four. A uniform subsample is a Poisson sample of the surface: with the median
-  // nearest-neighbour distance d, a disc of radius r holds no working point with probability
-  // exp(-ln 2 (r / d)^2): 6 % at r = 2d (more where only some working points carry a region's
-  // label; on the 4.1 M-point casting splice a quarter of the outer cylinder stayed
-  // unlabelled), 1.5e-5 at 4d. The distance test (within epsilon of the region's primitive)
-  // is the same in both passes.
+  // spacings, then, for the points left over when the working set is a subsample, within
+  // twice and four times that. A uniform subsample is a Poisson sample of the surface: with
+  // the median nearest-neighbour distance d, a disc of radius r holds no working point with
+  // probability exp(-ln 2 (r / d)^2), 6 % at r = 2d. And d is set by the densest parts: a
+  // splice's overlaps hold several views, a flank seen by one at a slant a fraction of that
+  // (on the 4.6 M-point casting splice at 30 degrees, a fifth of the outer cylinder had no
+  // working point within 4d). The distance test (within epsilon of the region's primitive)
+  // is the same at every radius.
   std::vector<int> label(P.size(), -1);
   if (!cand.empty()) {
     const bool subsampled = w.points.size() < P.size();
-    const double r_near = 2.0 * w.spacing, r_far = (subsampled ? 4.0 : 2.0) * w.spacing;
+    const double r_near = 2.0 * w.spacing;
     const spatial::Grid grid(w.points, r_near);
     auto label_of = [&](const Vec3& q, double r, std::vector<int>* seen) {
       const double r2 = r * r;
@@ -539,7 +540,8 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       std::vector<int> seen;
       for (std::size_t i = lo; i < hi; ++i) {
         label[i] = label_of(P[i], r_near, &seen);
-        if (label[i] < 0 && r_far > r_near) label[i] = label_of(P[i], r_far, &seen);
+        for (double r = 2 * r_near; label[i] < 0 && subsampled && r <= 4 * r_near; r *= 2)
+          label[i] = label_of(P[i], r, &seen);
       }
     });
   }
