@@ -278,8 +278,8 @@ TEST_P(SegmentConformance, SubsampledLargeInputLabelsEveryPoint) {
     const auto s = bench::ScoreSegmentation(c, r, 1000, false);
     EXPECT_EQ(s.recovered, 2) << GetParam() << ": iou_min " << s.iou_min;
     // A uniform subsample leaves 6 % of the discs of radius two median spacings empty; the
-    // second pass at four leaves 1.5e-5. Labelling within two spacings only left 92-96 % of
-    // these points labelled (every method).
+    // passes at four and eight leave 1.5e-5 and less. Labelling within two spacings only left
+    // 92-96 % of these points labelled (every method).
     EXPECT_GE(static_cast<double>(r.summary.labelled_points),
               0.98 * static_cast<double>(c.points.size()))
         << GetParam() << " working " << working;
