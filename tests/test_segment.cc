@@ -218,6 +218,43 @@ TEST(RegionGrowing, CastingAtThirtyDegreesWithNoise) {
   EXPECT_EQ(s.spurious, 0);
 }
 
+// A 6 mm bore's wall (a 160-degree band) and, 40 degrees of arc away, a 1.5 mm strip of the
+// same wall (what a second view of a splice sees of a deep bore): the strip's sagitta is
+// within its 0.04 mm noise, so it is a plane on its own; apart from the band, no adjacent
+// merge reaches it. The completion joins it to the cylinder it lies on (before: a cylinder
+// of 23,378 points and a plane of 2,170).
+TEST(Segment, DisjointStripOfABoreJoinsIt) {
+  Rng rng(31);
+  LabelledCloud c;
+  const double r = 6, step = 0.12, sigma = 0.04;
+  auto band = [&](double from_deg, double to_deg) {
+    for (double phi = from_deg * kPi / 180; phi < to_deg * kPi / 180; phi += step / r)
+      for (double z = -10; z < 10; z += step) {
+        const double ph = phi + rng.Uniform(-0.3, 0.3) * step / r;
+        const double rr = r + rng.Normal(0, sigma);
+        c.points.emplace_back(rr * std::cos(ph), rr * std::sin(ph), z + rng.Uniform(-0.03, 0.03));
+        c.labels.push_back(0);
+      }
+  };
+  band(0, 160);
+  band(200, 200 + 1.5 / r * 180 / kPi);
+  TruthPrimitive bore;
+  bore.id = 0;
+  bore.cylinder = true;
+  bore.inner = true;
+  bore.axis = Vec3::UnitZ();
+  bore.radius = r;
+  c.truth.push_back(bore);
+  Options o = TestOptions();
+  o.viewpoint = Vec3(0, 0, 0);
+  o.min_points = 200;
+  const Result res = Segmenters().Get("region_growing").Segment(c.points, nullptr, o);
+  ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
+  ASSERT_EQ(res.regions.size(), 1u);
+  EXPECT_EQ(res.regions[0].type, PrimitiveType::kCylinder);
+  EXPECT_NEAR(res.regions[0].cylinder.radius, r, 0.01);
+}
+
 // A library inside a method must not write to stdout: `detect-features --json` prints its
 // JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
 TEST_P(SegmentConformance, WritesNothingToStdout) {

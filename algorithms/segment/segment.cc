@@ -588,14 +588,30 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
   for (std::size_t a = 0; options.merge_disjoint && a < out.size(); ++a) {
     if (out[a].indices.empty()) continue;
     for (std::size_t b = a + 1; b < out.size(); ++b) {
-      if (out[b].indices.empty() || !SamePrimitive(out[a], out[b])) continue;
+      if (out[b].indices.empty()) continue;
+      const bool same = SamePrimitive(out[a], out[b]);
+      if (!same) {
+        // A plane strip of a cylinder's wall (a bore seen by one view of a splice, apart
+        // from the rest of its wall): the union as the cylinder when the strip lies on it
+        // and the union fits no worse than the worse part (as region_growing's merge).
+        if (out[a].type == out[b].type) continue;
+        const Region& cyl = out[a].type == PrimitiveType::kCylinder ? out[a] : out[b];
+        const Region& pla = out[a].type == PrimitiveType::kCylinder ? out[b] : out[a];
+        const std::vector<int> sub = Strided(pla.indices);
+        double sum = 0;
+        for (int i : sub) sum += Distance(cyl, P[i]);
+        if (sum > w.epsilon * static_cast<double>(sub.size())) continue;
+      }
       std::vector<int> uni;
       uni.reserve(out[a].indices.size() + out[b].indices.size());
       std::merge(out[a].indices.begin(), out[a].indices.end(), out[b].indices.begin(),
                  out[b].indices.end(), std::back_inserter(uni));
       Region m;
-      if (!FitPrimitive(P, nullptr, uni, out[a].type, options, &m)) continue;
-      if (m.rms > 1.25 * std::max({out[a].rms, out[b].rms, w.noise})) continue;
+      const PrimitiveType type = same ? out[a].type : PrimitiveType::kCylinder;
+      if (!FitPrimitive(P, nullptr, uni, type, options, &m)) continue;
+      const double bound = same ? 1.25 * std::max({out[a].rms, out[b].rms, w.noise})
+                                : std::max(out[a].rms, out[b].rms);
+      if (m.rms > bound) continue;
       if (m.type == PrimitiveType::kCylinder) {
         std::vector<int> working;
         for (int i : uni)

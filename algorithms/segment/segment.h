@@ -18,7 +18,8 @@
 //    of a cylinder: Fit4CAD's cones gave such strips). With options.merge_disjoint, regions
 //    of one primitive are then merged, adjacent or not (a face parted by a boss or a groove
 //    is one plane): SamePrimitive, and their joint refit's RMS within 1.25 times the larger
-//    of theirs and the noise.
+//    of theirs and the noise; and a plane whose points lie on a cylinder (a strip of a
+//    bore's wall) joins it when the union's cylinder fits no worse than the worse part.
 //
 // A cylinder's kind is `inner` when most of its points' normals point toward the axis (the
 // scanner sees the wall from the void: a bore), `outer` otherwise; its arc is 360 degrees
