@@ -6,6 +6,8 @@
 #   scripts/fuzz.sh                     build, then run every target for FUZZ_SECONDS (600)
 #   scripts/fuzz.sh fuzz_pcd fuzz_ply   only these targets
 #   FUZZ_SECONDS=60 scripts/fuzz.sh     shorter runs
+#   FUZZ_SECONDS=0 scripts/fuzz.sh      replay the seed corpora once, no mutation (CI: the
+#                                       targets build and accept their corpora; deterministic)
 #   FUZZ_BUILD_ONLY=1 scripts/fuzz.sh   build only
 #
 # libFuzzer stops at its first finding; fix it, add the input to tests/fixtures/fuzz/ (MANIFEST)
@@ -44,7 +46,12 @@ for t in "${TARGETS[@]}"; do
   # -rss_limit_mb: a reader that allocates from an unchecked header count is an OOM finding.
   start=$(date +%s)
   set +e
-  nice -n 19 "$BUILD_DIR/fuzz/$t" "$work" "fuzz/corpus/$t" -max_total_time="$SECONDS_PER_TARGET" \
+  if [ "$SECONDS_PER_TARGET" = 0 ]; then
+    limit=(-runs=0)
+  else
+    limit=(-max_total_time="$SECONDS_PER_TARGET")
+  fi
+  nice -n 19 "$BUILD_DIR/fuzz/$t" "$work" "fuzz/corpus/$t" "${limit[@]}" \
     -max_len=4096 -timeout=30 -rss_limit_mb=1024 -malloc_limit_mb=512 -print_final_stats=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1
   rc=$?
