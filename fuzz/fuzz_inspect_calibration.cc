@@ -3,30 +3,17 @@
 // reader takes a path, so each input goes through a file in $TMPDIR. Contract: a finite rigid
 // T_flange_camera, a finite t_flange_tcp if any, a finite symmetric covariance with
 // non-negative variances if any, or a FormatError.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <string>
 
 #include "datasets/format_error.h"
 #include "datasets/inspect_session.h"
+#include "fuzz/input_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = [] {
-    const char* dir = std::getenv("TMPDIR");
-    return std::string(dir ? dir : "/tmp") + "/castbench_fuzz_calibration_" +
-           std::to_string(::getpid()) + ".json";
-  }();
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  const std::string path = castbench::fuzz::WriteInputFile(data, size, "calibration");
+  if (path.empty()) return 0;
   try {
     const auto c = castbench::datasets::ReadInspectionCalibration(path);
     if (!c.T_flange_camera.matrix().allFinite()) __builtin_trap();

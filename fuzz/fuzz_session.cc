@@ -1,29 +1,16 @@
 // libFuzzer target: calibration session JSON (datasets/calibration_session.h,
 // ReadCalibrationSession). The reader takes a path, so each input goes through a file in
 // $TMPDIR. Built only once datasets/calibration_session.cc exists (fuzz/CMakeLists.txt).
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <string>
 
 #include "datasets/calibration_session.h"
 #include "datasets/format_error.h"
+#include "fuzz/input_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = [] {
-    const char* dir = std::getenv("TMPDIR");
-    return std::string(dir ? dir : "/tmp") + "/castbench_fuzz_session_" +
-           std::to_string(::getpid()) + ".json";
-  }();
-  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
-  } else {
-    return 0;
-  }
+  const std::string path = castbench::fuzz::WriteInputFile(data, size, "session");
+  if (path.empty()) return 0;
   try {
     const auto s = castbench::datasets::ReadCalibrationSession(path);
     for (const auto& v : s.views) {
