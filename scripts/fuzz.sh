@@ -27,11 +27,13 @@ TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL[@]}")
 
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+# EIGEN_MALLOC_ALREADY_ALIGNED=1 for C++: Eigen's storage must be allocated as Debian's PCL,
+# built without ASan, frees it (see scripts/sanitize.sh).
 FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCASTBENCH_FUZZ=ON -DCASTBENCH_BUILD_TESTS=OFF -DCASTBENCH_BUILD_BENCHMARKS=OFF \
-    -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS"
+    -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 fi
 nice -n 19 cmake --build "$BUILD_DIR" --parallel "${CASTBENCH_JOBS:-1}" --target "${TARGETS[@]}"
 [ -n "${FUZZ_BUILD_ONLY:-}" ] && exit 0
