@@ -11,13 +11,12 @@
 #include "benchmarks/cylinder_accuracy.h"
 #include "benchmarks/holes_accuracy.h"
 #include "benchmarks/holes_anywhere.h"
+#include "benchmarks/inspect_accuracy.h"
 #include "benchmarks/normals_accuracy.h"
 #include "benchmarks/registration_accuracy.h"
-#include "benchmarks/inspect_accuracy.h"
-#include "algorithms/registration/registration.h"
-#include "generators/scenes.h"
 #include "benchmarks/segmentation_accuracy.h"
 #include "benchmarks/tour_accuracy.h"
+#include "generators/scenes.h"
 
 namespace castbench::cli {
 
@@ -228,6 +227,17 @@ void RunEvaluate(const EvalArgs& a) {
         throw UsageError("--calibrations: unknown '" + c + "' (known: exact, ml)");
     for (const auto& s : o.scenes)
       if (!generators::FindScene(s)) throw UsageError("--scenes: unknown scene '" + s + "'");
+    if (!a.samplings.empty()) o.samplings = a.samplings;
+    if (!a.view_angles.empty()) o.view_angles = a.view_angles;
+    if (!a.sigmas.empty()) o.noises = a.sigmas;
+    for (int v : o.samplings)
+      if (v < 0 || v > 2)
+        throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+    for (double v : o.view_angles)
+      if (!(v >= 0 && v <= 60)) throw UsageError("--view-angles must be in [0, 60] degrees");
+    for (double v : o.noises)
+      if (!(v >= 0 && v <= 1)) throw UsageError("--sigmas must be in [0, 1] mm");
+    if (a.peer) o.pipelines.push_back("pcl_peer");
     for (const auto& m : a.methods) registration::Registrars().Get(m);
     o.methods = a.methods;
     o.instances = a.instances_set ? a.instances : 1;
@@ -271,7 +281,9 @@ void AddEvaluateVerb(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--scenes", a->scenes, "Scenes (inspect)")->delimiter(',');
   cmd->add_option("--arcs", a->arcs, "Arc angles in degrees (cylinder_arcs)")->delimiter(',');
-  cmd->add_option("--sigmas", a->sigmas, "Noise levels in mm (cylinder_arcs)")->delimiter(',');
+  cmd->add_option("--sigmas", a->sigmas,
+                  "Noise levels in mm (cylinder_arcs, holes, segmentation, inspect)")
+      ->delimiter(',');
   cmd->add_option("--outliers", a->outliers, "Outlier fractions (cylinder_arcs)")->delimiter(',');
   cmd->add_option("--points", a->points, "Points per scan (cylinder_arcs)")->default_val(5000);
   cmd->add_option("--spacings", a->spacings, "Point spacings in mm (holes, normals)")
@@ -282,9 +294,10 @@ void AddEvaluateVerb(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');
   cmd->add_option("--samplings", a->samplings,
-                  "Samplings (holes_anywhere): 0 lattice, 1 jittered, 2 line scanner")
+                  "Samplings (holes_anywhere, inspect): 0 lattice, 1 jittered, 2 line scanner")
       ->delimiter(',');
-  cmd->add_flag("--peer", a->peer, "holes_anywhere: also the pcl_peer pipeline (slow)");
+  cmd->add_flag("--peer", a->peer,
+                "holes_anywhere, inspect: also the pcl_peer hole pipeline (slow)");
   cmd->add_option("--views", a->views, "View counts (calibration)")->delimiter(',');
   cmd->add_option("--pixel-sigmas", a->pixel_sigmas, "Pixel noise levels, px (calibration)")
       ->delimiter(',');
@@ -304,7 +317,8 @@ void AddEvaluateVerb(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--placements", a->placements, "Part placements, mm (segmentation)")
       ->delimiter(',');
-  cmd->add_option("--view-angles", a->view_angles, "View angles, degrees (segmentation)")
+  cmd->add_option("--view-angles", a->view_angles,
+                  "View angles, degrees (segmentation; inspect: the views' tilt)")
       ->delimiter(',');
   cmd->add_flag("--no-splice", a->no_splice, "segmentation: the views only, not the splice");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");

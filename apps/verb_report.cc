@@ -6,6 +6,7 @@
 #include "benchmarks/records.h"
 #include "reports/calibration_tables.h"
 #include "reports/cylinder_tables.h"
+#include "reports/inspect_suite_tables.h"
 #include "reports/normals_tables.h"
 #include "reports/paper.h"
 #include "reports/tour_tables.h"
@@ -94,7 +95,18 @@ void RunReport(const ReportArgs& a) {
     std::cerr << "castbench: wrote " << path << " and " << svg << "\n";
     return;
   }
-  throw UsageError("unknown report '" + a.kind + "' (known: paper, tour, cylinder, normals, calibration)");
+  if (a.kind == "inspect") {
+    const std::vector<bench::Record> recs = LoadRecords(a);
+    const std::string path = OutputPath(a, "inspect_suite.md");
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    out << "# The inspection end to end (`evaluate --suite inspect`)\n\n"
+        << reports::InspectSuiteSection(recs);
+    std::cerr << "castbench: wrote " << path << "\n";
+    return;
+  }
+  throw UsageError("unknown report '" + a.kind +
+                   "' (known: paper, tour, cylinder, normals, calibration, inspect)");
 }
 
 }  // namespace
@@ -104,7 +116,8 @@ void AddReportVerb(CLI::App& app) {
   auto* cmd = app.add_subcommand("report",
                                  "Turn records into Markdown tables; 'paper' "
                                  "regenerates the paper's tables");
-  cmd->add_option("kind", a->kind, "paper | tour | cylinder | normals | calibration")->required();
+  cmd->add_option("kind", a->kind, "paper | tour | cylinder | normals | calibration | inspect")
+      ->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");
   cmd->add_option("--budget-runs", a->budget_runs,

@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -94,8 +96,11 @@ Vec3 EstimateTcp(const InspectCase& c, const Vec3& pivot, std::uint64_t robot_se
 }
 
 std::string InspectCase::Name() const {
-  return scene + "_v" + std::to_string(views) + "_a" + Num(view_angle) + "_" + robot + "_" +
-         calibration;
+  static const char* const kSampling[] = {"", "_jittered", "_line"};
+  return scene + "_v" + std::to_string(views) + "_a" + Num(view_angle) +
+         (noise != 0.02 ? "_n" + Num(noise) : std::string()) +
+         kSampling[std::clamp(sampling, 0, 2)] + "_" + robot + "_" + calibration +
+         (pipeline != "castbench" ? "_" + pipeline : std::string());
 }
 
 void SetRobot(const std::string& level, InspectCase* c) {
@@ -192,6 +197,7 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
 inspect::Options CaseOptions(const InspectCase& c, int threads) {
   inspect::Options o;
   o.registration = c.registration;
+  o.holes_pipeline = c.pipeline;
   o.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
   o.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
   const double total = o.robot_sigma_mm * o.robot_sigma_mm;
@@ -224,6 +230,7 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
       generators::ResolveParams(*info, {{"views", std::to_string(c.views)},
                                         {"view_angle", Num(c.view_angle)},
                                         {"noise", Num(c.noise)},
+                                        {"sampling", std::to_string(c.sampling)},
                                         {"robot_accuracy_mm", Num(c.accuracy_mm)},
                                         {"robot_accuracy_deg", Num(c.accuracy_deg)},
                                         {"robot_repeatability_mm", Num(c.repeatability_mm)},
@@ -290,6 +297,8 @@ Record InspectRecord(const InspectRun& run) {
   r.metrics["seconds_holes"] = run.result.summary.seconds_holes;
   r.metrics["seconds_plan"] = run.result.summary.seconds_plan;
   r.labels["robot"] = run.c.robot;
+  r.labels["pipeline"] = run.c.pipeline;
+  r.labels["sampling"] = std::to_string(run.c.sampling);
   r.labels["calibration"] = run.c.calibration;
   r.labels["registration_termination"] = run.result.summary.registration_termination;
   if (!run.result.summary.message.empty()) r.labels["message"] = run.result.summary.message;
@@ -303,16 +312,27 @@ std::vector<InspectCase> InspectSuiteCases(const InspectSuiteOptions& options) {
   for (const auto& scene : options.scenes)
     for (const auto& robot : options.robots)
       for (const auto& cal : options.calibrations)
-        for (int i = 0; i < options.instances; ++i)
-          for (const auto& m : methods) {
-            InspectCase c;
-            c.scene = scene;
-            SetRobot(robot, &c);
-            c.calibration = cal;
-            c.registration = m;
-            c.seed = DeriveSeed(options.seed, "inspect/" + scene, static_cast<std::uint64_t>(i));
-            cases.push_back(c);
-          }
+        for (int sampling : options.samplings)
+          for (double angle : options.view_angles)
+            for (double noise : options.noises)
+              for (int i = 0; i < options.instances; ++i)
+                for (const auto& m : methods)
+                  for (const auto& pipeline : options.pipelines) {
+                    InspectCase c;
+                    c.scene = scene;
+                    SetRobot(robot, &c);
+                    c.calibration = cal;
+                    c.sampling = sampling;
+                    c.view_angle = angle;
+                    c.noise = noise;
+                    c.registration = m;
+                    c.pipeline = pipeline;
+                    // The instance's seed depends on the scene and the instance alone, so
+                    // every method, pipeline and error level sees the same parts and noise.
+                    c.seed =
+                        DeriveSeed(options.seed, "inspect/" + scene, static_cast<std::uint64_t>(i));
+                    cases.push_back(c);
+                  }
   return cases;
 }
 
@@ -337,6 +357,37 @@ std::vector<Record> RunInspectSuite(const InspectSuiteOptions& options, std::ost
   }
   SetCases(&recs, static_cast<long long>(cases.size()));
   return recs;
+}
+
+NeesConsistency NeesOverRuns(const std::vector<double>& run_mean_nees,
+                             const std::vector<int>& run_holes) {
+  NeesConsistency c;
+  double sum3 = 0;  // sum over the holes of e^T C^-1 e
+  std::vector<double> m;
+  for (std::size_t r = 0; r < run_mean_nees.size() && r < run_holes.size(); ++r) {
+    if (run_holes[r] <= 0 || !std::isfinite(run_mean_nees[r])) continue;
+    m.push_back(run_mean_nees[r]);
+    c.holes += run_holes[r];
+    sum3 += 3.0 * run_mean_nees[r] * run_holes[r];
+  }
+  c.runs = static_cast<int>(m.size());
+  if (m.empty()) return c;
+  for (double v : m) c.mean += v / static_cast<double>(m.size());
+  c.ci_low = c.ci_high = c.mean;
+  if (m.size() >= 2) {
+    double var = 0;
+    for (double v : m) var += (v - c.mean) * (v - c.mean);
+    var /= static_cast<double>(m.size() - 1);
+    const boost::math::students_t t(static_cast<double>(m.size() - 1));
+    const double half =
+        boost::math::quantile(t, 0.975) * std::sqrt(var / static_cast<double>(m.size()));
+    c.ci_low = c.mean - half;
+    c.ci_high = c.mean + half;
+  }
+  const boost::math::chi_squared chi2(3.0 * c.holes);
+  const double lower = boost::math::cdf(chi2, sum3);
+  c.pooled_p = std::min(1.0, 2 * std::min(lower, 1 - lower));
+  return c;
 }
 
 }  // namespace castbench::bench

@@ -46,7 +46,9 @@ struct InspectCase {
   std::string calibration = "exact";  // "exact" or "ml"
   double pixel_sigma = 0.2;           // the calibration session's
   double noise = 0.02;                // the scanner's depth noise at the working distance
+  int sampling = 0;                   // the scene's: 0 lattice, 1 jittered, 2 line scanner
   std::string registration = "joint_ceres";
+  std::string pipeline = "castbench";  // inspect::Options::holes_pipeline
   std::uint64_t seed = 1;
   std::string robot = "exact";  // the robot level's name, for the record
   std::string Name() const;
@@ -113,11 +115,18 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
                                      const inspect::Options& options,
                                      const inspect::Calibration& calibration);
 
+// The cases: scenes x robots x calibrations x samplings x view angles x noises x instances x
+// methods x pipelines. An empty list of view angles keeps each scene's default tilt of the
+// views (20 degrees).
 struct InspectSuiteOptions {
   std::vector<std::string> robots = {"exact", "paper"};
   std::vector<std::string> calibrations = {"exact", "ml"};
   std::vector<std::string> methods;  // registration methods; empty: every registered one
   std::vector<std::string> scenes = {"paper-specimen"};
+  std::vector<int> samplings = {0};
+  std::vector<double> view_angles = {20};
+  std::vector<double> noises = {0.02};
+  std::vector<std::string> pipelines = {"castbench"};  // hole pipelines (+ "pcl_peer")
   int instances = 1;
   std::uint64_t seed = 1;
 };
@@ -126,5 +135,20 @@ std::vector<InspectCase> InspectSuiteCases(const InspectSuiteOptions& options);
 std::vector<Record> RunInspectSuite(const InspectSuiteOptions& options, std::ostream* progress,
                                     const Shard& shard = {});
 Record InspectRecord(const InspectRun& run);
+
+// The consistency of the reported covariances over independent runs (seeds): each run's mean
+// NEES m_r has expectation 1 when the covariance is calibrated, whatever the correlation of
+// the holes within a run (they share the placement error), so the runs are the units.
+struct NeesConsistency {
+  int runs = 0;       // runs with at least one matched hole
+  int holes = 0;      // matched holes over all runs
+  double mean = 0;    // mean of m_r
+  double ci_low = 0;  // 95 % interval of the mean (Student t over the runs; needs 2 runs)
+  double ci_high = 0;
+  double pooled_p = 0;  // two-sided p of 3 * sum(nees) against chi2(3 * holes), as if the
+                        // holes were independent (optimistic when they share errors)
+};
+NeesConsistency NeesOverRuns(const std::vector<double>& run_mean_nees,
+                             const std::vector<int>& run_holes);
 
 }  // namespace castbench::bench

@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake git ninja-build ccache pkg-config
   libeigen3-dev libpcl-dev libcgal-dev libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev libtbb-dev libopencv-calib3d-dev
+  nlohmann-json3-dev libcli11-dev libtbb-dev libopencv-calib3d-dev libboost-dev
   parallel
 )
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "algorithms/core/rng.h"
+#include "algorithms/holes/geometry.h"
 #include "algorithms/holes/holes.h"
 #include "benchmarks/holes_accuracy.h"
 #include "tests/plate_sampler.h"
@@ -48,6 +50,77 @@ TEST(Holes, HoleInAFaceSampledSparserThanTheCloud) {
   EXPECT_LT((r.holes[0].center - Vec3(40, 0, 0)).norm(), 0.15);
   EXPECT_NEAR(r.holes[0].diameter, 8.0, 0.15);
   EXPECT_GT(std::abs(r.holes[0].axis.z()), 0.9999);
+}
+
+// Points on a wall of radius R about the z axis over the angles [a0, a1] and depths [0, L].
+Points3 WallPoints(double R, double a0, double a1, double L, int na, int nz) {
+  Points3 P;
+  for (int i = 0; i < na; ++i)
+    for (int k = 0; k < nz; ++k) {
+      const double a = a0 + (a1 - a0) * (i + 0.5) / na, z = L * (k + 0.5) / nz;
+      P.emplace_back(R * std::cos(a), R * std::sin(a), z);
+    }
+  return P;
+}
+
+// The wall bound at unit variance against its closed form where one exists: a full wall
+// bounds the centre by 2/n on each axis, as a full circle does, once the tilt is separated
+// (the crossing is taken at depth 0, the wall's mean depth L/2: the lever adds
+// (L/2)^2 var(tilt) = (L/2)^2 * 2 / (n var(z)) = 6/n for a uniform depth); a wall seen over
+// the half circle [0, pi] bounds it by 1 / (n (1/2 - 4/pi^2)) = 10.5/n across the chord, five
+// times the full circle's.
+TEST(Holes, WallBoundMatchesClosedForms) {
+  const double R = 4, L = 6;
+  const int na = 400, nz = 25, n = na * nz;
+  const Vec3 c(0, 0, 0), z = Vec3::UnitZ(), u = Vec3::UnitX(), v = Vec3::UnitY();
+  const double pi = 3.14159265358979323846;
+  const auto full =
+      holes::internal::WallCenterBound(WallPoints(R, 0, 2 * pi, L, na, nz), c, z, u, v);
+  ASSERT_TRUE(full.valid);
+  EXPECT_NEAR(full.across(0, 0) * n, 2 + 6, 0.05);
+  EXPECT_NEAR(full.across(1, 1) * n, 2 + 6, 0.05);
+  EXPECT_NEAR(full.tilt(0, 0) * n * L * L / 12, 2, 0.05);
+  // Centred at mid-depth, the crossing and the tilt decouple: 2/n.
+  const auto mid = holes::internal::WallCenterBound(WallPoints(R, 0, 2 * pi, L, na, nz),
+                                                    Vec3(0, 0, L / 2), z, u, v);
+  EXPECT_NEAR(mid.across(0, 0) * n, 2, 0.02);
+  const auto half =
+      holes::internal::WallCenterBound(WallPoints(R, 0, pi, L, na, nz), Vec3(0, 0, L / 2), z, u, v);
+  ASSERT_TRUE(half.valid);
+  EXPECT_NEAR(half.across(0, 0) * n, 2, 0.02);
+  EXPECT_NEAR(half.across(1, 1) * n, 1 / (0.5 - 4 / (pi * pi)), 0.1);
+  // One generator line of a wall (every point at one angle) leaves the centre free.
+  EXPECT_FALSE(holes::internal::WallCenterBound(WallPoints(R, 1, 1, L, 1, 50), c, z, u, v).valid);
+}
+
+// The bound is the scatter of the actual fit: FitWall on noisy samples of a 120-degree wall
+// (noise 0.01), 200 trials; the crossing of the fitted axis with the plane z = 0 scatters as
+// sigma^2 times the bound (each variance within 25 %, about 3.5 standard errors of a variance
+// estimated from 200 trials).
+TEST(Holes, WallBoundIsTheFitsScatter) {
+  const double R = 3, L = 4, sigma = 0.01, pi = 3.14159265358979323846;
+  const Points3 clean = WallPoints(R, 0.3, 0.3 + 2 * pi / 3, L, 40, 10);
+  const Vec3 z = Vec3::UnitZ(), u = Vec3::UnitX(), v = Vec3::UnitY();
+  const auto bound = holes::internal::WallCenterBound(clean, Vec3::Zero(), z, u, v);
+  ASSERT_TRUE(bound.valid);
+  Rng rng(5);
+  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    Points3 P = clean;
+    for (auto& p : P) {
+      const Vec3 radial(p.x(), p.y(), 0);
+      p += sigma * rng.Normal() * radial.normalized();
+    }
+    const auto w = holes::internal::FitWall(P, Vec3(0, 0, L / 2), z, R);
+    ASSERT_TRUE(w.ok);
+    const Vec3 x = w.point - (w.point.z() / w.axis.z()) * w.axis;  // at z = 0
+    const Eigen::Vector2d e(x.x(), x.y());
+    S += e * e.transpose() / trials;
+  }
+  const Eigen::Matrix2d B = sigma * sigma * bound.across;
+  EXPECT_NEAR(S(0, 0) / B(0, 0), 1, 0.25);
+  EXPECT_NEAR(S(1, 1) / B(1, 1), 1, 0.25);
 }
 
 TEST(Holes, EmptyCloudIsDegenerate) {

@@ -275,6 +275,43 @@ std::vector<inspect::Scan> SpecimenScans(const generators::SceneSetup** setup_ou
   return bench::ScansOf(it->second);
 }
 
+// The suite's consistency check: runs whose errors are drawn from the reported covariance have
+// a mean NEES near 1 with 1 inside the interval; the same errors against a covariance four
+// times too small have 4 and a pooled p below 1e-6; one run has no interval; runs without
+// matched holes do not count.
+TEST(NeesOverRuns, CalibratedAndOptimisticCovariances) {
+  Rng rng(3);
+  std::vector<double> good, bad;
+  std::vector<int> n;
+  for (int r = 0; r < 40; ++r) {
+    const int holes = 9;
+    double s = 0;
+    for (int k = 0; k < holes; ++k)
+      for (int a = 0; a < 3; ++a) s += std::pow(rng.Normal(), 2);
+    good.push_back(s / (3 * holes));
+    bad.push_back(4 * s / (3 * holes));
+    n.push_back(holes);
+  }
+  good.push_back(std::nan(""));
+  bad.push_back(std::nan(""));
+  n.push_back(0);
+  const auto g = bench::NeesOverRuns(good, n);
+  EXPECT_EQ(g.runs, 40);
+  EXPECT_EQ(g.holes, 360);
+  EXPECT_NEAR(g.mean, 1, 0.1);
+  EXPECT_LT(g.ci_low, 1);
+  EXPECT_GT(g.ci_high, 1);
+  EXPECT_GT(g.pooled_p, 0.01);
+  const auto b = bench::NeesOverRuns(bad, n);
+  EXPECT_NEAR(b.mean, 4, 0.4);
+  EXPECT_GT(b.ci_low, 1);
+  EXPECT_LT(b.pooled_p, 1e-6);
+  const auto one = bench::NeesOverRuns({2.0}, {9});
+  EXPECT_EQ(one.runs, 1);
+  EXPECT_EQ(one.ci_low, one.ci_high);
+  EXPECT_EQ(bench::NeesOverRuns({}, {}).runs, 0);
+}
+
 TEST(Inspect, ExactPosesFindEveryHoleOnceAndPlanTheProbe) {
   const generators::SceneSetup* setup = nullptr;
   const auto scans = SpecimenScans(&setup, {}, 3);

@@ -239,9 +239,38 @@ Wall FitWall(const Points3& all, const Vec3& p0, const Vec3& a0, double r0, doub
   w.axis = a.dot(a0) < 0 ? -a : a;
   w.radius = rad;
   w.used = pts.size();
+  w.inliers = pts;
   w.rms = pts.empty() ? 0 : std::sqrt(ss / static_cast<double>(pts.size()));
   w.ok = std::isfinite(w.rms) && pts.size() >= 12;
   return w;
+}
+
+WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& axis, const Vec3& u,
+                          const Vec3& v) {
+  WallBound b;
+  // Residual r = |(p - c) x a| - R with c = center + x0 u + x1 v, a = axis + x2 u + x3 v,
+  // R = R0 + x4; at x = 0, with d = p - center, t = d.a and n the unit radial direction of
+  // d - t a: dr/dx = -(n.u, n.v, t n.u, t n.v, 1).
+  Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
+  for (const auto& p : wall) {
+    const Vec3 d = p - center;
+    const double t = d.dot(axis);
+    const Vec3 w = d - t * axis;
+    const double rho = w.norm();
+    if (!(rho > 0)) continue;
+    const Vec3 n = w / rho;
+    Eigen::Matrix<double, 5, 1> j;
+    j << n.dot(u), n.dot(v), t * n.dot(u), t * n.dot(v), 1;
+    JtJ += j * j.transpose();
+  }
+  const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(JtJ);
+  if (!lu.isInvertible()) return b;
+  const Eigen::Matrix<double, 5, 5> C = lu.inverse();
+  if (!C.allFinite()) return b;
+  b.across = C.topLeftCorner<2, 2>();
+  b.tilt = C.block<2, 2>(2, 2);
+  b.valid = b.across.trace() > 0 && b.tilt.trace() > 0;
+  return b;
 }
 
 }  // namespace castbench::holes::internal

@@ -72,8 +72,22 @@ struct Wall {
   Vec3 point = Vec3::Zero(), axis = Vec3::UnitZ();
   double radius = 0, rms = 0;
   std::size_t used = 0;
+  Points3 inliers;  // the points of the final fit (`used` of them)
   bool ok = false;
 };
 Wall FitWall(const Points3& pts, const Vec3& p0, const Vec3& a0, double r0, double cutoff = 3.5);
+
+// The Gauss-Newton (Cramer-Rao) bound of a wall cylinder fit at unit residual variance, for
+// the hole's centre where the axis pierces the face: parameters the axis's crossing of the
+// plane through `center` normal to `axis` (2, along u and v), its tilt (2) and the radius.
+// `across` is the 2x2 block of the crossing (in u, v), `tilt` the 2x2 block of the tilt
+// (radians). A wall seen over part of its circle bounds the centre far worse across the arc's
+// chord than the full circle's 2 sigma^2 / n. False when the normal matrix is singular.
+struct WallBound {
+  Eigen::Matrix2d across = Eigen::Matrix2d::Zero(), tilt = Eigen::Matrix2d::Zero();
+  bool valid = false;
+};
+WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& axis, const Vec3& u,
+                          const Vec3& v);
 
 }  // namespace castbench::holes::internal

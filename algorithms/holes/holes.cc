@@ -515,6 +515,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     }
     hole.wall_points = wall.size();
     double wall_depth_mean = 0, wall_depth_sd = 0;
+    Points3 wall_used;  // the wall fit's inliers, when the axis comes from the wall
     hole.axis_source = "face";
     hole.diameter = 2 * r_rim;
     if (wall.size() >= static_cast<std::size_t>(options.min_wall_points)) {
@@ -536,6 +537,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           hole.wall_rms = w.rms;
           hole.wall_points = w.used;
           hole.wall_arc_deg = arc;
+          wall_used = w.inliers;
           double m = 0, m2 = 0;
           for (double z : wall_depth) {
             m += z;
@@ -588,7 +590,24 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       Eigen::Matrix2d across = Eigen::Matrix2d::Zero();
       double axis_sd = 0;  // radians
       const double n_face = static_cast<double>(annulus.size());
-      if (hole.axis_source == "wall") {
+      const internal::WallBound wb = hole.axis_source == "wall"
+                                         ? internal::WallCenterBound(wall_used, center, axis, u, v)
+                                         : internal::WallBound{};
+      if (wb.valid) {
+        // The wall fit's bound at its residual variance, inflated for the correlation of the
+        // residuals around the wall (as for the rim). The wall's own RMS, not the cloud's
+        // noise: the wall is seen at a graze, so the depth noise lies mostly along it.
+        Points2 q2;
+        for (const auto& p : wall_used) {
+          const Vec3 d = p - center;
+          const Vec3 w = d - d.dot(axis) * axis;
+          q2.emplace_back(u.dot(w), v.dot(w));
+        }
+        const double rms = std::max(hole.wall_rms, 1e-6);
+        const double s2 = rms * rms * RimCorrelation(q2, 0.5 * hole.diameter);
+        across = s2 * wb.across;
+        axis_sd = std::sqrt(s2 * 0.5 * wb.tilt.trace());
+      } else if (hole.axis_source == "wall") {
         const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
         axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
         const double lever = wall_depth_mean * axis_sd;

@@ -7,6 +7,7 @@
 // a diameter in range and covers min_coverage of 36 angular bins. The diameter is the plain
 // fit (PCL has no rim-bias model); the axis is the circle's normal, toward the viewpoint if
 // given. PCL's headers stay in this file.
+#include <pcl/console/print.h>
 #include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/filters/statistical_outlier_removal.h>
@@ -134,6 +135,14 @@ Result PclPeerDetect(const Points3& points, const Options& options) {
   ec.extract(clusters);
   r.summary.rims = clusters.size();
   const double thr = std::max(2 * h, 0.1);
+  // PCL's circle model prints an error for every degenerate RANSAC sample (three nearly
+  // collinear rim points); the peer counts its rejections itself, so PCL is quiet here.
+  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  struct Restore {
+    pcl::console::VERBOSITY_LEVEL level;
+    ~Restore() { pcl::console::setVerbosityLevel(level); }
+  } restore{verbosity};
   for (const auto& cl : clusters) {
     Cloud::Ptr cc(new Cloud);
     for (auto k : cl.indices) cc->push_back((*bcloud)[static_cast<std::size_t>(k)]);

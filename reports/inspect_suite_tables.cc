@@ -1,0 +1,84 @@
+#include "reports/inspect_suite_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "benchmarks/inspect_accuracy.h"
+#include "reports/markdown.h"
+
+namespace castbench::reports {
+
+namespace {
+
+struct Acc {
+  int runs = 0, holes_true = 0, matched = 0, duplicates = 0, spurious = 0;
+  double center = 0, center_max = 0, limit = 0, distance = 0, seconds = 0;
+  int limit_n = 0, distance_n = 0;
+  std::vector<double> nees;
+  std::vector<int> nees_n;
+  void Add(const bench::Record& r) {
+    ++runs;
+    seconds += r.seconds;
+    holes_true += static_cast<int>(r.Metric("holes_true", 0));
+    const int m = static_cast<int>(r.Metric("matched", 0));
+    matched += m;
+    duplicates += static_cast<int>(r.Metric("duplicates", 0));
+    spurious += static_cast<int>(r.Metric("spurious", 0));
+    if (m > 0) {
+      center += m * r.Metric("center_mean", 0);
+      center_max = std::max(center_max, r.Metric("center_max", 0));
+      limit += m * r.Metric("limit_mean", 0);
+      ++limit_n;
+      nees.push_back(r.Metric("nees", std::nan("")));
+      nees_n.push_back(static_cast<int>(r.Metric("nees_n", 0)));
+    }
+    const double d = r.Metric("distance_mean", std::nan(""));
+    if (std::isfinite(d)) {
+      distance += d;
+      ++distance_n;
+    }
+  }
+};
+
+}  // namespace
+
+std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
+  std::vector<std::pair<std::string, std::string>> order;
+  std::map<std::pair<std::string, std::string>, Acc> acc;
+  for (const auto& r : records) {
+    if (r.family != "inspect") continue;
+    const auto key = std::make_pair(r.dataset, r.method);
+    if (!acc.count(key)) order.push_back(key);
+    acc[key].Add(r);
+  }
+  if (order.empty()) return "No `inspect` records.\n";
+  Table t({"case", "registration", "runs", "found", "dup", "spurious", "centre mean", "centre max",
+           "limit", "ratio", "hole-to-hole", "NEES", "NEES 95 %", "pooled p", "s/run"});
+  for (const auto& key : order) {
+    const Acc& a = acc.at(key);
+    const double c = a.matched ? a.center / a.matched : std::nan("");
+    const double l = a.matched ? a.limit / a.matched : std::nan("");
+    const bench::NeesConsistency n = bench::NeesOverRuns(a.nees, a.nees_n);
+    t.Row({key.first, key.second, std::to_string(a.runs),
+           std::to_string(a.matched) + "/" + std::to_string(a.holes_true),
+           std::to_string(a.duplicates), std::to_string(a.spurious), Fmt(c, 4, true),
+           Fmt(a.matched ? a.center_max : std::nan(""), 4, true), Fmt(l, 4, true),
+           l > 0.05 ? Fmt(c / l, 2) : "—",
+           Fmt(a.distance_n ? a.distance / a.distance_n : std::nan(""), 4, true),
+           Fmt(n.runs ? n.mean : std::nan(""), 2, true),
+           n.runs >= 2 ? Fmt(n.ci_low, 2) + "–" + Fmt(n.ci_high, 2) : "—",
+           n.runs ? Fmt(n.pooled_p, 3) : "—", Fmt(a.seconds / a.runs, 1)});
+  }
+  return t.Markdown() +
+         "\nCentres in mm in the robot base; *limit*: what the pose priors allow (the "
+         "registration's placement rule applied to the injected errors), *ratio* = centre "
+         "mean / limit where the limit exceeds 0.05 mm. *NEES*: the runs' mean of e^T C^-1 e "
+         "/ 3 over matched holes, 1 when the reported covariance is calibrated; its 95 % "
+         "interval is Student's over the runs (independent seeds). *pooled p*: the two-sided "
+         "chi-square test of all holes as if independent (holes of one run share the "
+         "placement error, so it is only a guide).\n";
+}
+
+}  // namespace castbench::reports
