@@ -21,6 +21,8 @@ inline Json HoleJson(const holes::Hole& h) {
     o["depth"] = h.depth;
   else
     o["depth"] = nullptr;
+  o["bottom"] = h.bottom.empty() ? Json(nullptr) : Json(h.bottom);
+  if (h.point_angle_deg > 0) o["point_angle"] = h.point_angle_deg;
   Json face;
   if (h.face == holes::FaceKind::kPlane) {
     face["type"] = "plane";

@@ -230,6 +230,9 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.samplings.empty()) o.samplings = a.samplings;
     if (!a.view_angles.empty()) o.view_angles = a.view_angles;
     if (!a.sigmas.empty()) o.noises = a.sigmas;
+    if (!a.spacings.empty()) o.spacings = a.spacings;
+    for (double v : o.spacings)
+      if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
     for (int v : o.samplings)
       if (v < 0 || v > 2)
         throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");

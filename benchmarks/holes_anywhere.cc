@@ -154,6 +154,9 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
     auto run = [&](const std::string& pipeline, const std::string& method) {
       holes::Options opt;
       opt.boundary = method;
+      // One view: its camera is the viewpoint, as a scan's own frame gives it.
+      if (scans.setup.views.size() == 1)
+        opt.viewpoint = scans.setup.views[0].T_base_camera.translation();
       const Stopwatch w;
       const holes::Result res = holes::Pipelines().Get(pipeline).Detect(sp.points, opt);
       const double secs = w.Seconds();

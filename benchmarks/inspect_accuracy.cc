@@ -25,6 +25,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
+// Pixels across at `spacing` for the default camera's field of view (n pixels at 0.15 mm).
+int Pixels(int n, double spacing) {
+  return std::max(16, static_cast<int>(std::lround(n * 0.15 / spacing)));
+}
+
 std::string Num(double v) {
   std::ostringstream o;
   o << v;
@@ -99,6 +104,7 @@ std::string InspectCase::Name() const {
   static const char* const kSampling[] = {"", "_jittered", "_line"};
   return scene + "_v" + std::to_string(views) + "_a" + Num(view_angle) +
          (noise != 0.02 ? "_n" + Num(noise) : std::string()) +
+         (spacing != 0.15 ? "_h" + Num(spacing) : std::string()) +
          kSampling[std::clamp(sampling, 0, 2)] + "_" + robot + "_" + calibration +
          (pipeline != "castbench" ? "_" + pipeline : std::string());
 }
@@ -167,6 +173,11 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
     m.limit = g.tail<3>().norm();
     m.nees = m.error.dot(f.covariance.inverse() * m.error) / 3;
     e.matches.push_back(m);
+    const holes::HoleKind want = truth[static_cast<std::size_t>(best)].through
+                                     ? holes::HoleKind::kThrough
+                                     : holes::HoleKind::kBlind;
+    e.kind_correct += f.kind == want;
+    e.kind_unknown += f.kind == holes::HoleKind::kUnknown;
   }
   for (int h : hits) e.missed += h == 0;
   const double nm = static_cast<double>(e.matches.size());
@@ -194,16 +205,33 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
   return e;
 }
 
-inspect::Options CaseOptions(const InspectCase& c, int threads) {
+inspect::Options CaseOptions(const InspectCase& c, int threads,
+                             const std::vector<Vec3>& flange_positions) {
   inspect::Options o;
   o.registration = c.registration;
   o.holes_pipeline = c.pipeline;
   o.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);
   o.robot_sigma_deg = std::hypot(c.accuracy_deg, c.repeatability_deg);
   const double total = o.robot_sigma_mm * o.robot_sigma_mm;
-  o.robot_correlation = total > 0 ? c.accuracy_mm * c.accuracy_mm / total : 0;
+  double field = 1;
+  if (flange_positions.size() >= 2) {
+    double sum = 0;
+    int pairs = 0;
+    for (std::size_t i = 0; i < flange_positions.size(); ++i)
+      for (std::size_t j = i + 1; j < flange_positions.size(); ++j, ++pairs)
+        sum += generators::RobotErrorModel::FieldCorrelation(
+            (flange_positions[i] - flange_positions[j]).norm());
+    field = std::max(sum / pairs, 0.0);
+  }
+  o.robot_correlation = total > 0 ? field * c.accuracy_mm * c.accuracy_mm / total : 0;
   o.threads = threads;
   return o;
+}
+
+std::vector<Vec3> FlangePositions(const generators::SceneSetup& setup) {
+  std::vector<Vec3> p;
+  for (const auto& v : setup.views) p.push_back(v.T_base_flange.translation());
+  return p;
 }
 
 std::vector<inspect::Scan> ScansOf(const generators::SceneScans& s, bool reported) {
@@ -231,6 +259,9 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
                                         {"view_angle", Num(c.view_angle)},
                                         {"noise", Num(c.noise)},
                                         {"sampling", std::to_string(c.sampling)},
+                                        {"spacing", Num(c.spacing)},
+                                        {"width", std::to_string(Pixels(1280, c.spacing))},
+                                        {"height", std::to_string(Pixels(1024, c.spacing))},
                                         {"robot_accuracy_mm", Num(c.accuracy_mm)},
                                         {"robot_accuracy_deg", Num(c.accuracy_deg)},
                                         {"robot_repeatability_mm", Num(c.repeatability_mm)},
@@ -250,7 +281,7 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
     throw std::invalid_argument("unknown calibration '" + c.calibration + "' (exact, ml)");
   }
   const std::vector<inspect::Scan> in = ScansOf(scans);
-  const inspect::Options o = CaseOptions(c, threads);
+  const inspect::Options o = CaseOptions(c, threads, FlangePositions(setup));
   run.result = inspect::Inspect(in, cal, o);
   run.calibration = cal;
 
@@ -279,6 +310,8 @@ Record InspectRecord(const InspectRun& run) {
   r.metrics["missed"] = e.missed;
   r.metrics["duplicates"] = e.duplicates;
   r.metrics["spurious"] = e.spurious;
+  r.metrics["kind_correct"] = e.kind_correct;
+  r.metrics["kind_unknown"] = e.kind_unknown;
   if (!e.matches.empty()) {
     r.metrics["center_mean"] = e.center_mean;
     r.metrics["center_max"] = e.center_max;
@@ -315,24 +348,26 @@ std::vector<InspectCase> InspectSuiteCases(const InspectSuiteOptions& options) {
         for (int sampling : options.samplings)
           for (double angle : options.view_angles)
             for (double noise : options.noises)
-              for (int i = 0; i < options.instances; ++i)
-                for (const auto& m : methods)
-                  for (const auto& pipeline : options.pipelines) {
-                    InspectCase c;
-                    c.scene = scene;
-                    SetRobot(robot, &c);
-                    c.calibration = cal;
-                    c.sampling = sampling;
-                    c.view_angle = angle;
-                    c.noise = noise;
-                    c.registration = m;
-                    c.pipeline = pipeline;
-                    // The instance's seed depends on the scene and the instance alone, so
-                    // every method, pipeline and error level sees the same parts and noise.
-                    c.seed =
-                        DeriveSeed(options.seed, "inspect/" + scene, static_cast<std::uint64_t>(i));
-                    cases.push_back(c);
-                  }
+              for (double spacing : options.spacings)
+                for (int i = 0; i < options.instances; ++i)
+                  for (const auto& m : methods)
+                    for (const auto& pipeline : options.pipelines) {
+                      InspectCase c;
+                      c.scene = scene;
+                      SetRobot(robot, &c);
+                      c.calibration = cal;
+                      c.sampling = sampling;
+                      c.view_angle = angle;
+                      c.noise = noise;
+                      c.spacing = spacing;
+                      c.registration = m;
+                      c.pipeline = pipeline;
+                      // The instance's seed depends on the scene and the instance alone, so
+                      // every method, pipeline and error level sees the same parts and noise.
+                      c.seed = DeriveSeed(options.seed, "inspect/" + scene,
+                                          static_cast<std::uint64_t>(i));
+                      cases.push_back(c);
+                    }
   return cases;
 }
 

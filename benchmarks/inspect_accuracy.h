@@ -10,7 +10,8 @@
 //
 // Metrics per run (mm unless named):
 //   holes_true, holes_found, matched, missed, duplicates (two found holes on one true hole),
-//   spurious (found holes on no true hole)
+//   spurious (found holes on no true hole); kind_correct, kind_unknown (matched holes whose
+//   through / blind is right, or not told)
 //   center_mean, center_max        |found - true| over the matched holes
 //   distance_mean, distance_max    hole-to-hole distances against the truth, every pair
 //   limit_mean                     the placement limit: what the priors allow. The
@@ -47,6 +48,8 @@ struct InspectCase {
   double pixel_sigma = 0.2;           // the calibration session's
   double noise = 0.02;                // the scanner's depth noise at the working distance
   int sampling = 0;                   // the scene's: 0 lattice, 1 jittered, 2 line scanner
+  double spacing = 0.15;              // mm per pixel at the working distance; the field of
+                                      // view stays the default camera's (fewer pixels)
   std::string registration = "joint_ceres";
   std::string pipeline = "castbench";  // inspect::Options::holes_pipeline
   std::uint64_t seed = 1;
@@ -70,6 +73,7 @@ struct InspectHoleMatch {
 struct InspectEvaluation {
   std::vector<InspectHoleMatch> matches;
   int holes_true = 0, holes_found = 0, missed = 0, duplicates = 0, spurious = 0;
+  int kind_correct = 0, kind_unknown = 0;  // over the matched holes: through or blind
   double center_mean = 0, center_max = 0, distance_mean = 0, distance_max = 0;
   double limit_mean = 0, nees = 0;
 };
@@ -84,9 +88,14 @@ struct InspectRun {
 };
 
 // The inspect options a case implies: its registration method, the robot's sigmas (accuracy
-// and repeatability combined per axis) and their correlation between views (the accuracy's
-// share of the variance: nearby poses err alike).
-inspect::Options CaseOptions(const InspectCase& c, int threads);
+// and repeatability combined per axis) and their correlation between views: the accuracy's
+// share of the variance times the accuracy field's own correlation
+// (RobotErrorModel::FieldCorrelation) averaged over the pairs of `flange_positions` (the
+// views' true flange positions; none: as if the views coincided).
+inspect::Options CaseOptions(const InspectCase& c, int threads,
+                             const std::vector<Vec3>& flange_positions = {});
+// The views' true flange positions.
+std::vector<Vec3> FlangePositions(const generators::SceneSetup& setup);
 
 // Generated scans as inspect's input: the finite points in camera coordinates and the flange
 // poses the robot reported (or the true ones).
@@ -115,9 +124,9 @@ InspectEvaluation EvaluateInspection(const inspect::Result& result,
                                      const inspect::Options& options,
                                      const inspect::Calibration& calibration);
 
-// The cases: scenes x robots x calibrations x samplings x view angles x noises x instances x
-// methods x pipelines. An empty list of view angles keeps each scene's default tilt of the
-// views (20 degrees).
+// The cases: scenes x robots x calibrations x samplings x view angles x noises x spacings x
+// instances x methods x pipelines. An empty list of view angles keeps each scene's default tilt of
+// the views (20 degrees).
 struct InspectSuiteOptions {
   std::vector<std::string> robots = {"exact", "paper"};
   std::vector<std::string> calibrations = {"exact", "ml"};
@@ -126,6 +135,7 @@ struct InspectSuiteOptions {
   std::vector<int> samplings = {0};
   std::vector<double> view_angles = {20};
   std::vector<double> noises = {0.02};
+  std::vector<double> spacings = {0.15};
   std::vector<std::string> pipelines = {"castbench"};  // hole pipelines (+ "pcl_peer")
   int instances = 1;
   std::uint64_t seed = 1;

@@ -39,6 +39,10 @@ RobotView ViewFromCamera(const Isometry3& T_base_camera, const Isometry3& T_flan
   return v;
 }
 
+namespace {
+constexpr double kFieldWavelengthMm = 800.0;
+}  // namespace
+
 // A smooth random field R^3 -> R^3 with unit per-component RMS over random positions: each
 // component sqrt(2/K) sum_k sin(w_k . p + phi_k), |w_k| = 2 pi / 800 mm, random directions.
 class RobotErrorModel::Field {
@@ -49,7 +53,7 @@ class RobotErrorModel::Field {
       for (int k = 0; k < kTerms; ++k) {
         Vec3 d(rng.Normal(), rng.Normal(), rng.Normal());
         if (d.norm() < 1e-9) d = Vec3::UnitX();
-        w_[c][k] = d.normalized() * (2 * kPi / 800.0);
+        w_[c][k] = d.normalized() * (2 * kPi / kFieldWavelengthMm);
         phi_[c][k] = rng.Uniform(0, 2 * kPi);
       }
     }
@@ -83,6 +87,12 @@ Eigen::Matrix3d RotationExp(const Vec3& w) {
   const double a = w.norm();
   if (a == 0) return Eigen::Matrix3d::Identity();
   return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
+}
+
+double RobotErrorModel::FieldCorrelation(double distance) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double x = 2 * kPi / kFieldWavelengthMm * std::abs(distance);
+  return x < 1e-6 ? 1.0 : std::sin(x) / x;
 }
 
 Isometry3 RobotErrorModel::Reported(const Isometry3& T_true, Rng& rng) const {

@@ -58,6 +58,11 @@ class RobotErrorModel {
   // first, then rotation).
   Isometry3 Reported(const Isometry3& T_true, Rng& rng) const;
 
+  // The correlation of the accuracy field's errors at two flange positions `distance` mm
+  // apart, over the model's random fields (random directions at one wavenumber k = 2 pi /
+  // 800 mm): E[cos(k u . d)] = sin(k d) / (k d).
+  static double FieldCorrelation(double distance);
+
  private:
   class Field;
   RobotAccuracy accuracy_;

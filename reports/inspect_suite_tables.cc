@@ -13,7 +13,8 @@ namespace castbench::reports {
 namespace {
 
 struct Acc {
-  int runs = 0, holes_true = 0, matched = 0, duplicates = 0, spurious = 0;
+  int runs = 0, holes_true = 0, matched = 0, duplicates = 0, spurious = 0, kind_ok = 0,
+      kind_unknown = 0;
   double center = 0, center_max = 0, limit = 0, distance = 0, seconds = 0;
   int limit_n = 0, distance_n = 0;
   std::vector<double> nees;
@@ -26,6 +27,8 @@ struct Acc {
     matched += m;
     duplicates += static_cast<int>(r.Metric("duplicates", 0));
     spurious += static_cast<int>(r.Metric("spurious", 0));
+    kind_ok += static_cast<int>(r.Metric("kind_correct", 0));
+    kind_unknown += static_cast<int>(r.Metric("kind_unknown", 0));
     if (m > 0) {
       center += m * r.Metric("center_mean", 0);
       center_max = std::max(center_max, r.Metric("center_max", 0));
@@ -54,8 +57,9 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
     acc[key].Add(r);
   }
   if (order.empty()) return "No `inspect` records.\n";
-  Table t({"case", "registration", "runs", "found", "dup", "spurious", "centre mean", "centre max",
-           "limit", "ratio", "hole-to-hole", "NEES", "NEES 95 %", "pooled p", "s/run"});
+  Table t({"case", "registration", "runs", "found", "dup", "spurious", "kind ok / ?", "centre mean",
+           "centre max", "limit", "ratio", "hole-to-hole", "NEES", "NEES 95 %", "pooled p",
+           "s/run"});
   for (const auto& key : order) {
     const Acc& a = acc.at(key);
     const double c = a.matched ? a.center / a.matched : std::nan("");
@@ -63,7 +67,8 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
     const bench::NeesConsistency n = bench::NeesOverRuns(a.nees, a.nees_n);
     t.Row({key.first, key.second, std::to_string(a.runs),
            std::to_string(a.matched) + "/" + std::to_string(a.holes_true),
-           std::to_string(a.duplicates), std::to_string(a.spurious), Fmt(c, 4, true),
+           std::to_string(a.duplicates), std::to_string(a.spurious),
+           std::to_string(a.kind_ok) + " / " + std::to_string(a.kind_unknown), Fmt(c, 4, true),
            Fmt(a.matched ? a.center_max : std::nan(""), 4, true), Fmt(l, 4, true),
            l > 0.05 ? Fmt(c / l, 2) : "—",
            Fmt(a.distance_n ? a.distance / a.distance_n : std::nan(""), 4, true),
@@ -72,7 +77,8 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
            n.runs ? Fmt(n.pooled_p, 3) : "—", Fmt(a.seconds / a.runs, 1)});
   }
   return t.Markdown() +
-         "\nCentres in mm in the robot base; *limit*: what the pose priors allow (the "
+         "\n*kind ok / ?*: matched holes whose through or blind is right / not told. "
+         "Centres in mm in the robot base; *limit*: what the pose priors allow (the "
          "registration's placement rule applied to the injected errors), *ratio* = centre "
          "mean / limit where the limit exceeds 0.05 mm. *NEES*: the runs' mean of e^T C^-1 e "
          "/ 3 over matched holes, 1 when the reported covariance is calibrated; its 95 % "

@@ -50,8 +50,9 @@ bench::InspectCase SpecimenCase(std::uint64_t seed) {
   return c;
 }
 
-inspect::Options OptionsFor(const bench::InspectCase& c, int threads) {
-  inspect::Options o = bench::CaseOptions(c, threads);
+inspect::Options OptionsFor(const bench::InspectCase& c, int threads,
+                            const generators::SceneSetup& setup) {
+  inspect::Options o = bench::CaseOptions(c, threads, bench::FlangePositions(setup));
   o.cylinders.clear();        // the budget measures the holes
   o.registration_voxel = -1;  // the pool's scans are subsampled already (MakeEntry)
   return o;
@@ -263,8 +264,8 @@ std::string BudgetSection(const Table1Options& options) {
   inspect::Calibration cal0;
   cal0.T_flange_camera = generators::DefaultHandEye();
   cal0.t_flange_tcp = generators::DefaultTcp();
-  const inspect::Options o_exact = OptionsFor(exact, options.threads);
-  const inspect::Options o_paper = OptionsFor(paper, options.threads);
+  const inspect::Options o_exact = OptionsFor(exact, options.threads, clean[0].setup);
+  const inspect::Options o_paper = OptionsFor(paper, options.threads, clean[0].setup);
   // Row 0: the recognition alone, and the reference the single-source rows are measured from.
   std::vector<std::vector<Vec3>> c0(P);
   RowStats recog, noise, images, session, robot, tcp, all;
@@ -345,7 +346,6 @@ std::string RepeatabilitySection(const Table1Options& options) {
   bench::InspectCase c = SpecimenCase(options.seed);
   bench::SetRobot("paper", &c);
   const auto cal = bench::CalibrateRig(c, DeriveSeed(options.seed, "repeat/calibration"));
-  const inspect::Options o = OptionsFor(c, options.threads);
   const int features[4] = {0, 2, 6, 8};
   std::vector<std::vector<Vec3>> meas(4);
   std::vector<Vec3> truth_c;
@@ -356,6 +356,7 @@ std::string RepeatabilitySection(const Table1Options& options) {
                   options.threads);
     const auto scans = Reported(
         e, c, robot_seed, DeriveSeed(options.seed, "repeat/pose", static_cast<std::uint64_t>(m)));
+    const inspect::Options o = OptionsFor(c, options.threads, e.setup);
     const auto r = inspect::Inspect(scans, cal, o, &e.detections);
     const auto& truth = e.setup.part.holes();
     if (truth_c.empty())

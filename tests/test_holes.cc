@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "algorithms/core/rng.h"
 #include "algorithms/holes/geometry.h"
 #include "algorithms/holes/holes.h"
 #include "benchmarks/holes_accuracy.h"
+#include "generators/scenes.h"
 #include "tests/plate_sampler.h"
 
 namespace castbench {
@@ -121,6 +123,83 @@ TEST(Holes, WallBoundIsTheFitsScatter) {
   const Eigen::Matrix2d B = sigma * sigma * bound.across;
   EXPECT_NEAR(S(0, 0) / B(0, 0), 1, 0.25);
   EXPECT_NEAR(S(1, 1) / B(1, 1), 1, 0.25);
+}
+
+// The "continues beyond the part" test of a through hole's bottom: a wide plane passes; a
+// disc as large as the biggest hole allowed, a long narrow strip (a curved face crossing the
+// plane), points tilted off the normal, and points the caller skips do not.
+TEST(Holes, PlaneExtendsBeyondOnlyForAWidePlane) {
+  auto grid = [](double x0, double x1, double y0, double y1, double z, double step) {
+    Points3 P;
+    for (double x = x0; x <= x1; x += step)
+      for (double y = y0; y <= y1; y += step) P.emplace_back(x, y, z);
+    return P;
+  };
+  const Vec3 o(0, 0, -5), n = Vec3::UnitZ();
+  auto test = [&](const Points3& P, const Vec3& normal, bool skip_all = false) {
+    const std::vector<Vec3> N(P.size(), normal);
+    return holes::internal::PlaneExtendsBeyond(P, N, o, n, 0.2, 10, 0.6, 500, 15,
+                                               [&](const Vec3&) { return skip_all; });
+  };
+  const Points3 wide = grid(-80, 80, -60, 60, -5, 0.5);
+  EXPECT_TRUE(test(wide, n));
+  EXPECT_FALSE(test(wide, n, true));
+  EXPECT_FALSE(test(wide, Vec3(0.5, 0, 0.866)));           // 30 degrees off
+  EXPECT_FALSE(test(grid(-80, 80, -60, 60, -6, 0.5), n));  // another depth
+  Points3 disc;
+  for (const auto& p : wide)
+    if ((p - Vec3(40, 0, -5)).norm() <= 30) disc.push_back(p);  // a 60 mm bottom
+  EXPECT_FALSE(test(disc, n));
+  EXPECT_FALSE(test(grid(-80, 80, 20, 27, -5, 0.5), n));  // a strip 7 mm wide
+  // Within `away` of the axis: the hole's own bottom does not count.
+  EXPECT_FALSE(test(grid(-9, 9, -6, 6, -5, 0.2), n));
+}
+
+// Through or blind on the tilted plate (the plate lies on the table, so a through hole's
+// bottom is the table: told apart from a flat bottom by the table seen around the plate at
+// that depth; drill points are cones), at 20 and 30 degrees, two seeds each: no hole gets the
+// wrong kind, at least three in four get one, every cone bottom's point angle is within 3
+// degrees of 118, and every blind depth within 0.3 mm.
+TEST(Holes, ThroughOrBlindOnTheTiltedPlate) {
+  int known = 0, total = 0;
+  for (const char* angle : {"20", "30"})
+    for (std::uint64_t seed : {21u, 22u}) {
+      const auto* info = generators::FindScene("tilted-plate");
+      const auto params = generators::ResolveParams(*info, {{"view_angle", angle},
+                                                            {"spacing", "0.3"},
+                                                            {"width", "640"},
+                                                            {"height", "512"},
+                                                            {"noise", "0.02"}});
+      const auto scans =
+          generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
+      const auto& sc = scans.scans[0];
+      const Isometry3 T = scans.setup.views[0].T_base_camera;
+      Points3 P;
+      for (const auto& p : sc.xyz)
+        if (p.allFinite()) P.push_back(T * p.cast<double>());
+      holes::Options o;
+      o.viewpoint = T.translation();
+      const auto r = holes::DetectHoles(P, o);
+      ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+      for (const auto& h : r.holes) {
+        const generators::Hole* t = nullptr;
+        for (const auto& th : scans.setup.part.holes())
+          if ((th.center - h.center).norm() < 0.5 * th.diameter) t = &th;
+        ASSERT_NE(t, nullptr);
+        ++total;
+        if (h.kind == holes::HoleKind::kUnknown) continue;
+        ++known;
+        EXPECT_EQ(h.kind == holes::HoleKind::kThrough, t->through)
+            << "angle " << angle << " seed " << seed << " D " << t->diameter;
+        if (h.kind != holes::HoleKind::kBlind || t->through) continue;
+        EXPECT_NEAR(h.depth, t->depth, 0.3);
+        EXPECT_EQ(h.bottom, t->point_angle > 0 ? "cone" : "flat");
+        if (h.bottom == "cone") {
+          EXPECT_NEAR(h.point_angle_deg, t->point_angle, 3);
+        }
+      }
+    }
+  EXPECT_GE(4 * known, 3 * total) << known << " of " << total;
 }
 
 TEST(Holes, EmptyCloudIsDegenerate) {

@@ -6,6 +6,7 @@
 
 #include "algorithms/circle/fit3d.h"
 #include "algorithms/plane/fitter.h"
+#include "algorithms/spatial/grid.h"
 
 namespace castbench::holes::internal {
 
@@ -243,6 +244,57 @@ Wall FitWall(const Points3& all, const Vec3& p0, const Vec3& a0, double r0, doub
   w.rms = pts.empty() ? 0 : std::sqrt(ss / static_cast<double>(pts.size()));
   w.ok = std::isfinite(w.rms) && pts.size() >= 12;
   return w;
+}
+
+bool PlaneExtendsBeyond(const Points3& P, const std::vector<Vec3>& N, const Vec3& point,
+                        const Vec3& normal, double tol, double away, double link, double min_points,
+                        double min_extent, const std::function<bool(const Vec3&)>& skip) {
+  Points3 C;
+  for (std::size_t i = 0; i < P.size() && i < N.size(); ++i) {
+    const Vec3 d = P[i] - point;
+    const double z = normal.dot(d);
+    if (std::abs(z) > tol || (d - z * normal).squaredNorm() <= away * away) continue;
+    if (std::abs(N[i].dot(normal)) < 0.9) continue;  // also a zero normal
+    if (skip && skip(P[i])) continue;
+    C.push_back(P[i]);
+  }
+  if (static_cast<double>(C.size()) <= min_points || !(link > 0)) return false;
+  const spatial::Grid grid(C, link);
+  std::vector<std::uint8_t> seen(C.size(), 0);
+  std::vector<int> queue;
+  for (std::size_t s = 0; s < C.size(); ++s) {
+    if (seen[s]) continue;
+    seen[s] = 1;
+    queue.assign(1, static_cast<int>(s));
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const Vec3 q = C[static_cast<std::size_t>(queue[k])];
+      grid.ForEachInBox(q, link, [&](int j) {
+        if (!seen[static_cast<std::size_t>(j)] &&
+            (C[static_cast<std::size_t>(j)] - q).squaredNorm() <= link * link) {
+          seen[static_cast<std::size_t>(j)] = 1;
+          queue.push_back(j);
+        }
+        return true;
+      });
+    }
+    if (static_cast<double>(queue.size()) <= min_points) continue;
+    Vec3 u, v;
+    Perp(normal, &u, &v);
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    for (int j : queue) {
+      const Vec3 d = C[static_cast<std::size_t>(j)] - point;
+      const Eigen::Vector2d x(u.dot(d), v.dot(d));
+      m += x;
+      S += x * x.transpose();
+    }
+    const double k = static_cast<double>(queue.size());
+    m /= k;
+    S = S / k - m * m.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+    if (std::sqrt(std::max(es.eigenvalues()(0), 0.0)) >= min_extent) return true;
+  }
+  return false;
 }
 
 WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& axis, const Vec3& u,

@@ -77,6 +77,18 @@ struct Wall {
 };
 Wall FitWall(const Points3& pts, const Vec3& p0, const Vec3& a0, double r0, double cutoff = 3.5);
 
+// Whether the plane through `point` with unit normal `normal` holds, farther than `away` from
+// the line through `point` along `normal`, a connected patch of more than `min_points` points
+// within `tol` of it whose normals lie within 25.8 degrees of `normal` (|n.normal| >= 0.9):
+// a surface that continues far beyond a hole's bottom. Patch points link within `link`; the
+// patch must also extend in both directions of the plane: the standard deviation of its
+// points along its narrower principal direction at least `min_extent` (a curved face crosses
+// the plane in a narrow strip). A point without a normal (zero) or for which `skip` is true
+// does not qualify.
+bool PlaneExtendsBeyond(const Points3& P, const std::vector<Vec3>& N, const Vec3& point,
+                        const Vec3& normal, double tol, double away, double link, double min_points,
+                        double min_extent, const std::function<bool(const Vec3&)>& skip);
+
 // The Gauss-Newton (Cramer-Rao) bound of a wall cylinder fit at unit residual variance, for
 // the hole's centre where the axis pierces the face: parameters the axis's crossing of the
 // plane through `center` normal to `axis` (2, along u and v), its tilt (2) and the radius.

@@ -337,6 +337,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         }
       }
     }
+    // A face rim lies on its face: the edge of a bottom or of a shadow on it, seen through a
+    // hole, is a circle about the same axis at a depth (a blind hole's cone gives one a little
+    // narrower than the rim, beside it).
+    {
+      std::vector<double> off;
+      off.reserve(pts.size());
+      for (const auto& q : pts) off.push_back(std::abs(face.Offset(q)));
+      if (internal::Median(off) > std::max({6 * face.rms, 4 * sigma, 2 * h, 0.25})) {
+        ++summary->rejected_fit;
+        continue;
+      }
+    }
     // A face rim: the circle lies in the face around it. Not tested on the rim points' own
     // normals: a rim is a crease or a jump edge, and in a steep view the far wall, seen
     // densely, pulls the normals of the face's last samples across the axis.
@@ -499,18 +511,35 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     else
       s = 1;
     if (s < 0) axis = -axis;
+    // Seen through the opening: the line of sight from the viewpoint crosses the face's plane
+    // within the cutter. What lies behind the material around the hole (another hole's
+    // bottom, the table beyond the part) is not. Without a viewpoint every point counts.
+    auto through_opening = [&](const Vec3& q) {
+      if (!options.viewpoint) return true;
+      const Vec3 o = *options.viewpoint;
+      const double den = axis.dot(q - o);
+      if (std::abs(den) < 1e-12) return false;
+      const double lam = axis.dot(center - o) / den;
+      if (!(lam > 0 && lam < 1)) return false;
+      const Vec3 x = o + lam * (q - o) - center;
+      return (x - axis.dot(x) * axis).norm() <= cut.radius + margin;
+    };
     // Depth into the material, positive.
     Points3 wall;
     std::vector<double> wall_depth;
-    std::vector<std::pair<double, double>> along_axis;  // (depth, rho)
+    struct Inside {
+      double depth, rho;
+      bool flat;  // normal along the axis
+    };
+    std::vector<Inside> seen;  // not wall, seen through the opening
     for (const auto& b : behind) {
       const double depth = -s * b.t;
       if (depth <= 0) continue;
       if (b.kind == 0 && b.rho <= cut.radius + margin) {
         wall.push_back(b.p);
         wall_depth.push_back(depth);
-      } else if (b.kind == 1) {
-        along_axis.emplace_back(depth, b.rho);
+      } else if (b.kind != 0 && through_opening(b.p)) {
+        seen.push_back({depth, b.rho, b.kind == 1});
       }
     }
     hole.wall_points = wall.size();
@@ -550,35 +579,104 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         }
       }
     }
-    // Through or blind: a bottom is a dense layer along the axis inside the cutter at one
-    // depth; if the same layer also reaches beyond the cutter, it is a background seen
-    // through the hole.
+    // Through or blind, from what is seen through the opening:
+    //  - a flat layer across the axis inside the cutter at one depth is a bottom, or a
+    //    background if the same layer also reaches beyond the cutter (seen past the exit at a
+    //    tilt) or continues beyond the part (a through hole on the table: the table is seen
+    //    around the part at the bottom's depth, over an area far larger than the hole's);
+    //  - a cone inside the cutter, deeper toward the axis, is a drill point's bottom;
+    //  - a bottom counts when the wall is seen down to it;
+    //  - with no bottom, a layer beyond the cutter alone is a background.
     hole.kind = HoleKind::kUnknown;
-    std::vector<double> inner;
-    for (const auto& [depth, rho] : along_axis)
-      if (rho < 0.8 * cut.radius) inner.push_back(depth);
-    if (inner.size() >= 20) {
-      const double zb = internal::Median(inner);
+    {
       const double tol = std::max({4 * sigma, 2 * h, 0.1});
-      std::size_t at = 0, beyond = 0;
-      for (double z : inner) at += std::abs(z - zb) <= tol;
-      for (const auto& [depth, rho] : along_axis)
-        if (std::abs(depth - zb) <= tol && rho > 1.1 * cut.radius) ++beyond;
-      if (static_cast<double>(at) >= 0.6 * static_cast<double>(inner.size())) {
-        double wall_max = 0;
-        for (double z : wall_depth) wall_max = std::max(wall_max, z);
-        if (beyond >= 10) {
-          hole.kind = HoleKind::kThrough;
-        } else if (wall_max >= zb - std::max(1.0, 0.25 * cut.radius)) {
-          hole.kind = HoleKind::kBlind;
-          hole.depth = zb;
-        }
-        hole.bottom_depth = zb;
+      double wall_max = 0;
+      for (double z : wall_depth) wall_max = std::max(wall_max, z);
+      const double wall_slack = std::max(1.0, 0.25 * cut.radius);
+      // Whether the far wall down to `depth` shows in the view: seen at an angle phi off the
+      // axis, it projects onto the face as a band depth * tan(phi) wide, which needs a few
+      // sample rows (4 h) to be recognised as wall. Seen head-on, a bottom is not confirmed
+      // by a wall that cannot be seen.
+      auto wall_in_view = [&](double depth) {
+        if (!options.viewpoint) return true;
+        const Vec3 view = (center - *options.viewpoint).normalized();
+        const double cv = std::clamp(std::abs(view.dot(axis)), 1e-9, 1.0);
+        return depth * std::sqrt(1 - cv * cv) / cv >= 4 * h;
+      };
+      std::vector<double> flat_in;
+      std::size_t n_in = 0;
+      for (const auto& q : seen) {
+        if (q.rho >= 0.8 * cut.radius) continue;
+        ++n_in;
+        if (q.flat) flat_in.push_back(q.depth);
       }
-    } else if (!along_axis.empty()) {
-      std::size_t far = 0;
-      for (const auto& [depth, rho] : along_axis) far += rho > 1.1 * cut.radius;
-      if (far >= 10) hole.kind = HoleKind::kThrough;
+      bool decided = false;
+      if (flat_in.size() >= 20) {
+        const double zb = internal::Median(flat_in);
+        std::size_t at = 0, past = 0;
+        for (double z : flat_in) at += std::abs(z - zb) <= tol;
+        for (const auto& q : seen)
+          if (q.flat && std::abs(q.depth - zb) <= tol && q.rho > 1.1 * cut.radius) ++past;
+        // The layer must hold most of what is seen inside, not only the few samples near a
+        // cone's apex whose normals pass the test.
+        if (static_cast<double>(at) >= 0.6 * static_cast<double>(flat_in.size()) &&
+            static_cast<double>(at) >= 0.5 * static_cast<double>(n_in)) {
+          decided = true;
+          hole.bottom_depth = zb;
+          if (past >= 10 ||
+              internal::PlaneExtendsBeyond(
+                  P, N, center - zb * axis, axis, tol, reach, 3 * h,
+                  // Wider than the bottom of any hole the options allow (a disc of diameter
+                  // D has a standard deviation of D / 4 along any direction): not another
+                  // blind hole's bottom at a similar depth.
+                  20 * static_cast<double>(at), options.max_diameter / 4,
+                  // Not the face itself: a curved face crosses the bottom's plane in a strip.
+                  [&](const Vec3& q) { return std::abs(face.Offset(q)) <= face_tol; })) {
+            hole.kind = HoleKind::kThrough;
+          } else if (wall_max >= zb - wall_slack || !wall_in_view(zb)) {
+            hole.kind = HoleKind::kBlind;
+            hole.depth = zb;
+            hole.bottom = "flat";
+          }
+        }
+      }
+      if (!decided && n_in >= 20) {
+        // depth = a + b rho over the points inside the cutter; a drill point's cone has
+        // b = -cot(half angle) (-0.6 for 118 degrees).
+        Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+        Eigen::Vector2d y = Eigen::Vector2d::Zero();
+        double rho_min = cut.radius, rho_max = 0;
+        for (const auto& q : seen) {
+          if (q.rho >= 0.8 * cut.radius) continue;
+          const Eigen::Vector2d x(1, q.rho);
+          A += x * x.transpose();
+          y += x * q.depth;
+          rho_min = std::min(rho_min, q.rho);
+          rho_max = std::max(rho_max, q.rho);
+        }
+        if (std::abs(A.determinant()) > 1e-12 && rho_max - rho_min >= 0.3 * cut.radius) {
+          const Eigen::Vector2d line = A.inverse() * y;
+          double sq = 0;
+          for (const auto& q : seen)
+            if (q.rho < 0.8 * cut.radius) sq += std::pow(q.depth - line(0) - line(1) * q.rho, 2);
+          const double rms = std::sqrt(sq / static_cast<double>(n_in));
+          const double shoulder = line(0) + line(1) * cut.radius;
+          if (rms <= tol && line(1) <= -0.2 && line(1) >= -3 && shoulder > 0 &&
+              (wall_max >= shoulder - wall_slack || !wall_in_view(shoulder))) {
+            decided = true;
+            hole.kind = HoleKind::kBlind;
+            hole.depth = shoulder;
+            hole.bottom_depth = line(0);
+            hole.bottom = "cone";
+            hole.point_angle_deg = 2 * std::atan(-1 / line(1)) / kDegToRad;
+          }
+        }
+      }
+      if (!decided) {
+        std::size_t far = 0;
+        for (const auto& q : seen) far += q.flat && q.rho > 1.1 * cut.radius;
+        if (far >= 10) hole.kind = HoleKind::kThrough;
+      }
     }
     hole.center = center;
     hole.axis = axis;

@@ -102,8 +102,11 @@ struct Hole {
   double diameter_uncorrected = 0;  // the plain rim fit
   double diameter_area = 0;         // from the face's sample count about the axis (0: not measured)
   HoleKind kind = HoleKind::kUnknown;
-  double depth = -1;         // blind: depth of the bottom below the face (mm); -1 unseen
-  double bottom_depth = -1;  // depth of a layer seen along the axis (bottom or background)
+  double depth = -1;            // blind: depth of the bottom below the face (mm); -1 unseen
+  double bottom_depth = -1;     // depth of a layer seen along the axis (bottom or background);
+                                // for a drill point's cone, of its apex
+  std::string bottom;           // blind: "flat" or "cone" (a drill point); else empty
+  double point_angle_deg = -1;  // cone: the drill's point angle (118 for a standard drill)
   FaceKind face = FaceKind::kPlane;
   Vec3 face_point = Vec3::Zero();    // plane: a point; cylinder: a point on its axis
   Vec3 face_normal = Vec3::UnitZ();  // plane: unit normal; cylinder: its axis
