@@ -71,6 +71,32 @@ TEST(RobotErrorModel, AccuracyAndRepeatabilityHaveTheirStatedSizes) {
   EXPECT_NEAR(std::sqrt(s2 / (3 * n)), 0.06, 0.003);
 }
 
+// The accuracy field's correlation between two flange positions d apart, over robots (seeds),
+// is sin(kd)/(kd) with k = 2 pi / 800 mm: 600 robots, translation errors at p and p + d u for
+// random p and directions u; each correlation within 0.1 (about 2.5 standard errors).
+TEST(RobotErrorModel, FieldCorrelationIsTheModelsOwn) {
+  Rng rng(7), noise(8);
+  for (double d : {0.0, 150.0, 300.0, 600.0}) {
+    double sab = 0, saa = 0, sbb = 0;
+    for (int k = 0; k < 600; ++k) {
+      const generators::RobotErrorModel robot({0.3, 0, 0, 0}, 1000 + static_cast<std::uint64_t>(k));
+      const Isometry3 T = RandomPose(rng);
+      Isometry3 T2 = T;
+      const Vec3 u = Vec3(rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+      T2.translation() += d * u;
+      const Vec3 a = robot.Reported(T, noise).translation() - T.translation();
+      const Vec3 b = robot.Reported(T2, noise).translation() - T2.translation();
+      sab += a.dot(b);
+      saa += a.squaredNorm();
+      sbb += b.squaredNorm();
+    }
+    EXPECT_NEAR(sab / std::sqrt(saa * sbb), generators::RobotErrorModel::FieldCorrelation(d), 0.1)
+        << "d = " << d;
+  }
+  EXPECT_DOUBLE_EQ(generators::RobotErrorModel::FieldCorrelation(0), 1);
+  EXPECT_NEAR(generators::RobotErrorModel::FieldCorrelation(400), 0, 1e-12);  // k d = pi
+}
+
 TEST(RobotErrorModel, ScenesReportTheTruePosesUnlessAsked) {
   auto build = [](std::vector<std::pair<std::string, std::string>> over) {
     over.emplace_back("views", "3");
