@@ -8,6 +8,7 @@
 #include "algorithms/core/rng.h"
 #include "algorithms/holes/geometry.h"
 #include "algorithms/holes/holes.h"
+#include "algorithms/spatial/grid.h"
 #include "benchmarks/holes_accuracy.h"
 #include "generators/scenes.h"
 #include "tests/plate_sampler.h"
@@ -138,7 +139,8 @@ TEST(Holes, PlaneExtendsBeyondOnlyForAWidePlane) {
   const Vec3 o(0, 0, -5), n = Vec3::UnitZ();
   auto test = [&](const Points3& P, const Vec3& normal, bool skip_all = false) {
     const std::vector<Vec3> N(P.size(), normal);
-    return holes::internal::PlaneExtendsBeyond(P, N, o, n, 0.2, 10, 0.6, 500, 15,
+    const spatial::Grid g(P, 2.0);
+    return holes::internal::PlaneExtendsBeyond(g, N, o, n, 0.2, 10, 0.6, 500, 15,
                                                [&](const Vec3&) { return skip_all; });
   };
   const Points3 wide = grid(-80, 80, -60, 60, -5, 0.5);

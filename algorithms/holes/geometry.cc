@@ -246,53 +246,55 @@ Wall FitWall(const Points3& all, const Vec3& p0, const Vec3& a0, double r0, doub
   return w;
 }
 
-bool PlaneExtendsBeyond(const Points3& P, const std::vector<Vec3>& N, const Vec3& point,
+bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, const Vec3& point,
                         const Vec3& normal, double tol, double away, double link, double min_points,
                         double min_extent, const std::function<bool(const Vec3&)>& skip) {
-  Points3 C;
-  for (std::size_t i = 0; i < P.size() && i < N.size(); ++i) {
+  const Points3& P = grid.points();
+  if (!(link > 0) || N.size() < P.size()) return false;
+  auto candidate = [&](std::size_t i) {
     const Vec3 d = P[i] - point;
     const double z = normal.dot(d);
-    if (std::abs(z) > tol || (d - z * normal).squaredNorm() <= away * away) continue;
-    if (std::abs(N[i].dot(normal)) < 0.9) continue;  // also a zero normal
-    if (skip && skip(P[i])) continue;
-    C.push_back(P[i]);
-  }
-  if (static_cast<double>(C.size()) <= min_points || !(link > 0)) return false;
-  const spatial::Grid grid(C, link);
-  std::vector<std::uint8_t> seen(C.size(), 0);
+    if (std::abs(z) > tol || (d - z * normal).squaredNorm() <= away * away) return false;
+    if (std::abs(N[i].dot(normal)) < 0.9) return false;  // also a zero normal
+    return !(skip && skip(P[i]));
+  };
+  Vec3 u, v;
+  Perp(normal, &u, &v);
+  std::vector<std::uint8_t> seen(P.size(), 0);
   std::vector<int> queue;
-  for (std::size_t s = 0; s < C.size(); ++s) {
-    if (seen[s]) continue;
-    seen[s] = 1;
-    queue.assign(1, static_cast<int>(s));
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const Vec3 q = C[static_cast<std::size_t>(queue[k])];
-      grid.ForEachInBox(q, link, [&](int j) {
-        if (!seen[static_cast<std::size_t>(j)] &&
-            (C[static_cast<std::size_t>(j)] - q).squaredNorm() <= link * link) {
-          seen[static_cast<std::size_t>(j)] = 1;
-          queue.push_back(j);
-        }
-        return true;
-      });
-    }
-    if (static_cast<double>(queue.size()) <= min_points) continue;
-    Vec3 u, v;
-    Perp(normal, &u, &v);
+  for (std::size_t s = 0; s < P.size(); ++s) {
+    if (seen[s] || !candidate(s)) continue;
+    // The patch's in-plane moments, for its narrower extent.
     Eigen::Vector2d m = Eigen::Vector2d::Zero();
     Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-    for (int j : queue) {
-      const Vec3 d = C[static_cast<std::size_t>(j)] - point;
+    auto add = [&](std::size_t i) {
+      seen[i] = 1;
+      queue.push_back(static_cast<int>(i));
+      const Vec3 d = P[i] - point;
       const Eigen::Vector2d x(u.dot(d), v.dot(d));
       m += x;
       S += x * x.transpose();
+    };
+    queue.clear();
+    add(s);
+    auto wide = [&]() {
+      const double k = static_cast<double>(queue.size());
+      if (k <= min_points) return false;
+      const Eigen::Vector2d mean = m / k;
+      const Eigen::Matrix2d C = S / k - mean * mean.transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+      return std::sqrt(std::max(es.eigenvalues()(0), 0.0)) >= min_extent;
+    };
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const Vec3 q = P[static_cast<std::size_t>(queue[k])];
+      grid.ForEachInBox(q, link, [&](int j) {
+        const auto jj = static_cast<std::size_t>(j);
+        if (!seen[jj] && (P[jj] - q).squaredNorm() <= link * link && candidate(jj)) add(jj);
+        return true;
+      });
+      if ((k + 1) % 1024 == 0 && wide()) return true;
     }
-    const double k = static_cast<double>(queue.size());
-    m /= k;
-    S = S / k - m * m.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
-    if (std::sqrt(std::max(es.eigenvalues()(0), 0.0)) >= min_extent) return true;
+    if (wide()) return true;
   }
   return false;
 }

@@ -10,6 +10,7 @@
 
 #include "algorithms/core/types.h"
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/spatial/grid.h"
 
 namespace castbench::holes::internal {
 
@@ -79,13 +80,13 @@ Wall FitWall(const Points3& pts, const Vec3& p0, const Vec3& a0, double r0, doub
 
 // Whether the plane through `point` with unit normal `normal` holds, farther than `away` from
 // the line through `point` along `normal`, a connected patch of more than `min_points` points
-// within `tol` of it whose normals lie within 25.8 degrees of `normal` (|n.normal| >= 0.9):
-// a surface that continues far beyond a hole's bottom. Patch points link within `link`; the
-// patch must also extend in both directions of the plane: the standard deviation of its
-// points along its narrower principal direction at least `min_extent` (a curved face crosses
-// the plane in a narrow strip). A point without a normal (zero) or for which `skip` is true
-// does not qualify.
-bool PlaneExtendsBeyond(const Points3& P, const std::vector<Vec3>& N, const Vec3& point,
+// of `grid` within `tol` of it whose normals N lie within 25.8 degrees of `normal`
+// (|n.normal| >= 0.9): a surface that continues far beyond a hole's bottom. Patch points link
+// within `link`; the patch must also extend in both directions of the plane: the standard
+// deviation of its points along its narrower principal direction at least `min_extent` (a
+// curved face crosses the plane in a narrow strip). A point without a normal (zero) or for
+// which `skip` is true does not qualify. The search stops at the first patch that qualifies.
+bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, const Vec3& point,
                         const Vec3& normal, double tol, double away, double link, double min_points,
                         double min_extent, const std::function<bool(const Vec3&)>& skip);
 

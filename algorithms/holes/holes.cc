@@ -625,7 +625,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           hole.bottom_depth = zb;
           if (past >= 10 ||
               internal::PlaneExtendsBeyond(
-                  P, N, center - zb * axis, axis, tol, reach, 3 * h,
+                  grid, N, center - zb * axis, axis, tol, reach, 3 * h,
                   // Wider than the bottom of any hole the options allow (a disc of diameter
                   // D has a standard deviation of D / 4 along any direction): not another
                   // blind hole's bottom at a similar depth.
