@@ -20,4 +20,5 @@ mkdir -p "$OUT"
 "$BIN" evaluate --suite holes_anywhere --out "$OUT" --quiet
 "$BIN" evaluate --suite registration --out "$OUT" --quiet
 "$BIN" evaluate --suite inspect --out "$OUT" --quiet
-echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md, $OUT/cylinder_arcs.md and the records ($OUT/*.jsonl)"
+"$BIN" report inspect --records "$OUT/inspect.jsonl" --out "$OUT"
+echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md, $OUT/cylinder_arcs.md, $OUT/inspect_suite.md and the records ($OUT/*.jsonl)"
