@@ -395,7 +395,19 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     Points3 core;
     for (std::size_t t = 0; t < pts.size(); ++t)
       if (boundary[rim[t]] == 1) core.push_back(pts[t]);
-    const Points3& sized = static_cast<int>(core.size()) >= options.min_rim_points ? core : pts;
+    // Only samples on the face size the cutter: at a tilt the wall's first samples below the
+    // far edge (within a pixel's footprint along the wall, h / sin(tilt) deep) carry normals
+    // blended with the face's and join the rim, inside the circle: they pulled the centre
+    // toward the near side by about a tenth of the spacing.
+    const double on_face = 3 * std::max(face.rms, 1e-3);
+    auto face_only = [&](const Points3& in) {
+      Points3 out;
+      for (const auto& p : in)
+        if (std::abs(face.Offset(p)) <= on_face) out.push_back(p);
+      return static_cast<int>(out.size()) >= options.min_rim_points ? out : in;
+    };
+    const Points3 sized =
+        face_only(static_cast<int>(core.size()) >= options.min_rim_points ? core : pts);
     internal::Cutter cut;
     if (face.type == internal::FaceType::kPlane) {
       Vec3 fu, fv;
