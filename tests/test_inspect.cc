@@ -301,6 +301,59 @@ std::vector<inspect::Scan> SpecimenScans(const generators::SceneSetup** setup_ou
   return bench::ScansOf(it->second);
 }
 
+// The hand-eye part of a hole's covariance is what its stated convention gives: hand-eyes drawn
+// as left perturbations of T_flange_camera (R = exp(w) R_hat, t = t_hat + dt) from the stated
+// covariance move the hole seen by one view (pose_prior places it by that view) with the
+// covariance inspect reports, per axis within 15 % over 4000 draws. A rotation about the
+// flange origin instead of the camera's (the old propagation) reported 1.6 to 1.7 times the
+// variance here: the hole is 400 mm from the camera, 520 mm from the flange.
+TEST(Inspect, HandEyeCovarianceFollowsTheLeftPerturbation) {
+  inspect::Scan scan;
+  scan.name = "scan_000";
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j) scan.points.emplace_back(i * 2.0, j * 2.0, 400.0);
+  scan.T_base_flange.linear() = generators::RotationExp(Vec3(0.3, -0.2, 2.5));
+  scan.T_base_flange.translation() = Vec3(600, -200, 700);
+  holes::Hole h;
+  h.center = Vec3(10, 5, 400);
+  h.axis = Vec3(0, 0, -1);
+  h.diameter = 8;
+  h.kind = holes::HoleKind::kThrough;
+  h.center_covariance = 1e-8 * Eigen::Matrix3d::Identity();
+  h.axis_sd_deg = 0.01;
+  const std::vector<std::vector<holes::Hole>> det = {{h}};
+  inspect::Calibration cal;
+  cal.T_flange_camera = generators::DefaultHandEye();
+  Eigen::Matrix<double, 6, 6> C = Eigen::Matrix<double, 6, 6>::Zero();
+  C.diagonal() << std::pow(0.02 * kDeg, 2), std::pow(0.01 * kDeg, 2), std::pow(0.03 * kDeg, 2),
+      0.05 * 0.05, 0.02 * 0.02, 0.04 * 0.04;
+  C(0, 4) = C(4, 0) = 0.5 * std::sqrt(C(0, 0) * C(4, 4));
+  cal.covariance = C;
+  inspect::Options o;
+  o.registration = "pose_prior";
+  o.cylinders.clear();
+  o.threads = 1;
+  const auto r = inspect::Inspect({scan}, cal, o, &det);
+  ASSERT_EQ(r.holes.size(), 1u) << r.summary.message;
+  const Eigen::Matrix3d reported = r.holes[0].covariance_hand_eye;
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> L(C);
+  Rng rng(9);
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  const Vec3 x0 = scan.T_base_flange * cal.T_flange_camera * h.center;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    Eigen::Matrix<double, 6, 1> z;
+    for (int a = 0; a < 6; ++a) z(a) = rng.Normal();
+    const Eigen::Matrix<double, 6, 1> d = L.matrixL() * z;
+    Isometry3 X = cal.T_flange_camera;
+    X.linear() = generators::RotationExp(d.head<3>()) * X.linear();
+    X.translation() += d.tail<3>();
+    const Vec3 e = scan.T_base_flange * X * h.center - x0;
+    S += e * e.transpose() / n;
+  }
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(S(a, a) / reported(a, a), 1, 0.15) << "axis " << a;
+}
+
 // The suite's consistency check: runs whose errors are drawn from the reported covariance have
 // a mean NEES near 1 with 1 inside the interval; the same errors against a covariance four
 // times too small have 4 and a pooled p below 1e-6; one run has no interval; runs without

@@ -438,9 +438,14 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
     for (std::size_t i = 0; i < n; ++i) {
       // Flange error about the flange origin -> about c.
       N[i] = Shift(scans[i].T_base_flange.translation(), f.center);
+      // The hand-eye's left perturbation turns the camera about its own origin (R = exp(w)
+      // R_hat, t unchanged): in the base frame about the camera's position, rotated by the
+      // flange's orientation.
+      const Matrix6 Nh =
+          Shift(scans[i].T_base_flange * calibration.T_flange_camera.translation(), f.center);
       Matrix6 Rb = Matrix6::Zero();
       Rb.block<3, 3>(0, 0) = Rb.block<3, 3>(3, 3) = scans[i].T_base_flange.linear();
-      B += A[i] * N[i] * Rb;
+      B += A[i] * Nh * Rb;
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (A[i].isZero()) continue;

@@ -26,7 +26,7 @@
 //    (base-frame rotation vector), correlated between views by robot_correlation (0: the
 //    repeatability, independent; 1: the absolute accuracy of nearby poses, common);
 //  - hand-eye: calibration.covariance (ml's, a left perturbation of T_flange_camera in the
-//    flange frame), common to every view.
+//    flange frame: the camera turned about its own origin and moved), common to every view.
 //  Both pose errors reach a hole through the placement the registration method gives the
 //  splice (PlacementRule): the priors' weighted mean for a joint method (every view moves
 //  the splice a little), the reference view's error for a pairwise method anchored there, the
