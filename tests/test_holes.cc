@@ -160,8 +160,9 @@ TEST(Holes, PlaneExtendsBeyondOnlyForAWidePlane) {
 // Through or blind on the tilted plate (the plate lies on the table, so a through hole's
 // bottom is the table: told apart from a flat bottom by the table seen around the plate at
 // that depth; drill points are cones), at 20 and 30 degrees, two seeds each: no hole gets the
-// wrong kind, at least three in four get one, every cone bottom's point angle is within 3
-// degrees of 118, and every blind depth within 0.3 mm.
+// wrong kind (with the camera as the viewpoint or without one), at least three in four get one
+// with it, every cone bottom's point angle is within 3 degrees of 118, and every blind depth
+// within 0.3 mm.
 TEST(Holes, ThroughOrBlindOnTheTiltedPlate) {
   int known = 0, total = 0;
   for (const char* angle : {"20", "30"})
@@ -179,25 +180,32 @@ TEST(Holes, ThroughOrBlindOnTheTiltedPlate) {
       Points3 P;
       for (const auto& p : sc.xyz)
         if (p.allFinite()) P.push_back(T * p.cast<double>());
-      holes::Options o;
-      o.viewpoint = T.translation();
-      const auto r = holes::DetectHoles(P, o);
-      ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-      for (const auto& h : r.holes) {
-        const generators::Hole* t = nullptr;
-        for (const auto& th : scans.setup.part.holes())
-          if ((th.center - h.center).norm() < 0.5 * th.diameter) t = &th;
-        ASSERT_NE(t, nullptr);
-        ++total;
-        if (h.kind == holes::HoleKind::kUnknown) continue;
-        ++known;
-        EXPECT_EQ(h.kind == holes::HoleKind::kThrough, t->through)
-            << "angle " << angle << " seed " << seed << " D " << t->diameter;
-        if (h.kind != holes::HoleKind::kBlind || t->through) continue;
-        EXPECT_NEAR(h.depth, t->depth, 0.3);
-        EXPECT_EQ(h.bottom, t->point_angle > 0 ? "cone" : "flat");
-        if (h.bottom == "cone") {
-          EXPECT_NEAR(h.point_angle_deg, t->point_angle, 3);
+      // With the camera as the viewpoint, and without one (the hole taken as seen along its
+      // axis): never a wrong kind.
+      for (bool with_viewpoint : {true, false}) {
+        holes::Options o;
+        if (with_viewpoint) o.viewpoint = T.translation();
+        const auto r = holes::DetectHoles(P, o);
+        ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+        for (const auto& h : r.holes) {
+          const generators::Hole* t = nullptr;
+          for (const auto& th : scans.setup.part.holes())
+            if ((th.center - h.center).norm() < 0.5 * th.diameter) t = &th;
+          ASSERT_NE(t, nullptr);
+          if (h.kind == holes::HoleKind::kUnknown) {
+            total += with_viewpoint;
+            continue;
+          }
+          if (with_viewpoint) ++known, ++total;
+          EXPECT_EQ(h.kind == holes::HoleKind::kThrough, t->through)
+              << "angle " << angle << " seed " << seed << " D " << t->diameter
+              << (with_viewpoint ? "" : " without a viewpoint");
+          if (h.kind != holes::HoleKind::kBlind || t->through) continue;
+          EXPECT_NEAR(h.depth, t->depth, 0.3);
+          EXPECT_EQ(h.bottom, t->point_angle > 0 ? "cone" : "flat");
+          if (h.bottom == "cone") {
+            EXPECT_NEAR(h.point_angle_deg, t->point_angle, 3);
+          }
         }
       }
     }

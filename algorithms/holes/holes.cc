@@ -525,9 +525,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     if (s < 0) axis = -axis;
     // Seen through the opening: the line of sight from the viewpoint crosses the face's plane
     // within the cutter. What lies behind the material around the hole (another hole's
-    // bottom, the table beyond the part) is not. Without a viewpoint every point counts.
+    // bottom, the table beyond the part) is not. Without a viewpoint the hole is taken as seen
+    // along its axis: only what lies within the cutter counts.
     auto through_opening = [&](const Vec3& q) {
-      if (!options.viewpoint) return true;
+      if (!options.viewpoint) {
+        const Vec3 d = q - center;
+        return (d - axis.dot(d) * axis).norm() <= cut.radius + margin;
+      }
       const Vec3 o = *options.viewpoint;
       const double den = axis.dot(q - o);
       if (std::abs(den) < 1e-12) return false;
