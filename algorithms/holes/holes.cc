@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -161,6 +162,101 @@ double BiasFraction(const Options& options, double h_alpha) {
   if (options.boundary == "pcl_angle") return kBiasPclAngle;
   if (options.boundary == "sweep_rolling_band") return kBandA + kBandB * h_alpha;
   return kBiasA + kBiasB * h_alpha;
+}
+
+// A point behind a hole's face seen through its opening: depth into the material, distance
+// from the axis, and whether its normal lies along the axis.
+struct SeenInside {
+  double depth, rho;
+  bool flat;
+};
+
+// The geometric tests ClassifyKind needs from the cloud around the hole.
+struct BottomTests {
+  double radius = 0;                               // the cutter's
+  double tol = 0;                                  // depth tolerance of a layer
+  double wall_max = 0;                             // deepest wall sample seen
+  double wall_slack = 0;                           // how far short of a bottom the wall may stop
+  std::function<bool(double depth)> wall_in_view;  // the far wall down to `depth` can show
+  // The flat layer at `depth`, of `points` samples, continues beyond the part.
+  std::function<bool(double depth, double points)> extends_beyond;
+};
+
+// Through or blind, from what is seen through the opening:
+//  - a flat layer across the axis inside the cutter at one depth is a bottom, or a background
+//    if the same layer also reaches beyond the cutter (seen past the exit at a tilt) or
+//    continues beyond the part (a through hole on the table: the table is seen around the part
+//    at the bottom's depth, over an area far larger than the hole's);
+//  - a cone inside the cutter, deeper toward the axis, is a drill point's bottom;
+//  - a bottom counts when the wall is seen down to it, or cannot be seen;
+//  - with no bottom, a layer beyond the cutter alone is a background.
+// Sets hole->kind, depth, bottom_depth, bottom and point_angle_deg.
+void ClassifyKind(const std::vector<SeenInside>& seen, const BottomTests& t, Hole* hole) {
+  hole->kind = HoleKind::kUnknown;
+  const double R = t.radius;
+  std::vector<double> flat_in;
+  std::size_t n_in = 0;
+  for (const auto& q : seen) {
+    if (q.rho >= 0.8 * R) continue;
+    ++n_in;
+    if (q.flat) flat_in.push_back(q.depth);
+  }
+  if (flat_in.size() >= 20) {
+    const double zb = internal::Median(flat_in);
+    std::size_t at = 0, past = 0;
+    for (double z : flat_in) at += std::abs(z - zb) <= t.tol;
+    for (const auto& q : seen)
+      if (q.flat && std::abs(q.depth - zb) <= t.tol && q.rho > 1.1 * R) ++past;
+    // The layer must hold most of what is seen inside, not only the few samples near a
+    // cone's apex whose normals pass the test.
+    if (static_cast<double>(at) >= 0.6 * static_cast<double>(flat_in.size()) &&
+        static_cast<double>(at) >= 0.5 * static_cast<double>(n_in)) {
+      hole->bottom_depth = zb;
+      if (past >= 10 || t.extends_beyond(zb, static_cast<double>(at))) {
+        hole->kind = HoleKind::kThrough;
+      } else if (t.wall_max >= zb - t.wall_slack || !t.wall_in_view(zb)) {
+        hole->kind = HoleKind::kBlind;
+        hole->depth = zb;
+        hole->bottom = "flat";
+      }
+      return;
+    }
+  }
+  if (n_in >= 20) {
+    // depth = a + b rho over the points inside the cutter; a drill point's cone has
+    // b = -cot(half angle) (-0.6 for 118 degrees).
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d y = Eigen::Vector2d::Zero();
+    double rho_min = R, rho_max = 0;
+    for (const auto& q : seen) {
+      if (q.rho >= 0.8 * R) continue;
+      const Eigen::Vector2d x(1, q.rho);
+      A += x * x.transpose();
+      y += x * q.depth;
+      rho_min = std::min(rho_min, q.rho);
+      rho_max = std::max(rho_max, q.rho);
+    }
+    if (std::abs(A.determinant()) > 1e-12 && rho_max - rho_min >= 0.3 * R) {
+      const Eigen::Vector2d line = A.inverse() * y;
+      double sq = 0;
+      for (const auto& q : seen)
+        if (q.rho < 0.8 * R) sq += std::pow(q.depth - line(0) - line(1) * q.rho, 2);
+      const double rms = std::sqrt(sq / static_cast<double>(n_in));
+      const double shoulder = line(0) + line(1) * R;
+      if (rms <= t.tol && line(1) <= -0.2 && line(1) >= -3 && shoulder > 0 &&
+          (t.wall_max >= shoulder - t.wall_slack || !t.wall_in_view(shoulder))) {
+        hole->kind = HoleKind::kBlind;
+        hole->depth = shoulder;
+        hole->bottom_depth = line(0);
+        hole->bottom = "cone";
+        hole->point_angle_deg = 2 * std::atan(-1 / line(1)) / kDegToRad;
+        return;
+      }
+    }
+  }
+  std::size_t far = 0;
+  for (const auto& q : seen) far += q.flat && q.rho > 1.1 * R;
+  if (far >= 10) hole->kind = HoleKind::kThrough;
 }
 
 }  // namespace
@@ -543,11 +639,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // Depth into the material, positive.
     Points3 wall;
     std::vector<double> wall_depth;
-    struct Inside {
-      double depth, rho;
-      bool flat;  // normal along the axis
-    };
-    std::vector<Inside> seen;  // not wall, seen through the opening
+    std::vector<SeenInside> seen;  // not wall, seen through the opening
     for (const auto& b : behind) {
       const double depth = -s * b.t;
       if (depth <= 0) continue;
@@ -595,104 +687,32 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         }
       }
     }
-    // Through or blind, from what is seen through the opening:
-    //  - a flat layer across the axis inside the cutter at one depth is a bottom, or a
-    //    background if the same layer also reaches beyond the cutter (seen past the exit at a
-    //    tilt) or continues beyond the part (a through hole on the table: the table is seen
-    //    around the part at the bottom's depth, over an area far larger than the hole's);
-    //  - a cone inside the cutter, deeper toward the axis, is a drill point's bottom;
-    //  - a bottom counts when the wall is seen down to it;
-    //  - with no bottom, a layer beyond the cutter alone is a background.
-    hole.kind = HoleKind::kUnknown;
     {
-      const double tol = std::max({4 * sigma, 2 * h, 0.1});
-      double wall_max = 0;
-      for (double z : wall_depth) wall_max = std::max(wall_max, z);
-      const double wall_slack = std::max(1.0, 0.25 * cut.radius);
-      // Whether the far wall down to `depth` shows in the view: seen at an angle phi off the
-      // axis, it projects onto the face as a band depth * tan(phi) wide, which needs a few
-      // sample rows (4 h) to be recognised as wall. Seen head-on, a bottom is not confirmed
-      // by a wall that cannot be seen.
-      auto wall_in_view = [&](double depth) {
+      BottomTests t;
+      t.radius = cut.radius;
+      t.tol = std::max({4 * sigma, 2 * h, 0.1});
+      for (double z : wall_depth) t.wall_max = std::max(t.wall_max, z);
+      t.wall_slack = std::max(1.0, 0.25 * cut.radius);
+      // Seen at an angle phi off the axis, the far wall down to `depth` projects onto the face
+      // as a band depth * tan(phi) wide, which needs a few sample rows (4 h) to be recognised
+      // as wall. Seen head-on, a bottom is not confirmed by a wall that cannot be seen.
+      t.wall_in_view = [&](double depth) {
         if (!options.viewpoint) return true;
         const Vec3 view = (center - *options.viewpoint).normalized();
         const double cv = std::clamp(std::abs(view.dot(axis)), 1e-9, 1.0);
         return depth * std::sqrt(1 - cv * cv) / cv >= 4 * h;
       };
-      std::vector<double> flat_in;
-      std::size_t n_in = 0;
-      for (const auto& q : seen) {
-        if (q.rho >= 0.8 * cut.radius) continue;
-        ++n_in;
-        if (q.flat) flat_in.push_back(q.depth);
-      }
-      bool decided = false;
-      if (flat_in.size() >= 20) {
-        const double zb = internal::Median(flat_in);
-        std::size_t at = 0, past = 0;
-        for (double z : flat_in) at += std::abs(z - zb) <= tol;
-        for (const auto& q : seen)
-          if (q.flat && std::abs(q.depth - zb) <= tol && q.rho > 1.1 * cut.radius) ++past;
-        // The layer must hold most of what is seen inside, not only the few samples near a
-        // cone's apex whose normals pass the test.
-        if (static_cast<double>(at) >= 0.6 * static_cast<double>(flat_in.size()) &&
-            static_cast<double>(at) >= 0.5 * static_cast<double>(n_in)) {
-          decided = true;
-          hole.bottom_depth = zb;
-          if (past >= 10 ||
-              internal::PlaneExtendsBeyond(
-                  grid, N, center - zb * axis, axis, tol, reach, 3 * h,
-                  // Wider than the bottom of any hole the options allow (a disc of diameter
-                  // D has a standard deviation of D / 4 along any direction): not another
-                  // blind hole's bottom at a similar depth.
-                  20 * static_cast<double>(at), options.max_diameter / 4,
-                  // Not the face itself: a curved face crosses the bottom's plane in a strip.
-                  [&](const Vec3& q) { return std::abs(face.Offset(q)) <= face_tol; })) {
-            hole.kind = HoleKind::kThrough;
-          } else if (wall_max >= zb - wall_slack || !wall_in_view(zb)) {
-            hole.kind = HoleKind::kBlind;
-            hole.depth = zb;
-            hole.bottom = "flat";
-          }
-        }
-      }
-      if (!decided && n_in >= 20) {
-        // depth = a + b rho over the points inside the cutter; a drill point's cone has
-        // b = -cot(half angle) (-0.6 for 118 degrees).
-        Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
-        Eigen::Vector2d y = Eigen::Vector2d::Zero();
-        double rho_min = cut.radius, rho_max = 0;
-        for (const auto& q : seen) {
-          if (q.rho >= 0.8 * cut.radius) continue;
-          const Eigen::Vector2d x(1, q.rho);
-          A += x * x.transpose();
-          y += x * q.depth;
-          rho_min = std::min(rho_min, q.rho);
-          rho_max = std::max(rho_max, q.rho);
-        }
-        if (std::abs(A.determinant()) > 1e-12 && rho_max - rho_min >= 0.3 * cut.radius) {
-          const Eigen::Vector2d line = A.inverse() * y;
-          double sq = 0;
-          for (const auto& q : seen)
-            if (q.rho < 0.8 * cut.radius) sq += std::pow(q.depth - line(0) - line(1) * q.rho, 2);
-          const double rms = std::sqrt(sq / static_cast<double>(n_in));
-          const double shoulder = line(0) + line(1) * cut.radius;
-          if (rms <= tol && line(1) <= -0.2 && line(1) >= -3 && shoulder > 0 &&
-              (wall_max >= shoulder - wall_slack || !wall_in_view(shoulder))) {
-            decided = true;
-            hole.kind = HoleKind::kBlind;
-            hole.depth = shoulder;
-            hole.bottom_depth = line(0);
-            hole.bottom = "cone";
-            hole.point_angle_deg = 2 * std::atan(-1 / line(1)) / kDegToRad;
-          }
-        }
-      }
-      if (!decided) {
-        std::size_t far = 0;
-        for (const auto& q : seen) far += q.flat && q.rho > 1.1 * cut.radius;
-        if (far >= 10) hole.kind = HoleKind::kThrough;
-      }
+      t.extends_beyond = [&](double depth, double points) {
+        return internal::PlaneExtendsBeyond(
+            grid, N, center - depth * axis, axis, t.tol, reach, 3 * h,
+            // Wider than the bottom of any hole the options allow (a disc of diameter D has a
+            // standard deviation of D / 4 along any direction): not another blind hole's
+            // bottom at a similar depth.
+            20 * points, options.max_diameter / 4,
+            // Not the face itself: a curved face crosses the bottom's plane in a strip.
+            [&](const Vec3& q) { return std::abs(face.Offset(q)) <= face_tol; });
+      };
+      ClassifyKind(seen, t, &hole);
     }
     hole.center = center;
     hole.axis = axis;
