@@ -14,7 +14,7 @@ export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 # own (handmade_aligned_malloc), while Debian's Ceres and PCL, built without ASan, release the
 # same Eigen storage with plain free(); ASan reported that mismatch as "attempting free on
 # address which was not malloc()-ed" in Ceres' covariance. glibc's and ASan's malloc both
-# return 16-byte aligned blocks on x86_64, and Eigen asserts it.
+# return 16-byte aligned blocks on x86_64 (Eigen's aligned_malloc asserts it where assertions are on).
 cmake --preset sanitize >/dev/null
 nice -n 19 cmake --build --preset sanitize --parallel "${CASTBENCH_JOBS:-1}"
 # The options of the preset, also for tests that start castbench themselves (cli_test.sh).
