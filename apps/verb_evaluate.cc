@@ -35,7 +35,7 @@ struct EvalArgs {
   std::vector<double> pixel_sigmas, robot_sigmas;
   double accuracy_mm = 0;
   std::vector<std::uint64_t> seeds;
-  bool no_splice = false;
+  bool no_splice = false, no_viewpoint = false;
   std::vector<std::string> methods, datasets, tsplib, robots, calibrations, scenes;
   std::string shard;  // "K/N"
   bool quiet = false;
@@ -131,6 +131,7 @@ void RunEvaluate(const EvalArgs& a) {
     for (const auto& m : a.methods) boundary::Detectors().Get(m);
     o.methods = a.methods;
     o.peer = a.peer;
+    o.viewpoint = !a.no_viewpoint;
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunHolesAnywhere(o, progress);
@@ -324,6 +325,8 @@ void AddEvaluateVerb(CLI::App& app) {
                   "View angles, degrees (segmentation; inspect: the views' tilt)")
       ->delimiter(',');
   cmd->add_flag("--no-splice", a->no_splice, "segmentation: the views only, not the splice");
+  cmd->add_flag("--no-viewpoint", a->no_viewpoint,
+                "holes_anywhere: do not give the pipelines the camera's position");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a, cmd] {
     a->instances_set = cmd->count("--instances") > 0;

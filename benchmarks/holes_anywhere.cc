@@ -155,13 +155,14 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
       holes::Options opt;
       opt.boundary = method;
       // One view: its camera is the viewpoint, as a scan's own frame gives it.
-      if (scans.setup.views.size() == 1)
+      if (o.viewpoint && scans.setup.views.size() == 1)
         opt.viewpoint = scans.setup.views[0].T_base_camera.translation();
       const Stopwatch w;
       const holes::Result res = holes::Pipelines().Get(pipeline).Detect(sp.points, opt);
       const double secs = w.Seconds();
       Record r =
           Evaluate(pipeline == "castbench" ? method : pipeline, c, seed, scans, sp, res, secs);
+      r.labels["viewpoint"] = opt.viewpoint ? "camera" : "none";
       if (progress)
         *progress << "holes_anywhere " << r.dataset << " " << r.method << ": "
                   << r.metrics["matched"] << "/" << r.metrics["expected"] << " found, "

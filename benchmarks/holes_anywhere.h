@@ -32,6 +32,7 @@ struct HolesAnywhereOptions {
   std::vector<double> noises = {0.03};
   std::vector<std::string> methods;  // boundary methods; empty: sweep_rolling_band
   bool peer = false;                 // also the pcl_peer pipeline
+  bool viewpoint = true;             // give the pipelines the camera's position
   bool curved = true, tilted = true;
   int instances = 1;
   std::uint64_t seed = 1;
