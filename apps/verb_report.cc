@@ -39,6 +39,17 @@ std::string OutputPath(const ReportArgs& a, const std::string& file) {
   return a.out + "/" + file;
 }
 
+// Writes `text` to DIR/file (a.out) and returns the path; a file that cannot be written, or
+// a write that fails, is an error naming it.
+std::string WriteReportFile(const ReportArgs& a, const std::string& file, const std::string& text) {
+  const std::string path = OutputPath(a, file);
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  return path;
+}
+
 void RunReport(const ReportArgs& a) {
   if (a.kind == "paper") {
     if (a.budget_runs < 1) throw UsageError("--budget-runs must be at least 1");
@@ -50,58 +61,47 @@ void RunReport(const ReportArgs& a) {
     return;
   }
   if (a.kind == "tour") {
-    const std::vector<bench::Record> recs = LoadRecords(a);
-    const std::string path = OutputPath(a, "tour_comparison.md");
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << "# Tour methods compared\n\nOpen path from the start O (the paper's problem) on "
-           "generated layouts; closed tours on TSPLIB. Gap is to the proven optimum where an "
-           "exact method finished (or the published optimum), else to the Held-Karp lower "
-           "bound.\n\n"
-        << reports::TourComparisonSection(recs);
+    const std::string path = WriteReportFile(
+        a, "tour_comparison.md",
+        "# Tour methods compared\n\nOpen path from the start O (the paper's problem) on "
+        "generated layouts; closed tours on TSPLIB. Gap is to the proven optimum where an "
+        "exact method finished (or the published optimum), else to the Held-Karp lower "
+        "bound.\n\n" +
+            reports::TourComparisonSection(LoadRecords(a)));
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
   if (a.kind == "cylinder") {
-    const std::vector<bench::Record> recs = LoadRecords(a);
-    const std::string path = OutputPath(a, "cylinder_arcs.md");
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << "# Cylinder methods compared\n\n" << reports::CylinderArcsSection(recs);
+    const std::string path = WriteReportFile(
+        a, "cylinder_arcs.md",
+        "# Cylinder methods compared\n\n" + reports::CylinderArcsSection(LoadRecords(a)));
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
   if (a.kind == "normals") {
-    const std::vector<bench::Record> recs = LoadRecords(a);
-    const std::string path = OutputPath(a, "normals.md");
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << "# Normal estimators compared\n\n" << reports::NormalsSection(recs);
+    const std::string path = WriteReportFile(
+        a, "normals.md",
+        "# Normal estimators compared\n\n" + reports::NormalsSection(LoadRecords(a)));
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }
   if (a.kind == "calibration") {
     const std::vector<bench::Record> recs = LoadRecords(a);
-    const std::string path = OutputPath(a, "calibration.md");
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << "# Hand-eye methods compared\n\n![translation error against pixel noise]"
-           "(calibration_error_vs_noise.svg)\n\n"
-        << reports::CalibrationSection(recs);
-    const std::string svg = OutputPath(a, "calibration_error_vs_noise.svg");
-    std::ofstream fig(svg);
-    if (!fig) throw std::runtime_error(svg + ": cannot write");
-    fig << reports::CalibrationErrorPlotSvg(recs);
+    const std::string path =
+        WriteReportFile(a, "calibration.md",
+                        "# Hand-eye methods compared\n\n![translation error against pixel noise]"
+                        "(calibration_error_vs_noise.svg)\n\n" +
+                            reports::CalibrationSection(recs));
+    const std::string svg = WriteReportFile(a, "calibration_error_vs_noise.svg",
+                                            reports::CalibrationErrorPlotSvg(recs));
     std::cerr << "castbench: wrote " << path << " and " << svg << "\n";
     return;
   }
   if (a.kind == "inspect") {
-    const std::vector<bench::Record> recs = LoadRecords(a);
-    const std::string path = OutputPath(a, "inspect_suite.md");
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out << "# The inspection end to end (`evaluate --suite inspect`)\n\n"
-        << reports::InspectSuiteSection(recs);
+    const std::string path =
+        WriteReportFile(a, "inspect_suite.md",
+                        "# The inspection end to end (`evaluate --suite inspect`)\n\n" +
+                            reports::InspectSuiteSection(LoadRecords(a)));
     std::cerr << "castbench: wrote " << path << "\n";
     return;
   }

@@ -25,9 +25,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-// Pixels across at `spacing` for the default camera's field of view (n pixels at 0.15 mm).
+// The defaults a case's name leaves out, and the spacing the scenes' default camera has.
+const InspectCase kDefaultCase;
+
+// Pixels across at `spacing` for the default camera's field of view (n pixels at the default
+// spacing).
 int Pixels(int n, double spacing) {
-  return std::max(16, static_cast<int>(std::lround(n * 0.15 / spacing)));
+  return std::max(16, static_cast<int>(std::lround(n * kDefaultCase.spacing / spacing)));
 }
 
 std::string Num(double v) {
@@ -103,8 +107,8 @@ Vec3 EstimateTcp(const InspectCase& c, const Vec3& pivot, std::uint64_t robot_se
 std::string InspectCase::Name() const {
   static const char* const kSampling[] = {"", "_jittered", "_line"};
   return scene + "_v" + std::to_string(views) + "_a" + Num(view_angle) +
-         (noise != 0.02 ? "_n" + Num(noise) : std::string()) +
-         (spacing != 0.15 ? "_h" + Num(spacing) : std::string()) +
+         (noise != kDefaultCase.noise ? "_n" + Num(noise) : std::string()) +
+         (spacing != kDefaultCase.spacing ? "_h" + Num(spacing) : std::string()) +
          kSampling[std::clamp(sampling, 0, 2)] + "_" + robot + "_" + calibration +
          (pipeline != "castbench" ? "_" + pipeline : std::string());
 }
