@@ -47,10 +47,6 @@ const char* kSuites =
 
 void RunEvaluate(const EvalArgs& a) {
   const bench::Shard shard = a.shard.empty() ? bench::Shard{} : bench::ParseShard(a.shard);
-  if (!a.shard.empty() && a.suite != "tour_comparison" && a.suite != "tsplib" &&
-      a.suite != "cylinder_arcs" && a.suite != "holes" && a.suite != "inspect")
-    throw UsageError("--shard is not supported by suite '" + a.suite +
-                     "' yet (tour_comparison, tsplib, cylinder_arcs, holes, inspect)");
   std::filesystem::create_directories(a.out);
   std::ostream* progress = a.quiet ? nullptr : &std::cerr;
   std::vector<bench::Record> recs;
@@ -134,6 +130,7 @@ void RunEvaluate(const EvalArgs& a) {
     o.viewpoint = !a.no_viewpoint;
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
+    o.shard = shard;
     recs = bench::RunHolesAnywhere(o, progress);
   } else if (a.suite == "normals") {
     bench::NormalsSuiteOptions o;
@@ -153,6 +150,7 @@ void RunEvaluate(const EvalArgs& a) {
     o.methods = a.methods;
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
+    o.shard = shard;
     recs = bench::RunNormalsSuite(o, progress);
   } else if (a.suite == "registration") {
     bench::RegistrationSuiteOptions o;
@@ -171,6 +169,7 @@ void RunEvaluate(const EvalArgs& a) {
     for (const auto& m : a.methods) registration::Registrars().Get(m);
     o.methods = a.methods;
     o.seed = a.seed;
+    o.shard = shard;
     recs = bench::RunRegistrationSuite(o, progress);
   } else if (a.suite == "calibration") {
     bench::CalibrationSuiteOptions o;
@@ -190,6 +189,7 @@ void RunEvaluate(const EvalArgs& a) {
     o.accuracy_mm = a.accuracy_mm;
     o.sessions = a.instances_set ? a.instances : 2;
     o.seed = a.seed;
+    o.shard = shard;
     recs = bench::RunCalibrationSuite(o, progress);
   } else if (a.suite == "segmentation") {
     bench::SegmentationSuiteOptions o;
@@ -209,6 +209,7 @@ void RunEvaluate(const EvalArgs& a) {
     for (const auto& m : a.methods) segment::Segmenters().Get(m);
     o.methods = a.methods;
     o.splice = !a.no_splice;
+    o.shard = shard;
     recs = bench::RunSegmentationSuite(o, progress);
   } else if (a.suite == "inspect") {
     bench::InspectSuiteOptions o;
@@ -249,7 +250,8 @@ void RunEvaluate(const EvalArgs& a) {
     recs = bench::RunInspectSuite(o, progress, shard);
   } else if (a.suite == "fit4cad") {
     for (const auto& m : a.methods) segment::Segmenters().Get(m);
-    recs = bench::RunFit4CadSuite(SharedDataDir() + "/fit4cad/training", a.methods, progress);
+    recs =
+        bench::RunFit4CadSuite(SharedDataDir() + "/fit4cad/training", a.methods, progress, shard);
   } else {
     throw UsageError("unknown suite '" + a.suite + "' (known: " + kSuites + ")");
   }

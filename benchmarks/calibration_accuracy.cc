@@ -32,6 +32,7 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
   if (methods.empty()) methods = handeye::Solvers().Names();
   for (const auto& m : methods) handeye::Solvers().Get(m);  // unknown names fail first
   std::vector<Record> recs;
+  long long cases = 0;
   for (int views : o.views) {
     for (double px : o.pixel_sigmas) {
       for (double robot : o.robot_sigmas) {
@@ -39,6 +40,8 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
         name << "calibration/v" << views << "_px" << px << "_r" << robot;
         const std::string dataset = name.str();
         for (int inst = 0; inst < o.sessions; ++inst) {
+          const long long case_index = cases++;
+          if (!o.shard.Take(case_index)) continue;
           generators::CalibrationSessionSpec spec;
           spec.views = views;
           spec.pixel_sigma = px;
@@ -57,6 +60,7 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
             rec.dataset = dataset;
             rec.seed = o.seed;
             rec.instance = inst;
+            rec.case_index = case_index;
             rec.metrics["views"] = views;
             rec.metrics["pixel_sigma"] = px;
             rec.metrics["robot_sigma_mm"] = robot;
@@ -163,6 +167,7 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
       }
     }
   }
+  SetCases(&recs, cases);
   return recs;
 }
 

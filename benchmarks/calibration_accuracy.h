@@ -40,6 +40,7 @@ struct CalibrationSuiteOptions {
   double accuracy_mm = 0;                             // absolute-accuracy error, mm (RMS)
   int sessions = 2;                                   // per cell (the issue: >= 100)
   std::uint64_t seed = 1;
+  Shard shard;  // cases: the sessions (views, pixel sigma, robot sigma, session)
 };
 
 // Degrees of flange rotation noise per mm of translation noise (0.005 deg at 0.06 mm).

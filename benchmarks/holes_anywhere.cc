@@ -138,7 +138,9 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
   std::vector<std::string> methods = o.methods;
   if (methods.empty()) methods = {"sweep_rolling_band"};
   std::vector<Record> out;
-  for (const Case& c : cases) {
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (!o.shard.Take(static_cast<long long>(k))) continue;
+    const Case& c = cases[k];
     const generators::SceneInfo* info = generators::FindScene(c.scene);
     const auto params =
         generators::ResolveParams(*info, {{"spacing", Fmt(c.spacing)},
@@ -163,6 +165,7 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
       Record r =
           Evaluate(pipeline == "castbench" ? method : pipeline, c, seed, scans, sp, res, secs);
       r.labels["viewpoint"] = opt.viewpoint ? "camera" : "none";
+      r.case_index = static_cast<long long>(k);
       if (progress)
         *progress << "holes_anywhere " << r.dataset << " " << r.method << ": "
                   << r.metrics["matched"] << "/" << r.metrics["expected"] << " found, "
@@ -174,6 +177,7 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
     for (const auto& m : methods) run("castbench", m);
     if (o.peer) run("pcl_peer", "");
   }
+  SetCases(&out, static_cast<long long>(cases.size()));
   return out;
 }
 

@@ -36,6 +36,7 @@ struct HolesAnywhereOptions {
   bool curved = true, tilted = true;
   int instances = 1;
   std::uint64_t seed = 1;
+  Shard shard;  // cases: the scans (instance, spacing, noise, sampling, scene and tilt)
 };
 
 std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& options, std::ostream* progress);

@@ -233,8 +233,11 @@ std::vector<Record> RunNormalsSuite(const NormalsSuiteOptions& options, std::ost
   std::vector<std::string> methods = options.methods;
   if (methods.empty()) methods = normals::Estimators().Names();
   std::vector<Record> out;
+  long long cases = 0;
   for (NormalsCase c : NormalsSuiteCases(options)) {
     for (int inst = 0; inst < options.instances; ++inst) {
+      const long long case_index = cases++;
+      if (!options.shard.Take(case_index)) continue;
       c.seed = DeriveSeed(options.seed, c.Name(), static_cast<std::uint64_t>(inst));
       const NormalsScan scan = GenerateNormalsScan(c);
       for (const auto& m : methods) {
@@ -249,6 +252,7 @@ std::vector<Record> RunNormalsSuite(const NormalsSuiteOptions& options, std::ost
         rec.dataset = c.Name();
         rec.seed = c.seed;
         rec.instance = inst;
+        rec.case_index = case_index;
         rec.termination = std::string(ToString(r.summary.termination));
         rec.seconds = seconds;
         rec.labels["scene"] = c.scene;
@@ -279,6 +283,7 @@ std::vector<Record> RunNormalsSuite(const NormalsSuiteOptions& options, std::ost
       }
     }
   }
+  SetCases(&out, cases);
   return out;
 }
 

@@ -84,6 +84,7 @@ struct NormalsSuiteOptions {
   std::vector<std::string> methods;  // empty: every registered one
   int instances = 1;
   std::uint64_t seed = 1;
+  Shard shard;  // cases: the scans (NormalsSuiteCases, then instance)
 };
 
 std::vector<NormalsCase> NormalsSuiteCases(const NormalsSuiteOptions& options);

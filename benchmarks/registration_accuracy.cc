@@ -119,6 +119,7 @@ std::vector<Record> RunRegistrationSuite(const RegistrationSuiteOptions& options
   std::string have;  // the scene whose scans are in `scans`
   RegistrationScans scans;
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    if (!options.shard.Take(static_cast<long long>(ci))) continue;
     const RegistrationCase& c = cases[ci];
     const std::string key = c.scene + "/" + std::to_string(c.scene_seed) + "/" + Fmt(c.spacing);
     if (key != have) {
@@ -215,11 +216,10 @@ std::vector<Record> RunRegistrationSuite(const RegistrationSuiteOptions& options
       rec.metrics["rel_deg_max"] = ax;
       out.push_back(rec);
       if (progress) {
-        *progress << "registration " << m << " " << c.Name() << ": " << rec.termination
-                  << " rel " << rec.Metric("rel_mm_mean") << " mm / "
-                  << rec.Metric("rel_deg_mean") << " deg, abs " << ts << " mm / " << rs
-                  << " deg, rms " << r.summary.rms << " (truth " << rms_truth << "), "
-                  << seconds << " s\n";
+        *progress << "registration " << m << " " << c.Name() << ": " << rec.termination << " rel "
+                  << rec.Metric("rel_mm_mean") << " mm / " << rec.Metric("rel_deg_mean")
+                  << " deg, abs " << ts << " mm / " << rs << " deg, rms " << r.summary.rms
+                  << " (truth " << rms_truth << "), " << seconds << " s\n";
       }
     }
   }

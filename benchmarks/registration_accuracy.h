@@ -68,9 +68,10 @@ struct RegistrationSuiteOptions {
   std::vector<std::uint64_t> seeds = {1, 2};
   std::vector<int> levels = {0, 1, 2};
   std::vector<double> spacings = {0.6};  // 0.3, 0.15 (the full camera): --spacings
-  std::vector<std::string> methods;  // empty: every registered one
-  std::uint64_t seed = 1;            // the prior errors' seed (with the case name)
+  std::vector<std::string> methods;      // empty: every registered one
+  std::uint64_t seed = 1;                // the prior errors' seed (with the case name)
   int threads = 0;
+  Shard shard;  // cases: RegistrationSuiteCases
 };
 
 const char* RegistrationLevelName(int level);  // "exact", "robot", "bad"

@@ -312,6 +312,10 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
       for (double angle : o.view_angles)
         for (double noise : o.noises)
           for (double spacing : o.spacings) {
+            if (!o.shard.Take(instance)) {
+              ++instance;
+              continue;
+            }
             const auto clouds = CastingClouds({{"placement", Fmt(placement)},
                                                {"view_angle", Fmt(angle)},
                                                {"noise", Fmt(noise)},
@@ -327,6 +331,7 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
                     c.points, c.normals.empty() ? nullptr : &c.normals, so);
                 const SegmentationScore s = ScoreSegmentation(c, r, o.min_points);
                 out.push_back(SegmentationRecord(m, ds, seed, instance, r, s));
+                out.back().case_index = instance;
                 if (progress)
                   *progress << m << " " << ds << ": " << s.recovered << "/" << s.true_surfaces
                             << " recovered, spurious " << s.spurious << " (max "
@@ -337,6 +342,7 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
             }
             ++instance;
           }
+  SetCases(&out, instance);
   return out;
 }
 
@@ -428,12 +434,16 @@ Fit4CadScore ScoreFit4Cad(const LabelledCloud& cloud, const segment::Result& res
 }
 
 std::vector<Record> RunFit4CadSuite(const std::string& dir, const std::vector<std::string>& ms,
-                                    std::ostream* progress) {
+                                    std::ostream* progress, const Shard& shard) {
   std::vector<std::string> methods = ms;
   if (methods.empty()) methods = segment::Segmenters().Names();
   std::vector<Record> out;
   long long instance = 0;
   for (const std::string& name : Fit4CadClouds(dir)) {
+    if (!shard.Take(instance)) {
+      ++instance;
+      continue;
+    }
     const LabelledCloud c = ReadFit4Cad(dir, name);
     for (const auto& m : methods) {
       const segment::Options so = Fit4CadOptions(c);
@@ -444,6 +454,7 @@ std::vector<Record> RunFit4CadSuite(const std::string& dir, const std::vector<st
       rec.method = m;
       rec.dataset = "fit4cad_" + name;
       rec.instance = instance;
+      rec.case_index = instance;
       rec.termination = std::string(ToString(r.summary.termination));
       rec.seconds = r.summary.seconds;
       rec.metrics["points"] = static_cast<double>(c.points.size());
@@ -463,6 +474,7 @@ std::vector<Record> RunFit4CadSuite(const std::string& dir, const std::vector<st
     }
     ++instance;
   }
+  SetCases(&out, instance);
   return out;
 }
 

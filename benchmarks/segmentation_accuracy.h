@@ -97,6 +97,7 @@ struct SegmentationSuiteOptions {
   std::vector<std::string> methods;            // empty: every registered method
   bool splice = true;
   std::size_t min_points = 2000;
+  Shard shard;  // cases: the scenes (seed, placement, angle, noise, spacing), views and splice
 };
 
 std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& options,
@@ -125,7 +126,8 @@ struct Fit4CadScore {
 // (IoU >= 0.5) with normal/axis within 0.5 degrees and radius within 0.5 %.
 Fit4CadScore ScoreFit4Cad(const LabelledCloud& cloud, const segment::Result& result);
 
+// Cases: the clouds in name order.
 std::vector<Record> RunFit4CadSuite(const std::string& dir, const std::vector<std::string>& methods,
-                                    std::ostream* progress);
+                                    std::ostream* progress, const Shard& shard = {});
 
 }  // namespace castbench::bench

@@ -5,9 +5,10 @@
 // once, outside the timed loop; each run includes the method's own preparation (normals,
 // subsample, grids):
 //   registration/specimen3/<method>
-// Counters: points, usable (0: kDegenerate, the priors returned), rel_mm (mean over the view pairs of the RMS surface displacement against
-// the true relative pose, see benchmarks/registration_accuracy.h), trans_mm (mean camera
-// centre error), rms (splice RMS), iterations.
+// Counters: points, usable (0: kDegenerate, the priors returned), rel_mm (mean over the view pairs
+// of the RMS surface displacement against the true relative pose, see
+// benchmarks/registration_accuracy.h), trans_mm (mean camera centre error), rms (splice RMS),
+// iterations.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

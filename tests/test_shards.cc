@@ -3,8 +3,14 @@
 // errors naming the files.
 #include <gtest/gtest.h>
 
+#include <functional>
+
+#include "benchmarks/calibration_accuracy.h"
 #include "benchmarks/cylinder_accuracy.h"
+#include "benchmarks/holes_anywhere.h"
+#include "benchmarks/normals_accuracy.h"
 #include "benchmarks/records.h"
+#include "benchmarks/registration_accuracy.h"
 
 namespace castbench::bench {
 namespace {
@@ -92,6 +98,91 @@ TEST(Shards, MergeRejectsDuplicatesGapsAndStrangers) {
   const Record r = ParseJsonLine(ToJsonLine(b[3]), "x", 1);
   EXPECT_EQ(r.case_index, b[3].case_index);
   EXPECT_EQ(r.cases, 8);
+}
+
+// A suite run as N shards, merged, equals its unsharded run, for a few N.
+void ExpectShardsMerge(const std::function<std::vector<Record>(Shard)>& run,
+                       std::size_t expect_cases, std::vector<long long> ns = {2, 3}) {
+  const std::vector<Record> all = run({});
+  ASSERT_FALSE(all.empty());
+  for (const auto& r : all) {
+    ASSERT_EQ(r.cases, static_cast<long long>(expect_cases));
+    ASSERT_GE(r.case_index, 0);
+  }
+  for (long long n : ns) {
+    std::vector<std::vector<Record>> shards;
+    std::vector<std::string> names;
+    for (long long k = 0; k < n; ++k) {
+      shards.push_back(run({k, n}));
+      for (const auto& r : shards.back()) EXPECT_EQ(r.case_index % n, k);
+      names.push_back("shard" + std::to_string(k));
+    }
+    const std::vector<Record> merged = MergeShards(shards, names);
+    ASSERT_EQ(merged.size(), all.size()) << n;
+    for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(Key(merged[i]), Key(all[i])) << n;
+  }
+}
+
+TEST(Shards, NormalsSuiteShards) {
+  NormalsSuiteOptions o;
+  o.spacings = {0.3};
+  o.noises = {0.03};
+  o.tilts = {0, 30};
+  o.radii = {30};
+  o.curved_tilts = {0};
+  o.methods = {"pca_knn"};
+  o.instances = 2;
+  const std::size_t cases = NormalsSuiteCases(o).size() * 2;
+  ExpectShardsMerge(
+      [&](Shard s) {
+        o.shard = s;
+        return RunNormalsSuite(o, nullptr);
+      },
+      cases);
+}
+
+TEST(Shards, CalibrationSuiteShards) {
+  CalibrationSuiteOptions o;
+  o.views = {5};
+  o.pixel_sigmas = {0.2};
+  o.robot_sigmas = {0, 0.06};
+  o.methods = {"tsai", "park"};
+  o.sessions = 2;  // 4 sessions
+  ExpectShardsMerge(
+      [&](Shard s) {
+        o.shard = s;
+        return RunCalibrationSuite(o, nullptr);
+      },
+      4);
+}
+
+TEST(Shards, RegistrationSuiteShards) {
+  RegistrationSuiteOptions o;
+  o.scenes = {"paper-specimen"};
+  o.seeds = {1};
+  o.levels = {0, 1, 2};
+  o.spacings = {1};
+  o.methods = {"pose_prior"};
+  ExpectShardsMerge(
+      [&](Shard s) {
+        o.shard = s;
+        return RunRegistrationSuite(o, nullptr);
+      },
+      3);
+}
+
+TEST(Shards, HolesAnywhereSuiteShards) {
+  HolesAnywhereOptions o;
+  o.tilts = {0, 30};
+  o.curved = false;
+  o.samplings = {0};
+  o.spacings = {1};  // coarse: the test is of the cases, not of the holes
+  ExpectShardsMerge(
+      [&](Shard s) {
+        o.shard = s;
+        return RunHolesAnywhere(o, nullptr);
+      },
+      2, {2});  // its cases take seconds
 }
 
 }  // namespace
