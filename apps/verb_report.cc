@@ -6,6 +6,7 @@
 #include "benchmarks/records.h"
 #include "reports/calibration_tables.h"
 #include "reports/cylinder_tables.h"
+#include "reports/hole_tables.h"
 #include "reports/inspect_suite_tables.h"
 #include "reports/normals_tables.h"
 #include "reports/paper.h"
@@ -50,6 +51,10 @@ std::string WriteReportFile(const ReportArgs& a, const std::string& file, const 
   return path;
 }
 
+void WriteFigures(const ReportArgs& a, const std::vector<reports::Figure>& figures) {
+  for (const auto& f : figures) WriteReportFile(a, f.file, f.svg);
+}
+
 void RunReport(const ReportArgs& a) {
   if (a.kind == "paper") {
     if (a.budget_runs < 1) throw UsageError("--budget-runs must be at least 1");
@@ -72,10 +77,22 @@ void RunReport(const ReportArgs& a) {
     return;
   }
   if (a.kind == "cylinder") {
+    std::vector<reports::Figure> figures;
     const std::string path = WriteReportFile(
         a, "cylinder_arcs.md",
-        "# Cylinder methods compared\n\n" + reports::CylinderArcsSection(LoadRecords(a)));
-    std::cerr << "castbench: wrote " << path << "\n";
+        "# Cylinder methods compared\n\n" + reports::CylinderArcsSection(LoadRecords(a), &figures));
+    WriteFigures(a, figures);
+    std::cerr << "castbench: wrote " << path << " and " << figures.size() << " figures\n";
+    return;
+  }
+  if (a.kind == "holes") {
+    std::vector<reports::Figure> figures;
+    const std::string path =
+        WriteReportFile(a, "holes.md",
+                        "# Boundary methods compared on holes\n\n" +
+                            reports::HolesSuiteSection(LoadRecords(a), &figures));
+    WriteFigures(a, figures);
+    std::cerr << "castbench: wrote " << path << " and " << figures.size() << " figures\n";
     return;
   }
   if (a.kind == "normals") {
@@ -106,7 +123,7 @@ void RunReport(const ReportArgs& a) {
     return;
   }
   throw UsageError("unknown report '" + a.kind +
-                   "' (known: paper, tour, cylinder, normals, calibration, inspect)");
+                   "' (known: paper, tour, cylinder, holes, normals, calibration, inspect)");
 }
 
 }  // namespace
@@ -116,7 +133,8 @@ void AddReportVerb(CLI::App& app) {
   auto* cmd = app.add_subcommand("report",
                                  "Turn records into Markdown tables; 'paper' "
                                  "regenerates the paper's tables");
-  cmd->add_option("kind", a->kind, "paper | tour | cylinder | normals | calibration | inspect")
+  cmd->add_option("kind", a->kind,
+                  "paper | tour | cylinder | holes | normals | calibration | inspect")
       ->required();
   cmd->add_option("--out", a->out, "Output directory")->required();
   cmd->add_option("--records", a->records, "Records files (report tour)");

@@ -262,6 +262,9 @@ std::vector<Record> RunHolesSuite(const HolesSuiteOptions& options, std::ostream
       const double sec = w.Seconds();
       out.push_back(HolesRecord(method, c.name, c.spec.seed, instance, scan, res, sec));
       out.back().case_index = case_index;
+      out.back().metrics["spacing"] = c.spec.spacing;
+      out.back().metrics["noise"] = c.spec.noise;
+      out.back().metrics["hole_diameter"] = c.spec.hole_diameter;
       if (progress) {
         auto m = out.back().metrics;
         *progress << c.name << " " << method << ": found " << m["found"] << "/" << m["expected"]

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "reports/markdown.h"
+#include "reports/svg.h"
 
 namespace castbench::reports {
 
@@ -168,74 +169,28 @@ std::string CalibrationErrorPlotSvg(const std::vector<bench::Record>& records, i
     if (!lines.count(r.method)) order.push_back(r.method);
     lines[r.method][r.Metric("pixel_sigma")].Add(r);
   }
-  const double W = 760, H = 460, L = 70, R = 190, T = 30, B = 50;
-  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
-  for (const auto& [m, pts] : lines) {
-    for (const auto& [x, a] : pts) {
-      if (!(a.ok() > 0) || !(a.RmsT() > 0)) continue;
-      xmin = std::min(xmin, x);
-      xmax = std::max(xmax, x);
-      ymin = std::min(ymin, a.RmsT());
-      ymax = std::max(ymax, a.RmsT());
-    }
-  }
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  o << "<text x=\"" << L
-    << "\" y=\"18\">T_flange_camera translation error (RMS, mm) vs pixel noise; " << views
-    << " views, robot " << robot_sigma_mm << " mm</text>\n";
-  if (!(xmax > xmin) || !(ymax > 0)) {
-    o << "<text x=\"" << L << "\" y=\"60\">no matching records</text>\n</svg>\n";
-    return o.str();
-  }
-  const double lx0 = std::log10(xmin), lx1 = std::log10(xmax);
-  const double ly0 = std::floor(std::log10(ymin)), ly1 = std::ceil(std::log10(ymax));
-  auto px = [&](double x) { return L + (std::log10(x) - lx0) / (lx1 - lx0) * (W - L - R); };
-  auto py = [&](double y) {
-    return H - B - (std::log10(y) - ly0) / std::max(1e-9, ly1 - ly0) * (H - T - B);
-  };
-  o << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\""
-    << H - T - B << "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (double e = ly0; e <= ly1 + 1e-9; e += 1) {
-    const double y = py(std::pow(10.0, e));
-    o << "<line x1=\"" << L << "\" x2=\"" << W - R << "\" y1=\"" << y << "\" y2=\"" << y
-      << "\" stroke=\"#ddd\"/><text x=\"" << L - 8 << "\" y=\"" << y + 4
-      << "\" text-anchor=\"end\">1e" << e << "</text>\n";
-  }
-  std::set<double> xs;
-  for (const auto& [m, pts] : lines) {
-    for (const auto& [x, a] : pts) xs.insert(x);
-  }
-  for (double x : xs) {
-    o << "<text x=\"" << px(x) << "\" y=\"" << H - B + 18 << "\" text-anchor=\"middle\">" << x
-      << "</text>\n";
-  }
-  o << "<text x=\"" << (L + W - R) / 2 << "\" y=\"" << H - 10
-    << "\" text-anchor=\"middle\">pixel noise (px, log)</text>\n";
-  const char* colours[] = {"#000000", "#e41a1c", "#377eb8", "#4daf4a", "#984ea3",
-                           "#ff7f00", "#a65628", "#f781bf", "#999999", "#66c2a5",
-                           "#fc8d62", "#8da0cb", "#e78ac3", "#a6d854", "#ffd92f"};
-  int k = 0;
-  for (const auto& m : order) {
-    const char* c = colours[k % 15];
-    const bool dashed = m.rfind("opencv_", 0) == 0;
-    std::ostringstream path;
+  std::ostringstream title;
+  title << "T_flange_camera translation error (RMS, mm) vs pixel noise; " << views
+        << " views, robot " << robot_sigma_mm << " mm";
+  svg::LinePlot plot;
+  plot.title = title.str();
+  plot.x = {"pixel noise (px, log)", true};
+  plot.y = {"RMS translation error (mm, log)", true};
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::string& m = order[k];
+    svg::Series line;
+    line.name = m;
+    line.colour = svg::Colour(static_cast<int>(k));
+    line.dashed = m.rfind("opencv_", 0) == 0;
+    line.width = m == "ml" ? 3 : 1.5;
     for (const auto& [x, a] : lines[m]) {
       if (!(a.ok() > 0) || !(a.RmsT() > 0)) continue;
-      path << (path.tellp() > 0 ? " L" : "M") << px(x) << " " << py(a.RmsT());
+      line.x.push_back(x);
+      line.y.push_back(a.RmsT());
     }
-    o << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << c << "\" stroke-width=\""
-      << (m == "ml" ? 3 : 1.5) << "\"" << (dashed ? " stroke-dasharray=\"5,3\"" : "") << "/>\n";
-    const double ly = T + 14 + 18.0 * k;
-    o << "<line x1=\"" << W - R + 10 << "\" x2=\"" << W - R + 40 << "\" y1=\"" << ly - 4
-      << "\" y2=\"" << ly - 4 << "\" stroke=\"" << c << "\" stroke-width=\"2\""
-      << (dashed ? " stroke-dasharray=\"5,3\"" : "") << "/><text x=\"" << W - R + 46 << "\" y=\""
-      << ly << "\">" << m << "</text>\n";
-    ++k;
+    plot.series.push_back(line);
   }
-  o << "</svg>\n";
-  return o.str();
+  return svg::Render(plot);
 }
 
 }  // namespace castbench::reports

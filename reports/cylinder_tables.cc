@@ -14,6 +14,7 @@
 #include "benchmarks/segmentation_accuracy.h"
 #include "generators/scenes.h"
 #include "reports/markdown.h"
+#include "reports/svg.h"
 
 namespace castbench::reports {
 
@@ -100,9 +101,31 @@ std::vector<Points3> PaperCylinderScans(std::uint64_t seed, int points, double o
   return out;
 }
 
+// The scans projected on the plane across the theoretical axis (its point at the origin), one
+// colour per scan, and the theoretical circle.
+std::string CylinderScansSvg(const std::vector<Points3>& scans) {
+  const cylinder::Cylinder t = TheoreticalCylinder();
+  Vec3 u = Vec3::UnitX() - t.axis * t.axis.x();
+  u.normalize();
+  const Vec3 v = t.axis.cross(u);
+  svg::Canvas c("Figure 8: the five scans of paper-cylinders across the theoretical axis");
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    std::vector<Eigen::Vector2d> p;
+    for (const auto& x : scans[s]) p.emplace_back(u.dot(x - t.point), v.dot(x - t.point));
+    c.Points(p, svg::Colour(static_cast<int>(s) + 1), 0.6, 4000);
+    c.Legend("scan " + std::to_string(s + 1), svg::Colour(static_cast<int>(s) + 1));
+  }
+  c.Circle(Eigen::Vector2d::Zero(), t.radius, "#000000", 1.0, true);
+  c.Marker(Eigen::Vector2d::Zero(), "#000000", 5);
+  c.Label(Eigen::Vector2d::Zero(), "theoretical axis");
+  c.Legend("theoretical circle r = 156.734 (dashed)", "#000000");
+  c.ScaleBar("mm");
+  return c.Render();
+}
+
 }  // namespace
 
-std::string PaperTable2Section(const Table2Options& o) {
+std::string PaperTable2Section(const Table2Options& o, std::vector<Figure>* figures) {
   std::ostringstream md;
   md << "## Table 2 — cylinder fitting (section 4.1, Figure 8)\n\n"
      << "The paper scanned five \"theoretical cylindrical models\" with an RVC X mini depth "
@@ -127,6 +150,9 @@ std::string PaperTable2Section(const Table2Options& o) {
     double angle = 0, dr = 0, dist = 0, worst_angle = 0;
     int ok = 0, failed = 0;
   };
+  // The main run's scans and each method's errors per scan, for the figures.
+  std::vector<Points3> shown;
+  std::map<std::string, std::vector<double>> fig_angle, fig_dr;
   // Runs the five scans with `outliers`; fills the detail table if given, returns the summary.
   auto run = [&](double outliers, Table* t) {
     std::map<std::string, Acc> acc;
@@ -138,11 +164,16 @@ std::string PaperTable2Section(const Table2Options& o) {
       a.dist += row.distance;
       a.worst_angle = std::max(a.worst_angle, row.angle_deg);
       ++a.ok;
+      if (t) {
+        fig_angle[name].push_back(row.angle_deg);
+        fig_dr[name].push_back(std::fabs(row.radius_err));
+      }
     };
     order.push_back("*published*");
     for (const auto& name : cylinder::Fitters().Names()) order.push_back(name);
     const std::vector<Points3> scans =
         PaperCylinderScans(o.seed, o.points, outliers > 0 ? outliers : -1, outliers > 0);
+    if (t) shown = scans;
     for (int scan = 0; scan < static_cast<int>(scans.size()) && scan < 5; ++scan) {
       struct {
         const Points3& points;
@@ -195,6 +226,33 @@ std::string PaperTable2Section(const Table2Options& o) {
      << " mm from it on average. The scans are synthetic, so the recomputed rows show "
         "what each method does on data of known truth, not a re-measurement of the paper's "
         "scans.\n\n";
+  if (figures) {
+    md << AddFigure(figures, {"figure8_cylinder_scans.svg",
+                              "Figure 8: the five cylinder scans in cross-section (along the "
+                              "theoretical axis) with the theoretical circle",
+                              CylinderScansSvg(shown)});
+    for (const bool angle : {true, false}) {
+      svg::BarChart b;
+      b.title = angle ? "Table 2: angle between the fitted and the theoretical axis"
+                      : "Table 2: radius error |r - 156.734|";
+      b.y_label = angle ? "degrees (log)" : "mm (log)";
+      b.log = true;
+      for (int s = 0; s < 5; ++s) b.series.push_back("scan " + std::to_string(s + 1));
+      auto& src = angle ? fig_angle : fig_dr;
+      std::vector<std::string> names = {"*published*"};
+      for (const auto& n : cylinder::Fitters().Names()) names.push_back(n);
+      for (const auto& n : names)
+        if (src.count(n)) b.groups.push_back({n == "*published*" ? "published" : n, src[n]});
+      b.hlines = {
+          {angle ? 0.4 : 0.04, angle ? "paper's claim: < 0.4 deg" : "paper's claim: < 0.04 mm"}};
+      md << AddFigure(
+          figures, {angle ? "table2_angle.svg" : "table2_radius.svg",
+                    angle ? "Table 2: each method's axis angle per scan, the published fits first"
+                          : "Table 2: each method's radius error per scan, the published fits "
+                            "first",
+                    svg::Render(b)});
+    }
+  }
   if (o.robustness_outliers > 0) {
     md << "The same five scans with the camera's outlier rate at "
        << Fmt(100 * o.robustness_outliers, 1)
@@ -206,7 +264,61 @@ std::string PaperTable2Section(const Table2Options& o) {
   return md.str();
 }
 
-std::string CylinderArcsSection(const std::vector<bench::Record>& records) {
+namespace {
+
+// Error against noise per method at one arc, without outliers: the RMS over instances of
+// `metric` (absolute), and the mean of `bound` as the Cramér–Rao line.
+std::string ErrorVsNoiseSvg(const std::vector<bench::Record>& records,
+                            const std::vector<std::string>& methods, double arc,
+                            const std::string& metric, const std::string& bound,
+                            const std::string& title, const std::string& unit) {
+  svg::LinePlot plot;
+  plot.title = title + " against noise, " + Fmt(arc, 0) + " deg arcs, no outliers";
+  plot.x = {"depth noise sigma (mm, log)", true};
+  plot.y = {unit + " (RMS over instances, log)", true};
+  std::map<double, std::pair<double, int>> crb;
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    std::map<double, std::pair<double, int>> acc;  // sigma -> (sum of squares, count)
+    for (const auto& r : records) {
+      if (r.family != "cylinder" || r.method != methods[k] || r.Metric("outliers") != 0 ||
+          r.Metric("arc_deg") != arc)
+        continue;
+      const double e = r.Metric(metric, std::nan("")), s = r.Metric("sigma_mm");
+      if (k == 0) {
+        crb[s].first += r.Metric(bound);
+        ++crb[s].second;
+      }
+      if (!std::isfinite(e)) continue;
+      acc[s].first += e * e;
+      ++acc[s].second;
+    }
+    svg::Series line;
+    line.name = methods[k];
+    line.colour = svg::Colour(static_cast<int>(k) + 1);
+    line.dashed = methods[k].rfind("pcl_", 0) == 0 || methods[k].rfind("cgal_", 0) == 0;
+    for (const auto& [s, a] : acc) {
+      line.x.push_back(s);
+      line.y.push_back(std::sqrt(a.first / a.second));
+    }
+    plot.series.push_back(line);
+  }
+  svg::Series c;
+  c.name = "Cramer-Rao bound";
+  c.colour = "#000000";
+  c.width = 3;
+  c.markers = false;
+  for (const auto& [s, a] : crb) {
+    c.x.push_back(s);
+    c.y.push_back(a.first / a.second);
+  }
+  plot.series.insert(plot.series.begin(), c);
+  return svg::Render(plot);
+}
+
+}  // namespace
+
+std::string CylinderArcsSection(const std::vector<bench::Record>& records,
+                                std::vector<Figure>* figures) {
   std::vector<std::string> methods;
   std::set<double> arcs;
   for (const auto& r : records) {
@@ -247,10 +359,26 @@ std::string CylinderArcsSection(const std::vector<bench::Record>& records) {
     }
     return t.Markdown();
   };
-  return "## Cylinder fits against the Cramér–Rao bound (suite cylinder_arcs)\n\n"
-         "RMS over instances (all noise levels) of |error| / CRB standard deviation, for the "
-         "axis angle and the radius; 1 is the bound.\n\n### Without outliers\n\n" +
-         table(true) + "\n### With outliers (2 % and 5 %)\n\n" + table(false) + "\n";
+  std::string md =
+      "## Cylinder fits against the Cramér–Rao bound (suite cylinder_arcs)\n\n"
+      "RMS over instances (all noise levels) of |error| / CRB standard deviation, for the "
+      "axis angle and the radius; 1 is the bound.\n\n### Without outliers\n\n" +
+      table(true) + "\n### With outliers (2 % and 5 %)\n\n" + table(false) + "\n";
+  if (figures) {
+    // The half cylinder if the suite has it, else its widest arc.
+    const double arc = arcs.count(180) ? 180 : *arcs.rbegin();
+    md += AddFigure(figures, {"cylinder_angle_vs_noise.svg",
+                              "Cylinder axis-angle error against noise per method (" + Fmt(arc, 0) +
+                                  " deg arcs), with the Cramer-Rao bound",
+                              ErrorVsNoiseSvg(records, methods, arc, "angle_deg", "crb_angle_deg",
+                                              "Axis angle error", "degrees")});
+    md += AddFigure(figures, {"cylinder_radius_vs_noise.svg",
+                              "Cylinder radius error against noise per method (" + Fmt(arc, 0) +
+                                  " deg arcs), with the Cramer-Rao bound",
+                              ErrorVsNoiseSvg(records, methods, arc, "radius_err_mm",
+                                              "crb_radius_mm", "Radius error", "mm")});
+  }
+  return md;
 }
 
 }  // namespace castbench::reports
@@ -278,7 +406,8 @@ std::string Table2SegmentationSection(std::uint64_t seed) {
     Points3 labelled;
     for (std::size_t i = 0; i < c.points.size(); ++i)
       if (c.labels[i] == cyl) labelled.push_back(c.points[i]);
-    const cylinder::Result tf = cylinder::Fitters().Get("robust_least_squares").Fit(labelled, nullptr, {});
+    const cylinder::Result tf =
+        cylinder::Fitters().Get("robust_least_squares").Fit(labelled, nullptr, {});
     if (IsUsable(tf.summary.termination)) {
       const Row row = MakeRow(tf.cylinder.point, tf.cylinder.axis, tf.cylinder.radius);
       t.Row({label, "truth labels", std::to_string(labelled.size()), "1", Fmt(row.radius, 3),
@@ -295,8 +424,8 @@ std::string Table2SegmentationSection(std::uint64_t seed) {
             (best < 0 || r.regions[g].indices.size() > r.regions[best].indices.size()))
           best = static_cast<int>(g);
       if (best < 0) {
-        t.Row({label, name, "no cylinder", std::string(ToString(r.summary.termination)), "", "",
-               "", "", Fmt(r.summary.seconds, 2)});
+        t.Row({label, name, "no cylinder", std::string(ToString(r.summary.termination)), "", "", "",
+               "", Fmt(r.summary.seconds, 2)});
         continue;
       }
       const segment::Region& g = r.regions[best];

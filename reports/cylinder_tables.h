@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "benchmarks/records.h"
+#include "reports/figures.h"
 
 namespace castbench::reports {
 
@@ -20,7 +21,10 @@ struct Table2Options {
 
 // Markdown section: the five scans of the scanner-model scene paper-cylinders, every
 // registered method's fit, the paper's published fits beside.
-std::string PaperTable2Section(const Table2Options& options = {});
+// With `figures`, also the five scans in cross-section with the theoretical circle (Figure 8)
+// and each method's axis-angle and radius errors per scan beside the published fits'.
+std::string PaperTable2Section(const Table2Options& options = {},
+                               std::vector<Figure>* figures = nullptr);
 
 // Markdown section: Table 2 from automatic segmentation. Each whole scan of paper-cylinders
 // (every valid point: the cylinder, the table behind it, outliers) is segmented by every
@@ -32,6 +36,9 @@ std::string Table2SegmentationSection(std::uint64_t seed = 2022);
 
 // Markdown: per (method, arc) RMS error-to-Cramer-Rao ratios and failures, from
 // cylinder_arcs records.
-std::string CylinderArcsSection(const std::vector<bench::Record>& records);
+// With `figures`, also the axis-angle and radius errors against the noise per method (RMS over
+// instances, half-cylinder arcs, no outliers).
+std::string CylinderArcsSection(const std::vector<bench::Record>& records,
+                                std::vector<Figure>* figures = nullptr);
 
 }  // namespace castbench::reports

@@ -1,6 +1,9 @@
 #include "reports/hole_tables.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "algorithms/boundary/boundary.h"
 #include "algorithms/core/timer.h"
@@ -8,10 +11,109 @@
 #include "algorithms/holes/holes.h"
 #include "benchmarks/holes_accuracy.h"
 #include "reports/markdown.h"
+#include "reports/svg.h"
 
 namespace castbench::reports {
 
-std::string PaperHolesSection(const HolesSectionOptions& options) {
+namespace {
+
+// Figure 16: the specimen seen along its holes' mean axis, a subsample of the cloud, the
+// boundary points of the default method, the fitted holes and the true ones.
+// The plane across the holes' mean axis: u, v in it and the origin at the mean centre.
+struct View {
+  Vec3 u, v, origin;
+  Eigen::Vector2d operator()(const Vec3& p) const { return {u.dot(p - origin), v.dot(p - origin)}; }
+};
+
+View HolesView(const bench::PlateScan& scan) {
+  Vec3 axis = Vec3::Zero(), origin = Vec3::Zero();
+  for (const auto& t : scan.truth) {
+    axis += t.axis;
+    origin += t.center;
+  }
+  if (scan.truth.empty() || !(axis.norm() > 0)) axis = Vec3::UnitZ();
+  axis.normalize();
+  if (!scan.truth.empty()) origin /= static_cast<double>(scan.truth.size());
+  Vec3 u = Vec3::UnitX() - axis * axis.x();
+  if (u.norm() < 0.5) u = Vec3::UnitY() - axis * axis.y();
+  u.normalize();
+  return {u, axis.cross(u), origin};
+}
+
+Figure SpecimenFigure(const bench::PlateScan& scan, const holes::Result& r,
+                      const std::string& method) {
+  const View uv = HolesView(scan);
+  std::vector<Eigen::Vector2d> cloud, border;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (!scan.points[i].allFinite()) continue;
+    cloud.push_back(uv(scan.points[i]));
+    if (i < r.boundary.size() && r.boundary[i] != 0) border.push_back(uv(scan.points[i]));
+  }
+  svg::Canvas c("Figure 16: the specimen, boundary points (" + method + ") and fitted holes");
+  c.Points(cloud, "#c8c8c8", 0.5, 6000);
+  c.Points(border, "#1f77b4", 0.7, 30000);
+  for (std::size_t k = 0; k < scan.truth.size(); ++k) {
+    c.Circle(uv(scan.truth[k].center), scan.truth[k].diameter / 2, "#000000", 1.0, true);
+    c.Label(uv(scan.truth[k].center) + Eigen::Vector2d(scan.truth[k].diameter / 2, 0),
+            std::to_string(k + 1));
+  }
+  for (const auto& h : r.holes) c.Circle(uv(h.center), h.diameter / 2, "#d62728", 1.2);
+  c.Legend("cloud (subsample)", "#c8c8c8");
+  c.Legend("boundary points", "#1f77b4");
+  c.Legend("fitted holes", "#d62728");
+  c.Legend("true holes (dashed)", "#000000");
+  c.ScaleBar("mm");
+  c.Caption(std::to_string(scan.points.size()) + " points, " + std::to_string(border.size()) +
+            " boundary points, " + std::to_string(r.holes.size()) +
+            " holes fitted; seen along the holes' mean axis");
+  return {"figure16_specimen.svg",
+          "Figure 16: the specimen with its boundary points and fitted holes", c.Render()};
+}
+
+// One hole up close: every sample within 0.8 D of its true centre, the boundary points, the
+// rim the hole was fitted to, the fitted circle and the true one.
+Figure HoleCloseUp(const bench::PlateScan& scan, const holes::Result& r,
+                   const bench::HoleEvaluation& e) {
+  const View uv = HolesView(scan);
+  svg::Canvas c("Figure 16, hole 1 up close");
+  const bench::HoleMatch* m = nullptr;
+  for (const auto& x : e.matches)
+    if (m == nullptr || x.truth < m->truth) m = &x;
+  if (m == nullptr) return {"figure16_hole.svg", "Figure 16: no hole found", c.Render()};
+  const auto& t = scan.truth[m->truth];
+  const auto& h = r.holes[m->found];
+  const double reach = 0.8 * t.diameter;
+  std::vector<Eigen::Vector2d> near, border, rim;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const Vec3& p = scan.points[i];
+    if (!p.allFinite() || (uv(p) - uv(t.center)).norm() > reach) continue;
+    near.push_back(uv(p));
+    if (i < r.boundary.size() && r.boundary[i] != 0) border.push_back(uv(p));
+  }
+  for (std::size_t i : h.rim) rim.push_back(uv(scan.points[i]));
+  c.Points(near, "#b0b0b0", 0.6, 40000);
+  c.Points(border, "#1f77b4", 1.2, 40000);
+  c.Points(rim, "#ff7f0e", 1.6, 40000);
+  c.Circle(uv(t.center), t.diameter / 2, "#000000", 1.0, true);
+  c.Circle(uv(h.center), h.diameter / 2, "#d62728", 1.2);
+  c.Legend("samples", "#b0b0b0");
+  c.Legend("boundary points", "#1f77b4");
+  c.Legend("rim (fitted)", "#ff7f0e");
+  c.Legend("fitted circle", "#d62728");
+  c.Legend("true circle (dashed)", "#000000");
+  c.ScaleBar("mm");
+  c.Caption("hole " + std::to_string(m->truth + 1) + ": D " + Fmt(h.diameter, 4) + " mm (true " +
+            Fmt(t.diameter, 3) + "), centre error " + Fmt(m->center_err, 4) + " mm, " +
+            std::to_string(h.rim.size()) + " rim points");
+  return {"figure16_hole.svg",
+          "Figure 16, one hole up close: its samples, boundary points and rim, the fitted and "
+          "the true circle",
+          c.Render()};
+}
+
+}  // namespace
+
+std::string PaperHolesSection(const HolesSectionOptions& options, std::vector<Figure>* figures) {
   bench::PlateSpec spec;  // the full-size default specimen
   spec.seed = options.seed;
   const bench::PlateScan scan = bench::GeneratePlate(spec);
@@ -91,11 +193,20 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
       "at 0.15 mm spacing) cannot be reached. `sweep_rolling_band` (ours, the default) also "
       "marks the samples an empty disc passes within 0.75 spacing of, which the same sweep "
       "decides exactly; it contains the rolling circle's answer.\n\n";
+  if (figures) {
+    md += AddFigure(figures, SpecimenFigure(scan, best_result, holes::Options{}.boundary));
+    md += AddFigure(figures, HoleCloseUp(scan, best_result, best));
+  }
   // Per-hole table (Figure 17).
   Table h({"hole", "true centre (mm)", "found centre (mm)", "position error (mm)",
            "D plain fit (mm)", "D corrected (mm)", "dD (mm)", "KCR sd D (mm)", "|dD| / KCR",
            "KCR sd centre (mm)", "position / KCR", "rim points"});
   double raw = 0;
+  svg::BarChart fig17;
+  fig17.title = "Figure 17: per-hole deviations (" + holes::Options{}.boundary + ")";
+  fig17.y_label = "mm";
+  fig17.series = {"diameter error dD", "position error", "KCR sd of D"};
+  fig17.hlines = {{0.02, "paper: max |dD| 0.02"}, {-0.02, ""}};
   for (const auto& m : best.matches) {
     const auto& f = best_result.holes[m.found];
     const auto& tr = scan.truth[m.truth];
@@ -108,11 +219,20 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
            Fmt(m.kcr_diameter, 4), Fmt(std::abs(m.diameter_err) / m.kcr_diameter, 2),
            Fmt(m.kcr_center, 4), Fmt(m.center_err / m.kcr_center, 2),
            std::to_string(f.rim.size())});
+    fig17.groups.push_back(
+        {std::to_string(m.truth + 1), {m.diameter_err, m.center_err, m.kcr_diameter}});
   }
+  std::sort(fig17.groups.begin(), fig17.groups.end(),
+            [](const auto& a, const auto& b) { return std::stoi(a.label) < std::stoi(b.label); });
   md += "Per hole (`" + holes::Options{}.boundary +
         "`, the default; the paper's Figure 17 gives the deviations of its "
         "nine holes from d = 8 mm: mean 0.002 mm, maximum 0.02 mm):\n\n" +
         h.Markdown() + "\n";
+  if (figures)
+    md += AddFigure(figures, {"figure17_deviations.svg",
+                              "Figure 17: each hole's diameter and position error against the "
+                              "truth, with the diameter's KCR bound",
+                              svg::Render(fig17)});
   if (best.matched > 0) raw /= best.matched;
   md +=
       "**Rim bias.** A detected rim sample is the outermost sample of the material, behind "
@@ -133,6 +253,85 @@ std::string PaperHolesSection(const HolesSectionOptions& options) {
       "KCR: the Kanatani-Cramer-Rao bound (algorithms/circle/kcr.h) of each hole's rim "
       "points (their directions from the true centre in the fitted face plane) at their "
       "measured radial scatter.\n\n";
+  return md;
+}
+
+std::string HolesSuiteSection(const std::vector<bench::Record>& records,
+                              std::vector<Figure>* figures) {
+  // method -> noise -> the sweep plates' records (the specimen is a case of its own).
+  std::vector<std::string> methods;
+  std::map<std::string, std::map<double, std::vector<const bench::Record*>>> by;
+  for (const auto& r : records) {
+    if (r.family != "holes" || r.dataset == "specimen" || r.Metric("noise", -1) < 0) continue;
+    if (!by.count(r.method)) methods.push_back(r.method);
+    by[r.method][r.Metric("noise")].push_back(&r);
+  }
+  if (methods.empty())
+    return "No sweep-plate records (family holes with a noise metric) in the input.\n";
+  struct Cell {
+    double found = 0, expected = 0, false_holes = 0, center = 0, diam = 0, ratio_d = 0;
+    int n = 0;
+  };
+  auto cell = [](const std::vector<const bench::Record*>& rs) {
+    Cell c;
+    for (const auto* r : rs) {
+      c.found += r->Metric("matched", 0);
+      c.expected += r->Metric("expected", 0);
+      c.false_holes += r->Metric("false_holes", 0);
+      if (r->Metric("matched", 0) > 0) {
+        c.center += r->Metric("center_err_mean", 0);
+        c.diam += r->Metric("diam_err_mean", 0);
+        c.ratio_d += r->Metric("ratio_diameter", 0);
+        ++c.n;
+      }
+    }
+    if (c.n > 0) {
+      c.center /= c.n;
+      c.diam /= c.n;
+      c.ratio_d /= c.n;
+    }
+    return c;
+  };
+  Table t({"method", "noise (mm)", "scans", "holes found", "false", "mean centre error (mm)",
+           "mean |dD| (mm)", "|dD| / KCR"});
+  svg::LinePlot fd, fc;
+  fd.title = "Hole diameter error against noise per boundary method (sweep plates)";
+  fc.title = "Hole centre error against noise per boundary method (sweep plates)";
+  for (auto* f : {&fd, &fc}) f->x = {"depth noise sigma (mm, log)", true};
+  fd.y = {"mean |dD| (mm, log)", true};
+  fc.y = {"mean centre error (mm, log)", true};
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    svg::Series sd, sc;
+    sd.name = sc.name = methods[k];
+    sd.colour = sc.colour = svg::Colour(static_cast<int>(k));
+    sd.dashed = sc.dashed = methods[k].rfind("pcl_", 0) == 0 || methods[k].rfind("cgal_", 0) == 0;
+    for (const auto& [noise, rs] : by[methods[k]]) {
+      const Cell c = cell(rs);
+      t.Row({"`" + methods[k] + "`", Fmt(noise, 3), std::to_string(rs.size()),
+             Fmt(c.found, 0) + " / " + Fmt(c.expected, 0), Fmt(c.false_holes, 0),
+             c.n ? Fmt(c.center, 4) : "—", c.n ? Fmt(c.diam, 4) : "—",
+             c.n ? Fmt(c.ratio_d, 2) : "—"});
+      if (c.n == 0) continue;
+      sd.x.push_back(noise);
+      sd.y.push_back(c.diam);
+      sc.x.push_back(noise);
+      sc.y.push_back(c.center);
+    }
+    fd.series.push_back(sd);
+    fc.series.push_back(sc);
+  }
+  std::string md =
+      "## Holes on generated plates per boundary method (suite holes)\n\n"
+      "Mean over the sweep plates (every spacing and hole size of the run) at each noise "
+      "level; errors are means over the holes found, |dD| / KCR the diameter error over its "
+      "Kanatani-Cramer-Rao bound.\n\n" +
+      t.Markdown() + "\n";
+  md += AddFigure(figures,
+                  {"holes_diameter_vs_noise.svg",
+                   "Hole diameter error against noise per boundary method", svg::Render(fd)});
+  md +=
+      AddFigure(figures, {"holes_centre_vs_noise.svg",
+                          "Hole centre error against noise per boundary method", svg::Render(fc)});
   return md;
 }
 

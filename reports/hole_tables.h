@@ -6,6 +6,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "benchmarks/records.h"
+#include "reports/figures.h"
 
 namespace castbench::reports {
 
@@ -14,6 +18,15 @@ struct HolesSectionOptions {
   bool include_paper_method = false;  // paper_rolling_circle is O(k^2): minutes on the specimen
 };
 
-std::string PaperHolesSection(const HolesSectionOptions& options = {});
+// With `figures`, also Figure 16 (the specimen's boundary points and fitted holes) and Figure
+// 17 (the per-hole deviations), linked from the text.
+std::string PaperHolesSection(const HolesSectionOptions& options = {},
+                              std::vector<Figure>* figures = nullptr);
+
+// `castbench report holes`: the holes suite (evaluate --suite holes) per boundary method and
+// noise level over the sweep plates, with the diameter and centre errors against the noise
+// (figures, when `figures` is given).
+std::string HolesSuiteSection(const std::vector<bench::Record>& records,
+                              std::vector<Figure>* figures = nullptr);
 
 }  // namespace castbench::reports

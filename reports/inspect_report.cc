@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "reports/markdown.h"
+#include "reports/svg.h"
 
 namespace castbench::reports {
 
@@ -54,7 +55,10 @@ std::string InspectMarkdown(const inspect::Result& r, const std::vector<std::str
   for (std::size_t k = 0; k < r.holes.size(); ++k) {
     const auto& h = r.holes[k];
     std::string views;
-    for (int v : h.views) views += (views.empty() ? "" : " ") + std::to_string(v);
+    for (int v : h.views) {
+      if (!views.empty()) views += ' ';
+      views += std::to_string(v);
+    }
     const Vec3 sd = h.covariance.diagonal().cwiseMax(0).cwiseSqrt();
     t.Row({std::to_string(k), Vec(h.center, 3), Vec(h.axis, 4), Fmt(h.diameter, 3),
            holes::ToString(h.kind), views, Vec(sd, 3), Fmt(h.axis_sd_deg, 3)});
@@ -90,61 +94,45 @@ std::string InspectMarkdown(const inspect::Result& r, const std::vector<std::str
 std::string PlanSvg(const inspect::Result& r) {
   Vec3 u, v;
   ViewAxes(r, &u, &v);
-  std::vector<Eigen::Vector2d> pts;
-  for (const auto& pp : r.plan.poses) pts.emplace_back(u.dot(pp.tool_point), v.dot(pp.tool_point));
-  const Eigen::Vector2d s(u.dot(r.plan.start), v.dot(r.plan.start));
-  Eigen::Vector2d lo = s, hi = s;
-  for (const auto& q : pts) {
+  auto uv = [&](const Vec3& p) { return Eigen::Vector2d(u.dot(p), v.dot(p)); };
+  std::vector<Eigen::Vector2d> path = {uv(r.plan.start)};
+  for (const auto& pp : r.plan.poses) path.push_back(uv(pp.tool_point));
+  // The ellipses are enlarged so that the largest 1-sigma semi-axis is 1/40 of the extent.
+  Eigen::Vector2d lo = path[0], hi = path[0];
+  for (const auto& q : path) {
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
-  const double W = 640, H = 480, M = 40;
-  const double span = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1.0});
-  const double scale = std::min(W - 2 * M, H - 2 * M) / span;
-  auto X = [&](const Eigen::Vector2d& q) { return M + (q.x() - lo.x()) * scale; };
-  auto Y = [&](const Eigen::Vector2d& q) { return H - M - (q.y() - lo.y()) * scale; };
-  // Ellipses enlarged so that the largest 1-sigma semi-axis is 8 px.
+  const double extent = std::max((hi - lo).maxCoeff(), 1.0);
   double max_sd = 0;
-  for (const auto& h : r.holes) {
+  std::vector<Eigen::Matrix2d> cov;
+  for (const auto& pp : r.plan.poses) {
+    const auto& h = r.holes[static_cast<std::size_t>(pp.feature)];
     Eigen::Matrix2d C;
     C << u.dot(h.covariance * u), u.dot(h.covariance * v), v.dot(h.covariance * u),
         v.dot(h.covariance * v);
+    cov.push_back(C);
     max_sd = std::max(max_sd, std::sqrt(std::max(C.trace(), 0.0)));
   }
-  const double ell = max_sd > 0 ? 8 / max_sd : 0;
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H + 30
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\"" << X(s) << ","
-    << Y(s);
-  for (const auto& q : pts) o << " " << X(q) << "," << Y(q);
-  o << "\"/>\n";
-  o << "<rect x=\"" << X(s) - 4 << "\" y=\"" << Y(s) - 4
-    << "\" width=\"8\" height=\"8\" fill=\"#d62728\"/><text x=\"" << X(s) + 6 << "\" y=\""
-    << Y(s) - 6 << "\">start</text>\n";
-  for (std::size_t k = 0; k < pts.size(); ++k) {
-    const auto& h = r.holes[static_cast<std::size_t>(r.plan.poses[k].feature)];
-    Eigen::Matrix2d C;
-    C << u.dot(h.covariance * u), u.dot(h.covariance * v), v.dot(h.covariance * u),
-        v.dot(h.covariance * v);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
-    const double a = std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * ell;
-    const double b = std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * ell;
+  const double k = max_sd > 0 ? extent / 40 / max_sd : 0;
+  svg::Canvas c("Inspection path, seen along the mean hole axis", 640, 520);
+  c.Polyline(path, "#1f77b4", 1.5, false, true);
+  c.Marker(path[0], "#d62728", 8);
+  c.Label(path[0], "start");
+  for (std::size_t i = 0; i < r.plan.poses.size(); ++i) {
+    const Eigen::Vector2d& q = path[i + 1];
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov[i]);
+    const double a = std::sqrt(std::max(es.eigenvalues()(1), 0.0)) * k;
+    const double b = std::sqrt(std::max(es.eigenvalues()(0), 0.0)) * k;
     const Eigen::Vector2d e = es.eigenvectors().col(1);
-    const double deg = -std::atan2(e.y(), e.x()) * 180 / 3.14159265358979323846;
-    o << "<ellipse cx=\"" << X(pts[k]) << "\" cy=\"" << Y(pts[k]) << "\" rx=\"" << std::max(a, 1.0)
-      << "\" ry=\"" << std::max(b, 1.0) << "\" transform=\"rotate(" << deg << " " << X(pts[k])
-      << " " << Y(pts[k]) << ")\" fill=\"none\" stroke=\"#2ca02c\"/>\n";
-    o << "<circle cx=\"" << X(pts[k]) << "\" cy=\"" << Y(pts[k])
-      << "\" r=\"2.5\" fill=\"black\"/><text x=\"" << X(pts[k]) + 5 << "\" y=\"" << Y(pts[k]) - 5
-      << "\">" << r.plan.poses[k].feature << "</text>\n";
+    if (a > 0) c.Ellipse(q, a, b, std::atan2(e.y(), e.x()), "#2ca02c");
+    c.Marker(q, "#000000", 4);
+    c.Label(q, std::to_string(r.plan.poses[i].feature));
   }
-  o << "<text x=\"" << M << "\" y=\"" << H + 15 << "\">path " << Fmt(r.plan.length, 1) << " mm ("
-    << r.plan.method << (r.plan.optimal ? ", optimal" : "") << "); ellipses: 1 sigma x "
-    << Fmt(ell / scale, 0) << "</text>\n";
-  o << "</svg>\n";
-  return o.str();
+  c.ScaleBar("mm");
+  c.Caption("path " + Fmt(r.plan.length, 1) + " mm (" + r.plan.method +
+            (r.plan.optimal ? ", optimal" : "") + "); ellipses: 1 sigma x " + Fmt(k, 0));
+  return c.Render();
 }
 
 }  // namespace castbench::reports

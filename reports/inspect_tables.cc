@@ -14,7 +14,9 @@
 #include "benchmarks/inspect_accuracy.h"
 #include "generators/robot_poses.h"
 #include "generators/scenes.h"
+#include "reports/inspect_report.h"
 #include "reports/markdown.h"
+#include "reports/svg.h"
 
 namespace castbench::reports {
 
@@ -150,27 +152,39 @@ struct RowStats {
       if (std::isfinite(p[t])) pred.push_back(p[t]);
     }
   }
-  std::vector<std::string> Cells(const std::string& name, const std::string& ref) const {
-    double mean = 0, ss = 0, mx = 0, pv = 0;
+  struct Summary {
+    double mean = 0, rms = 0, max = 0, pred_rms = std::nan("");  // mm
+  };
+  Summary Summarise() const {
+    Summary s;
+    double ss = 0, pv = 0;
     for (double x : err) {
-      mean += x;
+      s.mean += x;
       ss += x * x;
-      mx = std::max(mx, x);
+      s.max = std::max(s.max, x);
     }
     for (double x : pred) pv += x;
     const double n = static_cast<double>(std::max<std::size_t>(err.size(), 1));
+    s.mean /= n;
+    s.rms = std::sqrt(ss / n);
+    if (!pred.empty()) s.pred_rms = std::sqrt(pv / static_cast<double>(pred.size()));
+    return s;
+  }
+  std::vector<std::string> Cells(const std::string& name, const std::string& ref) const {
+    const Summary s = Summarise();
     return {name,
             ref,
             std::to_string(runs),
-            Fmt(mean / n, 4),
-            Fmt(std::sqrt(ss / n), 4),
-            Fmt(mx, 4),
-            pred.empty() ? "—" : Fmt(std::sqrt(pv / static_cast<double>(pred.size())), 4),
+            Fmt(s.mean, 4),
+            Fmt(s.rms, 4),
+            Fmt(s.max, 4),
+            pred.empty() ? "—" : Fmt(s.pred_rms, 4),
             std::to_string(missed)};
   }
 };
 
-std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
+std::string Table1Run(const Table1Options& options, bench::InspectRun* out,
+                      std::vector<Figure>* figures) {
   bench::InspectCase c = SpecimenCase(options.seed);
   bench::SetRobot("paper", &c);
   c.calibration = "ml";
@@ -192,6 +206,11 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
   Table t({"hole", "calibration value (mm)", "theoretical value (mm)", "deviation", "truth (mm)",
            "|calibration − truth|", "reported sd (mm)"});
   std::vector<double> dev, err;
+  svg::BarChart fig;
+  fig.title = "Table 1: positioning deviation per hole, recomputed and published";
+  fig.y_label = "mm";
+  fig.series = {"deviation calibration - theoretical", "published deviation",
+                "|calibration - truth|", "reported sd"};
   std::vector<const bench::InspectHoleMatch*> matches;
   for (const auto& m : run.evaluation.matches) matches.push_back(&m);
   std::sort(matches.begin(), matches.end(),
@@ -210,6 +229,13 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
     err.push_back(m->error.norm());
     t.Row({std::to_string(m->truth + 1), V3(f.center, 3), V3(theoretical, 3), Fmt(dev.back(), 3),
            V3(h.center, 3), Fmt(err.back(), 3), Fmt(std::sqrt(f.covariance.trace()), 3)});
+    const auto k = static_cast<std::size_t>(m->truth);
+    fig.groups.push_back(
+        {std::to_string(m->truth + 1),
+         {dev.back(),
+          k < std::size(kTable1) ? (kTable1[k].calibration - kTable1[k].theoretical).norm()
+                                 : std::nan(""),
+          err.back(), std::sqrt(f.covariance.trace())}});
   }
   auto mean = [](const std::vector<double>& v) {
     double s = 0;
@@ -243,10 +269,16 @@ std::string Table1Run(const Table1Options& options, bench::InspectRun* out) {
   md += s.Markdown() + "\n";
   md += "The paper's rows (its deviation column recomputed from the printed coordinates):\n\n" +
         pub.Markdown() + "\n";
+  fig.hlines = {{0.107, "published mean 0.107"}, {0.266, "published max 0.266"}};
+  if (figures)
+    md += AddFigure(figures, {"table1_deviations.svg",
+                              "Table 1: each hole's deviation from the theoretical value, "
+                              "recomputed and published (the paper's hole k beside ours)",
+                              svg::Render(fig)});
   return md;
 }
 
-std::string BudgetSection(const Table1Options& options) {
+std::string BudgetSection(const Table1Options& options, std::vector<Figure>* figures) {
   const int P = std::max(1, options.pool);
   const int N = std::max(1, options.budget_runs);
   std::vector<PoolEntry> clean, noisy;
@@ -337,6 +369,26 @@ std::string BudgetSection(const Table1Options& options) {
       "not move the centres (they come from the camera chain) but the probe's pose and the "
       "paper's theoretical value.\n\n" +
       t.Markdown() + "\n";
+  if (figures) {
+    svg::BarChart b;
+    b.title = "Table 1 error budget: each source alone, and all together";
+    b.y_label = "mm (log)";
+    b.log = true;
+    b.series = {"mean |e|", "RMS |e|", "predicted RMS"};
+    const std::pair<const char*, const RowStats*> rows[] = {
+        {"recognition", &recog},     {"scan noise", &noise},     {"calibration images", &images},
+        {"session robot", &session}, {"robot at scans", &robot}, {"tool (pivot)", &tcp},
+        {"all together", &all}};
+    for (const auto& [name, st] : rows) {
+      const RowStats::Summary s = st->Summarise();
+      b.groups.push_back({name, {s.mean, s.rms, s.pred_rms}});
+    }
+    b.hlines = {{0.107, "Table 1 published mean"}};
+    md += AddFigure(figures, {"table1_budget.svg",
+                              "Table 1 error budget: the error each source causes alone (mm, "
+                              "log), with inspect's predicted RMS",
+                              svg::Render(b)});
+  }
   return md;
 }
 
@@ -399,7 +451,7 @@ std::string RepeatabilitySection(const Table1Options& options) {
          t.Markdown() + "\n";
 }
 
-std::string PathSection(const Table1Options& options) {
+std::string PathSection(const Table1Options& options, std::vector<Figure>* figures) {
   bench::InspectCase c;
   c.scene = "casting";
   c.views = 4;
@@ -457,12 +509,17 @@ std::string PathSection(const Table1Options& options) {
         "at the found holes from the first pose's tool point. The paper's efficiency compares "
         "the shortest with the longest order.\n\n" +
         t.Markdown() + "\n";
+  if (figures)
+    md += AddFigure(figures, {"table1_casting_plan.svg",
+                              "The inspection path inspect planned on the casting (base frame, "
+                              "seen along the mean hole axis), with each hole's 1-sigma ellipse",
+                              PlanSvg(run.result)});
   return md;
 }
 
 }  // namespace
 
-std::string PaperTable1Section(const Table1Options& options) {
+std::string PaperTable1Section(const Table1Options& options, std::vector<Figure>* figures) {
   const Stopwatch w;
   std::string md = "## Table 1 — positioning accuracy, simulated end to end\n\n";
   md +=
@@ -475,10 +532,10 @@ std::string PaperTable1Section(const Table1Options& options) {
       "(the tool centre the robot's forward kinematics reports with the probe's tip at the "
       "hole).\n\n";
   bench::InspectRun run;
-  md += Table1Run(options, &run);
-  md += BudgetSection(options);
+  md += Table1Run(options, &run, figures);
+  md += BudgetSection(options, figures);
   md += RepeatabilitySection(options);
-  md += PathSection(options);
+  md += PathSection(options, figures);
   md += "(Section computed in " + Fmt(w.Seconds(), 0) + " s.)\n\n";
   return md;
 }

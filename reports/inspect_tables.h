@@ -9,6 +9,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "reports/figures.h"
 
 namespace castbench::reports {
 
@@ -19,6 +22,9 @@ struct Table1Options {
   int threads = 0;
 };
 
-std::string PaperTable1Section(const Table1Options& options = {});
+// With `figures`, also the per-hole deviations beside the published ones, the error budget and
+// the casting's inspection path.
+std::string PaperTable1Section(const Table1Options& options = {},
+                               std::vector<Figure>* figures = nullptr);
 
 }  // namespace castbench::reports

@@ -5,15 +5,38 @@
 
 namespace castbench::reports {
 
+namespace {
+
+// A cell's text with its pipes escaped, so "|dD|" stays inside its column.
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string Table::Markdown() const {
   std::string s = "|";
-  for (const auto& h : header_) s += " " + h + " |";
+  // (Appended piecewise: GCC 12 warns falsely (-Wrestrict) on " " + std::string here.)
+  for (const auto& h : header_) {
+    s += ' ';
+    s += Cell(h);
+    s += " |";
+  }
   s += "\n|";
   for (std::size_t i = 0; i < header_.size(); ++i) s += i == 0 ? "---|" : "---:|";
   s += "\n";
   for (const auto& r : rows_) {
     s += "|";
-    for (const auto& c : r) s += " " + c + " |";
+    for (const auto& c : r) {
+      s += ' ';
+      s += Cell(c);
+      s += " |";
+    }
     s += "\n";
   }
   return s;

@@ -20,21 +20,29 @@ std::string WritePaperReport(const std::string& dir, const PaperOptions& options
       "irregular porous castings (see shared/seed). Published values are printed beside "
       "the recomputed ones; disagreements are flagged.\n\n";
   // Each family adds its section here, in the paper's order.
+  std::vector<Figure> figures;
   Table1Options t1;
   t1.budget_runs = options.budget_runs;
   if (options.simulation) {
-    md += PaperTable1Section(t1);
+    md += PaperTable1Section(t1, &figures);
   } else {
     md += "## Table 1 — positioning accuracy\n\nSkipped (`report paper --no-simulation`).\n\n";
   }
-  md += PaperHolesSection();
-  md += PaperTable2Section();
+  md += PaperHolesSection({}, &figures);
+  md += PaperTable2Section({}, &figures);
   md += Table2SegmentationSection();
-  md += PaperTable3Section();
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot write");
-  out << md;
-  if (!out) throw std::runtime_error(path + ": write failed");
+  md += PaperTable3Section({}, &figures);
+  md += "The figures on one page: [paper.html](paper.html).\n";
+  auto write = [](const std::string& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(file + ": cannot write");
+  };
+  write(path, md);
+  WriteFigures(dir, figures);
+  write(dir + "/paper.html",
+        FiguresHtml("castbench — the paper's figures regenerated", "paper.md", figures));
   return path;
 }
 

@@ -9,6 +9,7 @@
 #include "algorithms/tour/enumerate.h"
 #include "datasets/catalogue.h"
 #include "reports/markdown.h"
+#include "reports/svg.h"
 
 namespace castbench::reports {
 
@@ -52,7 +53,7 @@ std::string OrderName(const std::vector<int>& order) {
 
 }  // namespace
 
-std::string PaperTable3Section(const Table3Options& options) {
+std::string PaperTable3Section(const Table3Options& options, std::vector<Figure>* figures) {
   std::string md = "## Table 3 — detection efficiency of the inspection path (section 4.2)\n\n";
   // The worked example: O = (0, 0, 0), A, B, C as printed in section 4.2.
   Points3 pts = {Vec3(0, 0, 0), Vec3(250, 200, 0), Vec3(600, 150, 0), Vec3(300, 450, 0)};
@@ -86,6 +87,34 @@ std::string PaperTable3Section(const Table3Options& options) {
       "under the paper's own distance (formulas 9-10, planar Euclidean); the figures above "
       "are what those coordinates give. (As a closed tour back to O the 6 orders give "
       "1617.8 to 1767.8 mm, which does not match either.)\n\n";
+  if (figures) {
+    svg::Canvas c("Table 3: the 3-feature example, every order enumerated");
+    auto path = [&](const std::vector<int>& order) {
+      std::vector<Eigen::Vector2d> q;
+      for (int i : order)
+        q.emplace_back(pts[static_cast<std::size_t>(i)].x(), pts[static_cast<std::size_t>(i)].y());
+      return q;
+    };
+    c.Polyline(path(st.longest_order), "#d62728", 1.5, true, true);
+    c.Polyline(path(st.shortest_order), "#1f77b4", 2.5, false, true);
+    static const char* kNames[] = {"O", "A", "B", "C"};
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d at(pts[i].x(), pts[i].y());
+      c.Marker(at, i == 0 ? "#000000" : "#2ca02c", 8);
+      c.Label(at, kNames[i]);
+    }
+    c.Legend("shortest: " + OrderName(st.shortest_order) + ", " + Fmt(st.shortest, 1) + " mm",
+             "#1f77b4");
+    c.Legend("longest: " + OrderName(st.longest_order) + ", " + Fmt(st.longest, 1) + " mm",
+             "#d62728");
+    c.ScaleBar("mm");
+    c.Caption("open paths from O (formulas 9-10); efficiency (d_max - d_min) / d_max = " +
+              Percent(eff));
+    md += AddFigure(figures, {"table3_paths.svg",
+                              "Table 3: the worked example's shortest (solid) and longest "
+                              "(dashed) inspection paths from O",
+                              c.Render()});
+  }
 
   // 4- and 5-feature rows: no coordinates published; seeded layouts instead.
   md += "### Generated layouts (the paper gives no coordinates for 4 and 5 features)\n\n";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "benchmarks/records.h"
+#include "reports/figures.h"
 
 namespace castbench::reports {
 
@@ -17,7 +18,9 @@ struct Table3Options {
 
 // Markdown section: the paper's 3-feature example recomputed from its coordinates, published
 // values beside and disagreements flagged; then the distribution over generated layouts.
-std::string PaperTable3Section(const Table3Options& options = {});
+// With `figures`, also the worked example's shortest and longest paths drawn over its features.
+std::string PaperTable3Section(const Table3Options& options = {},
+                               std::vector<Figure>* figures = nullptr);
 
 // Markdown: per (dataset, n, method) mean length, mean gap to the reference, time; and
 // the TSPLIB table when records of dataset kind tsplib are present.

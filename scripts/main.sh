@@ -17,8 +17,9 @@ mkdir -p "$OUT"
 "$BIN" evaluate --suite cylinder_arcs --out "$OUT" --quiet
 "$BIN" report cylinder --records "$OUT/cylinder_arcs.jsonl" --out "$OUT"
 "$BIN" evaluate --suite holes --out "$OUT" --quiet
+"$BIN" report holes --records "$OUT/holes.jsonl" --out "$OUT"
 "$BIN" evaluate --suite holes_anywhere --out "$OUT" --quiet
 "$BIN" evaluate --suite registration --out "$OUT" --quiet
 "$BIN" evaluate --suite inspect --out "$OUT" --quiet
 "$BIN" report inspect --records "$OUT/inspect.jsonl" --out "$OUT"
-echo "castbench: wrote $OUT/paper.md, $OUT/tour_comparison.md, $OUT/cylinder_arcs.md, $OUT/inspect_suite.md and the records ($OUT/*.jsonl)"
+echo "castbench: wrote $OUT/paper.md (figures: $OUT/paper.html), $OUT/tour_comparison.md, $OUT/cylinder_arcs.md, $OUT/holes.md, $OUT/inspect_suite.md and the records ($OUT/*.jsonl)"

@@ -7,8 +7,8 @@ add_executable(castbench_tests test_core.cc test_tour.cc test_readers.cc test_re
   test_plane.cc test_circle.cc test_generators.cc test_cloud_io.cc test_cylinder.cc
   test_filter.cc test_boundary.cc test_holes.cc test_normals.cc
   test_generators_anywhere.cc test_calibration_camera.cc test_handeye.cc
-  test_reader_mutations.cc test_shards.cc test_segment.cc test_inspect.cc
-  test_registration.cc)
+  test_reader_mutations.cc test_shards.cc test_report_figures.cc test_segment.cc test_inspect.cc
+  test_registration.cc test_svg.cc)
 target_compile_definitions(castbench_tests PRIVATE
   CASTBENCH_SHARED_DATA="${CASTBENCH_SHARED_DATA_DIR}"
   CASTBENCH_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

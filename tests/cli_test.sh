@@ -51,6 +51,12 @@ expect 0 'held_karp' -- cat "$TMP/e/tour_comparison.md"
 expect 0 'wrote' -- "$BIN" report paper --out "$TMP/p" --no-simulation
 expect 0 'Table 3' -- cat "$TMP/p/paper.md"
 expect 0 'Table 1 .*Skipped' -- bash -c "tr -d '\n' <'$TMP/p/paper.md'"
+# Its figures: written, linked from the text, shown by paper.html.
+for f in figure16_specimen figure17_deviations figure8_cylinder_scans table2_angle table3_paths; do
+  expect 0 '</svg>' -- cat "$TMP/p/$f.svg"
+  expect 0 "\]\($f.svg\)" -- cat "$TMP/p/paper.md"
+  expect 0 "src=\"$f.svg\"" -- cat "$TMP/p/paper.html"
+done
 expect 2 'castbench: error: .*--budget-runs' -- "$BIN" report paper --out "$TMP/p" --budget-runs 0
 # fit-circle / fit-plane: the Gander-Golub-Strebel example, 3D circles, NIST planes.
 printf '1 7\n2 6\n5 8\n7 7\n9 5\n3 7\n' >"$TMP/ggs.xyz"
@@ -96,6 +102,8 @@ expect 0 'Table 2' -- cat "$TMP/p/paper.md"
 expect 0 'wrote' -- "$BIN" evaluate --suite cylinder_arcs --arcs 60 --sigmas 0.03 --outliers 0.02 --instances 1 --points 500 --methods robust_least_squares,ceres_lm --out "$TMP/c" --quiet
 expect 0 'wrote' -- "$BIN" report cylinder --records "$TMP/c/cylinder_arcs.jsonl" --out "$TMP/c"
 expect 0 'robust_least_squares' -- cat "$TMP/c/cylinder_arcs.md"
+expect 0 '</svg>' -- cat "$TMP/c/cylinder_angle_vs_noise.svg"
+expect 2 'castbench: error: .*report holes needs --records' -- "$BIN" report holes --out "$TMP/c"
 # fit-cylinder: NIST cyl1 (diameter 57.2892295 in cyl1.fit), degenerate and bad input.
 printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 0 0\n0 2 0\n2 2 0\n' >"$TMP/plane.xyz"
 expect 0 '"radius": 28.644614' -- "$BIN" fit-cylinder --input "$DATA/nist/cylinder/cyl1.ds" --json

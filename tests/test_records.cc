@@ -48,6 +48,10 @@ TEST(Markdown, TablesAndNumbers) {
   reports::Table t({"a", "b"});
   t.Row({"1", "2"});
   EXPECT_EQ(t.Markdown(), "| a | b |\n|---|---:|\n| 1 | 2 |\n");
+  // A pipe inside a cell (|dD|) is escaped, so it does not start a new column.
+  reports::Table p({"|dD|", "b"});
+  p.Row({"|x| / y", "2"});
+  EXPECT_EQ(p.Markdown(), "| \\|dD\\| | b |\n|---|---:|\n| \\|x\\| / y | 2 |\n");
   EXPECT_EQ(reports::Fmt(1.23456, 2), "1.23");
   EXPECT_EQ(reports::Percent(0.069), "6.9 %");
   EXPECT_EQ(reports::Fmt(-1, 2, true), "—");
