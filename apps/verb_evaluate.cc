@@ -36,7 +36,7 @@ struct EvalArgs {
   double accuracy_mm = 0;
   std::vector<std::uint64_t> seeds;
   bool no_splice = false, no_viewpoint = false;
-  std::vector<std::string> methods, datasets, tsplib, robots, calibrations, scenes;
+  std::vector<std::string> methods, datasets, tsplib, robots, calibrations, scenes, targets;
   std::string shard;  // "K/N"
   bool quiet = false;
 };
@@ -176,6 +176,10 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.views.empty()) o.views = a.views;
     if (!a.pixel_sigmas.empty()) o.pixel_sigmas = a.pixel_sigmas;
     if (!a.robot_sigmas.empty()) o.robot_sigmas = a.robot_sigmas;
+    if (!a.targets.empty()) o.targets = a.targets;
+    for (const auto& t : o.targets)
+      if (t != "chessboard" && t != "circles")
+        throw UsageError("--targets: chessboard or circles (found '" + t + "')");
     for (int v : o.views)
       if (v < 3 || v > 200) throw UsageError("--views must be in [3, 200]");
     for (double v : o.pixel_sigmas)
@@ -305,6 +309,9 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_flag("--peer", a->peer,
                 "holes_anywhere, inspect: also the pcl_peer hole pipeline (slow)");
   cmd->add_option("--views", a->views, "View counts (calibration)")->delimiter(',');
+  cmd->add_option("--targets", a->targets,
+                  "Calibration targets (calibration): chessboard, circles (a circle grid)")
+      ->delimiter(',');
   cmd->add_option("--pixel-sigmas", a->pixel_sigmas, "Pixel noise levels, px (calibration)")
       ->delimiter(',');
   cmd->add_option("--robot-sigmas", a->robot_sigmas, "Robot repeatability levels, mm (calibration)")

@@ -32,141 +32,148 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
   if (methods.empty()) methods = handeye::Solvers().Names();
   for (const auto& m : methods) handeye::Solvers().Get(m);  // unknown names fail first
   std::vector<Record> recs;
+  for (const auto& t : o.targets)
+    if (t != "chessboard" && t != "circles")
+      throw std::invalid_argument("calibration targets: chessboard or circles, found '" + t + "'");
   long long cases = 0;
-  for (int views : o.views) {
-    for (double px : o.pixel_sigmas) {
-      for (double robot : o.robot_sigmas) {
-        std::ostringstream name;
-        name << "calibration/v" << views << "_px" << px << "_r" << robot;
-        const std::string dataset = name.str();
-        for (int inst = 0; inst < o.sessions; ++inst) {
-          const long long case_index = cases++;
-          if (!o.shard.Take(case_index)) continue;
-          generators::CalibrationSessionSpec spec;
-          spec.views = views;
-          spec.pixel_sigma = px;
-          spec.repeatability_mm = robot;
-          spec.repeatability_deg = robot * kRobotDegPerMm;
-          spec.accuracy_mm = o.accuracy_mm;
-          spec.accuracy_deg = o.accuracy_mm * 0.1;  // the generator's default ratio
-          const std::uint64_t sseed = DeriveSeed(o.seed, dataset, std::uint64_t(inst));
-          const generators::CalibrationSessionData s =
-              generators::GenerateCalibrationSession(spec, sseed);
-          const calibration::Intrinsics& Kt = spec.intrinsics;
-          auto base_record = [&](const std::string& family, const std::string& method) {
-            Record rec;
-            rec.family = family;
-            rec.method = method;
-            rec.dataset = dataset;
-            rec.seed = o.seed;
-            rec.instance = inst;
-            rec.case_index = case_index;
-            rec.metrics["views"] = views;
-            rec.metrics["pixel_sigma"] = px;
-            rec.metrics["robot_sigma_mm"] = robot;
-            rec.metrics["accuracy_mm"] = o.accuracy_mm;
-            return rec;
-          };
-          // The camera baseline: Zhang (ours) and cv::calibrateCamera on the same corners.
-          calibration::CameraProblem cp;
-          cp.model = s.model;
-          cp.views = s.image;
-          cp.width = spec.width;
-          cp.height = spec.height;
-          calibration::CameraOptions co;
-          co.covariance = false;
-          calibration::CameraCalibration zhang;
-          for (const char* cm : {"zhang", "opencv_calibrate_camera"}) {
-            const calibration::CameraCalibration c =
-                calibration::CameraCalibrators().Get(cm).Calibrate(cp, Kt.model, co);
-            Record rec = base_record("camera", cm);
-            rec.termination = std::string(ToString(c.termination));
-            rec.seconds = c.seconds;
-            if (IsUsable(c.termination)) {
-              IntrinsicsErrors(c.intrinsics, Kt, &rec);
-              rec.metrics["rms_px"] = c.rms_px;
-            } else {
-              rec.labels["message"] = c.message;
-            }
-            if (std::string(cm) == "zhang") zhang = c;
-            recs.push_back(rec);
-          }
-          // The session as the hand-eye methods see it: corners, reported flange poses, and
-          // the PnP pose pairs from Zhang's intrinsics (computed once for every method).
-          handeye::Input in;
-          in.width = spec.width;
-          in.height = spec.height;
-          in.model = s.model;
-          for (int i = 0; i < views; ++i) {
-            handeye::View v;
-            v.T_base_flange = s.T_base_flange[i];
-            v.image = s.image[i];
-            if (IsUsable(zhang.termination)) {
-              const auto p = calibration::SolvePlanarPnP(zhang.intrinsics, s.model, s.image[i]);
-              if (IsUsable(p.termination)) v.T_camera_target = p.T_camera_target;
-            }
-            in.views.push_back(v);
-          }
-          handeye::Options ho;
-          ho.pixel_sigma = px;
-          ho.robot_sigma_mm = robot;
-          ho.robot_sigma_deg = robot * kRobotDegPerMm;
-          ho.model = Kt.model;
-          if (IsUsable(zhang.termination)) ho.intrinsics = zhang.intrinsics;
-          // The session's bound: ml's covariance (run even when ml is not among the methods).
-          double crb_rot = std::nan(""), crb_t = std::nan(""), crb_fx = std::nan(""),
-                 crb_cx = std::nan("");
-          handeye::Result ml;
-          bool have_ml = false;
-          auto take_bound = [&](const handeye::Result& r) {
-            if (!r.has_covariance) return;
-            crb_rot = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * kRadToDeg;
-            crb_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
-            crb_fx = std::sqrt(r.covariance_intrinsics(calibration::kFx, calibration::kFx));
-            crb_cx = std::sqrt(r.covariance_intrinsics(calibration::kCx, calibration::kCx));
-          };
-          {
-            ml = handeye::Solvers().Get("ml").Solve(in, ho);
-            have_ml = true;
-            take_bound(ml);
-          }
-          for (const auto& m : methods) {
-            const handeye::Result r =
-                (m == "ml" && have_ml) ? ml : handeye::Solvers().Get(m).Solve(in, ho);
-            Record rec = base_record("handeye", m);
-            rec.termination = std::string(ToString(r.summary.termination));
-            rec.seconds = r.summary.seconds;
-            rec.metrics["crb_rot_deg"] = crb_rot;
-            rec.metrics["crb_trans_mm"] = crb_t;
-            rec.metrics["crb_fx"] = crb_fx;
-            rec.metrics["crb_cx"] = crb_cx;
-            if (IsUsable(r.summary.termination)) {
-              rec.metrics["rot_err_deg"] =
-                  handeye::RotationErrorDeg(r.T_flange_camera, spec.T_flange_camera);
-              rec.metrics["trans_err_mm"] =
-                  handeye::TranslationErrorMm(r.T_flange_camera, spec.T_flange_camera);
-              rec.metrics["z_rot_err_deg"] =
-                  handeye::RotationErrorDeg(r.T_base_target, s.T_base_target);
-              rec.metrics["z_trans_err_mm"] =
-                  handeye::TranslationErrorMm(r.T_base_target, s.T_base_target);
-              rec.metrics["rms_px"] = r.summary.rms_px;
-              rec.metrics["residual_deg"] = r.summary.residual_deg;
-              rec.metrics["residual_mm"] = r.summary.residual_mm;
-              if (r.intrinsics) IntrinsicsErrors(*r.intrinsics, Kt, &rec);
-            } else {
-              for (const char* k :
-                   {"rot_err_deg", "trans_err_mm", "z_rot_err_deg", "z_trans_err_mm"}) {
-                rec.metrics[k] = std::nan("");
+  for (const auto& target : o.targets)
+    for (int views : o.views) {
+      for (double px : o.pixel_sigmas) {
+        for (double robot : o.robot_sigmas) {
+          std::ostringstream name;
+          name << "calibration/v" << views << "_px" << px << "_r" << robot
+               << (target == "circles" ? "_circles" : "");
+          const std::string dataset = name.str();
+          for (int inst = 0; inst < o.sessions; ++inst) {
+            const long long case_index = cases++;
+            if (!o.shard.Take(case_index)) continue;
+            generators::CalibrationSessionSpec spec;
+            spec.views = views;
+            if (target == "circles") spec.target = generators::CalibrationTarget::kCircleGrid;
+            spec.pixel_sigma = px;
+            spec.repeatability_mm = robot;
+            spec.repeatability_deg = robot * kRobotDegPerMm;
+            spec.accuracy_mm = o.accuracy_mm;
+            spec.accuracy_deg = o.accuracy_mm * 0.1;  // the generator's default ratio
+            const std::uint64_t sseed = DeriveSeed(o.seed, dataset, std::uint64_t(inst));
+            const generators::CalibrationSessionData s =
+                generators::GenerateCalibrationSession(spec, sseed);
+            const calibration::Intrinsics& Kt = spec.intrinsics;
+            auto base_record = [&](const std::string& family, const std::string& method) {
+              Record rec;
+              rec.family = family;
+              rec.method = method;
+              rec.dataset = dataset;
+              rec.seed = o.seed;
+              rec.instance = inst;
+              rec.case_index = case_index;
+              rec.labels["target"] = target;
+              rec.metrics["views"] = views;
+              rec.metrics["pixel_sigma"] = px;
+              rec.metrics["robot_sigma_mm"] = robot;
+              rec.metrics["accuracy_mm"] = o.accuracy_mm;
+              return rec;
+            };
+            // The camera baseline: Zhang (ours) and cv::calibrateCamera on the same corners.
+            calibration::CameraProblem cp;
+            cp.model = s.model;
+            cp.views = s.image;
+            cp.width = spec.width;
+            cp.height = spec.height;
+            calibration::CameraOptions co;
+            co.covariance = false;
+            calibration::CameraCalibration zhang;
+            for (const char* cm : {"zhang", "opencv_calibrate_camera"}) {
+              const calibration::CameraCalibration c =
+                  calibration::CameraCalibrators().Get(cm).Calibrate(cp, Kt.model, co);
+              Record rec = base_record("camera", cm);
+              rec.termination = std::string(ToString(c.termination));
+              rec.seconds = c.seconds;
+              if (IsUsable(c.termination)) {
+                IntrinsicsErrors(c.intrinsics, Kt, &rec);
+                rec.metrics["rms_px"] = c.rms_px;
+              } else {
+                rec.labels["message"] = c.message;
               }
-              rec.labels["message"] = r.summary.message;
+              if (std::string(cm) == "zhang") zhang = c;
+              recs.push_back(rec);
             }
-            recs.push_back(rec);
+            // The session as the hand-eye methods see it: corners, reported flange poses, and
+            // the PnP pose pairs from Zhang's intrinsics (computed once for every method).
+            handeye::Input in;
+            in.width = spec.width;
+            in.height = spec.height;
+            in.model = s.model;
+            for (int i = 0; i < views; ++i) {
+              handeye::View v;
+              v.T_base_flange = s.T_base_flange[i];
+              v.image = s.image[i];
+              if (IsUsable(zhang.termination)) {
+                const auto p = calibration::SolvePlanarPnP(zhang.intrinsics, s.model, s.image[i]);
+                if (IsUsable(p.termination)) v.T_camera_target = p.T_camera_target;
+              }
+              in.views.push_back(v);
+            }
+            handeye::Options ho;
+            ho.pixel_sigma = px;
+            ho.robot_sigma_mm = robot;
+            ho.robot_sigma_deg = robot * kRobotDegPerMm;
+            ho.model = Kt.model;
+            if (IsUsable(zhang.termination)) ho.intrinsics = zhang.intrinsics;
+            // The session's bound: ml's covariance (run even when ml is not among the methods).
+            double crb_rot = std::nan(""), crb_t = std::nan(""), crb_fx = std::nan(""),
+                   crb_cx = std::nan("");
+            handeye::Result ml;
+            bool have_ml = false;
+            auto take_bound = [&](const handeye::Result& r) {
+              if (!r.has_covariance) return;
+              crb_rot = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * kRadToDeg;
+              crb_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
+              crb_fx = std::sqrt(r.covariance_intrinsics(calibration::kFx, calibration::kFx));
+              crb_cx = std::sqrt(r.covariance_intrinsics(calibration::kCx, calibration::kCx));
+            };
+            {
+              ml = handeye::Solvers().Get("ml").Solve(in, ho);
+              have_ml = true;
+              take_bound(ml);
+            }
+            for (const auto& m : methods) {
+              const handeye::Result r =
+                  (m == "ml" && have_ml) ? ml : handeye::Solvers().Get(m).Solve(in, ho);
+              Record rec = base_record("handeye", m);
+              rec.termination = std::string(ToString(r.summary.termination));
+              rec.seconds = r.summary.seconds;
+              rec.metrics["crb_rot_deg"] = crb_rot;
+              rec.metrics["crb_trans_mm"] = crb_t;
+              rec.metrics["crb_fx"] = crb_fx;
+              rec.metrics["crb_cx"] = crb_cx;
+              if (IsUsable(r.summary.termination)) {
+                rec.metrics["rot_err_deg"] =
+                    handeye::RotationErrorDeg(r.T_flange_camera, spec.T_flange_camera);
+                rec.metrics["trans_err_mm"] =
+                    handeye::TranslationErrorMm(r.T_flange_camera, spec.T_flange_camera);
+                rec.metrics["z_rot_err_deg"] =
+                    handeye::RotationErrorDeg(r.T_base_target, s.T_base_target);
+                rec.metrics["z_trans_err_mm"] =
+                    handeye::TranslationErrorMm(r.T_base_target, s.T_base_target);
+                rec.metrics["rms_px"] = r.summary.rms_px;
+                rec.metrics["residual_deg"] = r.summary.residual_deg;
+                rec.metrics["residual_mm"] = r.summary.residual_mm;
+                if (r.intrinsics) IntrinsicsErrors(*r.intrinsics, Kt, &rec);
+              } else {
+                for (const char* k :
+                     {"rot_err_deg", "trans_err_mm", "z_rot_err_deg", "z_trans_err_mm"}) {
+                  rec.metrics[k] = std::nan("");
+                }
+                rec.labels["message"] = r.summary.message;
+              }
+              recs.push_back(rec);
+            }
           }
+          if (progress) *progress << dataset << ": " << o.sessions << " sessions\n";
         }
-        if (progress) *progress << dataset << ": " << o.sessions << " sessions\n";
       }
     }
-  }
   SetCases(&recs, cases);
   return recs;
 }

@@ -37,6 +37,9 @@ struct CalibrationSuiteOptions {
   std::vector<int> views = {5, 15, 40};
   std::vector<double> pixel_sigmas = {0.05, 0.2, 1.0};
   std::vector<double> robot_sigmas = {0, 0.06, 0.3};  // repeatability, mm
+  // "chessboard" (corners) and "circles" (a circle grid: the centres of the imaged ellipses,
+  // off the projected circle centres by the perspective; datasets named ..._circles).
+  std::vector<std::string> targets = {"chessboard"};
   double accuracy_mm = 0;                             // absolute-accuracy error, mm (RMS)
   int sessions = 2;                                   // per cell (the issue: >= 100)
   std::uint64_t seed = 1;

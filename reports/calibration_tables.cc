@@ -59,7 +59,13 @@ struct Acc {
   double RmsCx() const { return fx_n ? std::sqrt(cx2 / fx_n) : std::nan(""); }
 };
 
-using Cell = std::tuple<int, double, double>;  // views, pixel sigma, robot sigma
+// target, views, pixel sigma, robot sigma
+using Cell = std::tuple<std::string, int, double, double>;
+
+std::string TargetOf(const bench::Record& r) {
+  const auto it = r.labels.find("target");
+  return it == r.labels.end() ? "chessboard" : it->second;
+}
 
 }  // namespace
 
@@ -69,7 +75,8 @@ std::string CalibrationSection(const std::vector<bench::Record>& records) {
   std::set<std::string> seen;
   for (const auto& r : records) {
     if (r.family != "handeye" && r.family != "camera") continue;
-    const Cell c{int(r.Metric("views")), r.Metric("pixel_sigma"), r.Metric("robot_sigma_mm")};
+    const Cell c{TargetOf(r), int(r.Metric("views")), r.Metric("pixel_sigma"),
+                 r.Metric("robot_sigma_mm")};
     cells[c][r.method].Add(r);
     if (seen.insert(r.method).second) order.push_back(r.method);
   }
@@ -80,9 +87,9 @@ std::string CalibrationSection(const std::vector<bench::Record>& records) {
          "error / CRB; fx, cx: RMS intrinsics errors (px) where the method uses or estimates "
          "intrinsics (closed forms: Zhang's). Failed: sessions without a usable answer.\n\n";
   for (const auto& [cell, methods] : cells) {
-    const auto& [views, px, robot] = cell;
-    out << "### " << views << " views, " << Fmt(px, 2) << " px, robot " << Fmt(robot, 2)
-        << " mm\n\n";
+    const auto& [target, views, px, robot] = cell;
+    out << "### " << views << " views, " << Fmt(px, 2) << " px, robot " << Fmt(robot, 2) << " mm"
+        << (target == "chessboard" ? "" : ", " + target) << "\n\n";
     Table t({"method", "sessions", "failed", "rot RMS (deg)", "rot max (deg)", "trans RMS (mm)",
              "CRB rot", "CRB trans", "ratio rot", "ratio trans", "fx RMS", "cx RMS", "ms mean"});
     for (const auto& m : order) {
@@ -101,7 +108,7 @@ std::string CalibrationSection(const std::vector<bench::Record>& records) {
 
   // The targets.
   out << "### Targets\n\n";
-  const Cell target{15, 0.2, 0.06};
+  const Cell target{"chessboard", 15, 0.2, 0.06};
   const auto tc = cells.find(target);
   if (tc == cells.end() || !tc->second.count("ml")) {
     out << "The target cell (15 views, 0.2 px, 0.06 mm) is not in these records.\n\n";
@@ -138,14 +145,14 @@ std::string CalibrationSection(const std::vector<bench::Record>& records) {
   double worst = 0;
   std::string worst_m, worst_cell;
   for (const auto& [cell, methods] : cells) {
-    if (std::get<0>(cell) < 15) continue;
+    if (std::get<1>(cell) < 15) continue;
     for (const auto& [m, a] : methods) {
       if (a.rot_max > worst) {
         worst = a.rot_max;
         worst_m = m;
         std::ostringstream c;
-        c << std::get<0>(cell) << " views, " << std::get<1>(cell) << " px, " << std::get<2>(cell)
-          << " mm";
+        c << std::get<1>(cell) << " views, " << std::get<2>(cell) << " px, " << std::get<3>(cell)
+          << " mm" << (std::get<0>(cell) == "chessboard" ? "" : ", " + std::get<0>(cell));
         worst_cell = c.str();
       }
     }
@@ -162,7 +169,7 @@ std::string CalibrationErrorPlotSvg(const std::vector<bench::Record>& records, i
   std::map<std::string, std::map<double, Acc>> lines;
   std::vector<std::string> order;
   for (const auto& r : records) {
-    if (r.family != "handeye" || int(r.Metric("views")) != views ||
+    if (r.family != "handeye" || TargetOf(r) != "chessboard" || int(r.Metric("views")) != views ||
         std::abs(r.Metric("robot_sigma_mm") - robot_sigma_mm) > 1e-12) {
       continue;
     }

@@ -187,3 +187,32 @@ TEST(Shards, HolesAnywhereSuiteShards) {
 
 }  // namespace
 }  // namespace castbench::bench
+
+namespace castbench::bench {
+namespace {
+
+TEST(CalibrationSuite, CircleGridTargetsAreCellsOfTheirOwn) {
+  CalibrationSuiteOptions o;
+  o.views = {8};
+  o.pixel_sigmas = {0.2};
+  o.robot_sigmas = {0.06};
+  o.methods = {"park"};
+  o.sessions = 1;
+  o.targets = {"chessboard", "circles"};
+  const auto recs = RunCalibrationSuite(o, nullptr);
+  ASSERT_EQ(recs.size(), 6u);  // zhang, opencv_calibrate_camera and park, per target
+  for (std::size_t i = 0; i < recs.size(); ++i) {
+    const bool circles = i >= 3;
+    EXPECT_EQ(recs[i].labels.at("target"), circles ? "circles" : "chessboard");
+    EXPECT_EQ(recs[i].dataset,
+              std::string("calibration/v8_px0.2_r0.06") + (circles ? "_circles" : ""));
+    EXPECT_EQ(recs[i].cases, 2);
+  }
+  // The two sessions differ (a circle grid's points are where its ellipses' centres are).
+  EXPECT_NE(recs[2].Metric("trans_err_mm"), recs[5].Metric("trans_err_mm"));
+  o.targets = {"checkers"};
+  EXPECT_THROW(RunCalibrationSuite(o, nullptr), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace castbench::bench
