@@ -138,7 +138,15 @@ void RunInspect(const InspectArgs& a) {
                      {"kind", c.inner ? "inner" : "outer"},
                      {"points", c.points},
                      {"rms", c.rms},
-                     {"arc_deg", c.arc_deg}});
+                     {"arc_deg", c.arc_deg},
+                     {"views", c.views},
+                     {"covariance", Covariance9(c.covariance)},
+                     {"covariance_parts",
+                      {{"recognition", Covariance9(c.covariance_recognition)},
+                       {"robot", Covariance9(c.covariance_robot)},
+                       {"hand_eye", Covariance9(c.covariance_hand_eye)}}},
+                     {"axis_sd_deg", c.axis_sd_deg},
+                     {"radius_sd", c.radius_sd}});
     }
     Json reg = Json::array();
     for (std::size_t i = 0; i < r.registration.size(); ++i) {

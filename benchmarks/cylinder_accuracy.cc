@@ -68,29 +68,11 @@ CylinderScan SampleCylinderScan(const CylinderScanSpec& spec, std::uint64_t seed
 }
 
 CramerRao CylinderCramerRao(const cylinder::Cylinder& truth, const Points3& surface, double sigma) {
-  using Vec5 = Eigen::Matrix<double, 5, 1>;
-  using Mat5 = Eigen::Matrix<double, 5, 5>;
-  const Vec3 a = truth.axis.normalized();
-  Vec3 e1, e2;
-  Basis(a, &e1, &e2);
-  const Vec3 c = cylinder::Centroid(surface);
-  const Vec3 p = truth.point + a * a.dot(c - truth.point);  // the axis point at the centroid
-  Mat5 F = Mat5::Zero();
-  for (const auto& s : surface) {
-    const Vec3 w = s - p;
-    const double t = w.dot(a);
-    const Vec3 q = w - t * a;
-    const Vec3 n = q.norm() > 0 ? Vec3(q.normalized()) : Vec3::Zero();
-    Vec5 J;
-    J << -n.dot(e1), -n.dot(e2), -t * n.dot(e1), -t * n.dot(e2), -1.0;
-    F += J * J.transpose();
-  }
-  F /= sigma * sigma;
-  const Mat5 C = F.ldlt().solve(Mat5::Identity());
+  const cylinder::FitBound fb = cylinder::Bound(truth, surface, sigma);
   CramerRao b;
-  b.axis_dist_mm = std::sqrt(std::max(0.0, C(0, 0) + C(1, 1)));
-  b.angle_deg = std::sqrt(std::max(0.0, C(2, 2) + C(3, 3))) / kDeg;
-  b.radius_mm = std::sqrt(std::max(0.0, C(4, 4)));
+  b.axis_dist_mm = fb.axis_point_sd_mm;
+  b.angle_deg = fb.axis_sd_deg;
+  b.radius_mm = fb.radius_sd_mm;
   return b;
 }
 

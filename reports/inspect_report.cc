@@ -66,13 +66,14 @@ std::string InspectMarkdown(const inspect::Result& r, const std::vector<std::str
   o << t.Markdown() << "\n";
   if (!r.cylinders.empty()) {
     o << "## Cylinders (base frame, from the splice)\n\n";
-    Table c(
-        {"#", "axis point (mm)", "axis", "radius (mm)", "kind", "points", "arc (deg)", "rms (mm)"});
+    Table c({"#", "axis point (mm)", "axis", "radius (mm)", "kind", "points", "arc (deg)",
+             "rms (mm)", "sd x, y, z (mm)", "axis sd (deg)", "radius sd (mm)"});
     for (std::size_t k = 0; k < r.cylinders.size(); ++k) {
       const auto& y = r.cylinders[k];
+      const Vec3 sd = y.covariance.diagonal().cwiseMax(0).cwiseSqrt();
       c.Row({std::to_string(k), Vec(y.point, 3), Vec(y.axis, 4), Fmt(y.radius, 3),
              y.inner ? "inner" : "outer", std::to_string(y.points), Fmt(y.arc_deg, 0),
-             Fmt(y.rms, 4)});
+             Fmt(y.rms, 4), Vec(sd, 3), Fmt(y.axis_sd_deg, 4), Fmt(y.radius_sd, 4)});
     }
     o << c.Markdown() << "\n";
   }

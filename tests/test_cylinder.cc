@@ -341,5 +341,38 @@ TEST(Normals, PcaNormalsAreAccurateAndOutward) {
   for (std::size_t i = 0; i < s.points.size(); ++i) ASSERT_LT(in.normals[i].dot(s.normals[i]), 0);
 }
 
+// cylinder::Bound against its closed forms: n points evenly over a whole cylinder of length L
+// (angles and heights on a grid, centred) give the axis point 2 sigma^2 / n per direction
+// across the axis, the tilt 24 sigma^2 / (n L^2) per direction (the heights' variance L^2 / 12
+// less the grid's), the radius sigma^2 / n; fewer than five points or no noise: no bound.
+TEST(CylinderBound, WholeCylinderClosedForms) {
+  const Cylinder c{Vec3(10, -5, 3), Vec3(1, 2, 2).normalized(), 30};
+  Vec3 e1 = c.axis.unitOrthogonal(), e2 = c.axis.cross(e1);
+  Points3 P;
+  const int na = 64, nt = 50;
+  const double L = 100, sigma = 0.05;
+  double t2 = 0;
+  for (int i = 0; i < nt; ++i) {
+    const double t = -L / 2 + L * (i + 0.5) / nt;
+    t2 += t * t / nt;
+    for (int k = 0; k < na; ++k) {
+      const double phi = 2 * 3.14159265358979323846 * k / na;
+      P.push_back(c.point + t * c.axis + c.radius * (std::cos(phi) * e1 + std::sin(phi) * e2));
+    }
+  }
+  const double n = static_cast<double>(P.size());
+  const FitBound b = Bound(c, P, sigma);
+  EXPECT_NEAR((b.point - c.point).norm(), 0, 1e-9);
+  EXPECT_NEAR(b.axis_point_sd_mm, std::sqrt(2 * 2 * sigma * sigma / n), 1e-9);
+  EXPECT_NEAR(b.radius_sd_mm, sigma / std::sqrt(n), 1e-9);
+  const double tilt = std::sqrt(2 * 2 * sigma * sigma / (n * t2));  // both directions
+  EXPECT_NEAR(b.axis_sd_deg, tilt * 180 / 3.14159265358979323846, 1e-9);
+  const Eigen::Matrix3d Cp = b.PointCovariance();
+  EXPECT_NEAR(c.axis.dot(Cp * c.axis), 0, 1e-15);
+  EXPECT_NEAR(Cp.trace(), b.axis_point_sd_mm * b.axis_point_sd_mm, 1e-15);
+  EXPECT_EQ(Bound(c, Points3(P.begin(), P.begin() + 4), sigma).radius_sd_mm, 0);
+  EXPECT_EQ(Bound(c, P, 0).axis_sd_deg, 0);
+}
+
 }  // namespace
 }  // namespace castbench::cylinder

@@ -354,6 +354,69 @@ TEST(Inspect, HandEyeCovarianceFollowsTheLeftPerturbation) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(S(a, a) / reported(a, a), 1, 0.15) << "axis " << a;
 }
 
+// A cylinder of the splice carries an uncertainty like a hole's: the fit's bound across its
+// axis (nothing along it), the radius's, and the hand-eye's part as hand-eyes drawn from the
+// stated covariance move its axis point (per axis within 15 % over 4000 draws).
+TEST(Inspect, CylindersCarryTheirUncertainty) {
+  inspect::Scan scan;
+  scan.name = "scan_000";
+  const double R = 40, sigma = 0.02;
+  Rng noise(5);
+  // A 120-degree patch of a cylinder along the camera's x axis, its near side 300 mm away.
+  for (int i = -150; i <= 150; ++i)
+    for (int j = -120; j <= 120; ++j) {
+      const double phi = j * 0.5 * kDeg, x = i * 0.25;
+      const Vec3 n(0, std::sin(phi), -std::cos(phi));
+      scan.points.push_back(Vec3(x, 0, 340) + R * n + sigma * noise.Normal() * n);
+    }
+  scan.T_base_flange.linear() = generators::RotationExp(Vec3(0.3, -0.2, 2.5));
+  scan.T_base_flange.translation() = Vec3(600, -200, 700);
+  inspect::Calibration cal;
+  cal.T_flange_camera = generators::DefaultHandEye();
+  Eigen::Matrix<double, 6, 6> C = Eigen::Matrix<double, 6, 6>::Zero();
+  C.diagonal() << std::pow(0.02 * kDeg, 2), std::pow(0.01 * kDeg, 2), std::pow(0.03 * kDeg, 2),
+      0.05 * 0.05, 0.02 * 0.02, 0.04 * 0.04;
+  cal.covariance = C;
+  inspect::Options o;
+  o.registration = "pose_prior";
+  o.threads = 1;
+  const std::vector<std::vector<holes::Hole>> none(1);
+  const auto r = inspect::Inspect({scan}, cal, o, &none);
+  ASSERT_EQ(r.cylinders.size(), 1u) << r.summary.message;
+  const auto& c = r.cylinders[0];
+  EXPECT_NEAR(c.radius, R, 0.01);
+  EXPECT_EQ(c.views, std::vector<int>{0});
+  // Recognition: positive across the axis, zero along it.
+  const Eigen::Matrix3d& Cr = c.covariance_recognition;
+  EXPECT_LT(std::abs(c.axis.dot(Cr * c.axis)), 1e-12);
+  EXPECT_GT(Cr.trace(), 0);
+  EXPECT_LT(std::sqrt(Cr.trace()), 0.01);  // a few hundred voxel samples at 0.02 mm noise
+  EXPECT_GT(c.radius_sd, 0);
+  EXPECT_LT(c.radius_sd, 0.01);
+  EXPECT_GT(c.axis_sd_deg, 0);
+  EXPECT_TRUE(c.covariance_robot.allFinite());
+  // The hand-eye part against the draws.
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> L(C);
+  Rng rng(11);
+  const Vec3 cam = (scan.T_base_flange * cal.T_flange_camera).inverse() * c.point;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    Eigen::Matrix<double, 6, 1> z;
+    for (int a = 0; a < 6; ++a) z(a) = rng.Normal();
+    const Eigen::Matrix<double, 6, 1> d = L.matrixL() * z;
+    Isometry3 X = cal.T_flange_camera;
+    X.linear() = generators::RotationExp(d.head<3>()) * X.linear();
+    X.translation() += d.tail<3>();
+    const Vec3 e = scan.T_base_flange * X * cam - c.point;
+    S += e * e.transpose() / n;
+  }
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(S(a, a) / c.covariance_hand_eye(a, a), 1, 0.15) << "axis " << a;
+  EXPECT_TRUE((c.covariance - c.covariance_recognition - c.covariance_robot - c.covariance_hand_eye)
+                  .isZero(1e-15));
+}
+
 // The suite's consistency check: runs whose errors are drawn from the reported covariance have
 // a mean NEES near 1 with 1 inside the interval; the same errors against a covariance four
 // times too small have 4 and a pooled p below 1e-6; one run has no interval; runs without

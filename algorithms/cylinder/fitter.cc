@@ -51,6 +51,44 @@ Cylinder Canonical(Cylinder c, const Vec3& reference) {
   return c;
 }
 
+FitBound Bound(const Cylinder& c, const Points3& points, double sigma) {
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+  FitBound b;
+  const Vec3 a = c.axis.normalized();
+  const Vec3 helper = std::fabs(a.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+  b.e1 = a.cross(helper).normalized();
+  b.e2 = a.cross(b.e1);
+  b.point = c.point + a * a.dot(Centroid(points) - c.point);
+  if (!(sigma > 0) || points.size() < 5 || !a.allFinite()) return b;
+  Mat5 F = Mat5::Zero();
+  for (const auto& x : points) {
+    const Vec3 w = x - b.point;
+    const double t = w.dot(a);
+    const Vec3 q = w - t * a;
+    if (!(q.norm() > 0)) continue;
+    const Vec3 n = q.normalized();
+    Vec5 J;
+    J << -n.dot(b.e1), -n.dot(b.e2), -t * n.dot(b.e1), -t * n.dot(b.e2), -1.0;
+    F += J * J.transpose();
+  }
+  const Eigen::LDLT<Mat5> ldlt(F);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * F.trace())) return b;
+  b.covariance = ldlt.solve(Mat5::Identity()) * (sigma * sigma);
+  const Mat5& C = b.covariance;
+  b.axis_point_sd_mm = std::sqrt(std::max(0.0, C(0, 0) + C(1, 1)));
+  b.axis_sd_deg = std::sqrt(std::max(0.0, C(2, 2) + C(3, 3))) * 180 / 3.14159265358979323846;
+  b.radius_sd_mm = std::sqrt(std::max(0.0, C(4, 4)));
+  return b;
+}
+
+Eigen::Matrix3d FitBound::PointCovariance() const {
+  Eigen::Matrix<double, 3, 2> E;
+  E.col(0) = e1;
+  E.col(1) = e2;
+  return E * covariance.topLeftCorner<2, 2>() * E.transpose();
+}
+
 Vec3 Centroid(const Points3& P) {
   Vec3 c = Vec3::Zero();
   for (const auto& x : P) c += x;

@@ -31,10 +31,10 @@ struct Cylinder {
 enum class Loss { kNone, kHuber, kCauchy };
 
 struct Options {
-  int max_iterations = 100;  // iterations of the iterative refinements
-  double tolerance = 1e-12;  // relative step / cost tolerance of the refinements
-  std::uint64_t seed = 0;    // randomised steps (subsamples, RANSAC) derive from this
-  int normals_k = 16;        // neighbours of the normal estimate (when N is null)
+  int max_iterations = 100;         // iterations of the iterative refinements
+  double tolerance = 1e-12;         // relative step / cost tolerance of the refinements
+  std::uint64_t seed = 0;           // randomised steps (subsamples, RANSAC) derive from this
+  int normals_k = 16;               // neighbours of the normal estimate (when N is null)
   std::string normals = "pca_knn";  // the normals method (algorithms/normals) when N is null
   // RANSAC (pcl_ransac, cgal_ransac): inlier band half-width in mm, and the radius range.
   double inlier_threshold = 0.25;
@@ -89,6 +89,23 @@ Vec3 Centroid(const Points3& P);
 double AxisAngle(const Vec3& a, const Vec3& b);
 // Distance from x to the axis line of c.
 double DistanceToAxis(const Cylinder& c, const Vec3& x);
+
+// The first-order (Gauss-Newton, Cramer-Rao at the truth) bound of a cylinder fitted to points
+// on `c` with independent residuals of standard deviation `sigma` along the surface normal.
+// Parameters: the axis point at the points' centroid moved across the axis (two, along e1 and
+// e2 across the axis), the axis tilt toward e1 and e2 (radians), the radius.
+struct FitBound {
+  Vec3 point = Vec3::Zero();  // the axis point nearest the points' centroid
+  Vec3 e1 = Vec3::UnitX(), e2 = Vec3::UnitY();
+  Eigen::Matrix<double, 5, 5> covariance = Eigen::Matrix<double, 5, 5>::Zero();
+  double axis_point_sd_mm = 0;  // sqrt(C00 + C11): the axis point across the axis
+  double axis_sd_deg = 0;       // sqrt(C22 + C33): the axis direction
+  double radius_sd_mm = 0;
+  // The axis point's 3x3 covariance in the points' frame (rank 2: nothing along the axis).
+  Eigen::Matrix3d PointCovariance() const;
+};
+// Zero covariance (and sd) when the points do not fix the five parameters.
+FitBound Bound(const Cylinder& c, const Points3& points, double sigma);
 
 // Validates points, normals and options; classifies degenerate point sets (fewer than
 // `min_points`, all (nearly) collinear or coplanar). On failure fills *failed and returns false.

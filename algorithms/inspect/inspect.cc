@@ -7,6 +7,7 @@
 
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/timer.h"
+#include "algorithms/cylinder/fitter.h"
 #include "algorithms/filter/filter.h"
 #include "algorithms/tour/instance.h"
 #include "algorithms/tour/problem.h"
@@ -222,6 +223,18 @@ Eigen::Matrix3d ClosestWithZ(const Eigen::Matrix3d& R_prev, const Vec3& z) {
   return qr.normalized().toRotationMatrix();
 }
 
+// The scan's finite points: the scan's own vector when all are (no copy), else a copy in
+// `storage` without the others.
+const Points3& FinitePoints(const Points3& points, Points3* storage) {
+  if (std::all_of(points.begin(), points.end(), [](const Vec3& p) { return p.allFinite(); }))
+    return points;
+  storage->clear();
+  storage->reserve(points.size());
+  for (const auto& p : points)
+    if (p.allFinite()) storage->push_back(p);
+  return *storage;
+}
+
 Points3 RegistrationPoints(const Points3& points, const Options& options) {
   if (options.registration_voxel < 0) return points;
   filter::Options fo;
@@ -241,10 +254,8 @@ std::vector<std::vector<holes::Hole>> DetectPerScan(const std::vector<Scan>& sca
   const holes::Pipeline& pipeline = holes::Pipelines().Get(options.holes_pipeline);
   std::vector<std::vector<holes::Hole>> out(scans.size());
   for (std::size_t i = 0; i < scans.size(); ++i) {
-    Points3 pts;
-    pts.reserve(scans[i].points.size());
-    for (const auto& p : scans[i].points)
-      if (p.allFinite()) pts.push_back(p);
+    Points3 storage;
+    const Points3& pts = FinitePoints(scans[i].points, &storage);
     if (pts.empty()) continue;
     holes::Options ho = options.holes;
     ho.viewpoint = Vec3::Zero();
@@ -302,11 +313,11 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
   std::vector<Detection> det;
   std::vector<std::pair<int, int>> source;  // (scan, hole) of each detection
   for (std::size_t i = 0; i < n; ++i) {
-    for (const auto& p : scans[i].points)
-      if (p.allFinite()) views[i].points.push_back(p);
-    if (views[i].points.empty())
+    Points3 storage;
+    const Points3& finite = FinitePoints(scans[i].points, &storage);
+    if (finite.empty())
       return fail(Termination::kInvalidInput, scans[i].name + ": no finite points");
-    views[i].points = RegistrationPoints(views[i].points, options);
+    views[i].points = RegistrationPoints(finite, options);
     views[i].T_base_camera_prior =
         calibration::BaseFromCamera(scans[i].T_base_flange, calibration.T_flange_camera);
     for (std::size_t k = 0; k < per_scan[i].size(); ++k) {
@@ -386,6 +397,39 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
     return m;
   }();
   const int reference = ro.reference;
+  // The placement's error at a point c seen by the views `seen`, from the robot and the
+  // hand-eye (6x6 twists about c: rotation, then translation).
+  auto placement = [&](const Vec3& c, const std::vector<int>& seen, Matrix6* cov_robot,
+                       Matrix6* cov_he) {
+    const std::vector<Matrix6> A =
+        PlacementWeights(T, c, ro.prior_sigma_mm, ro.prior_sigma_deg, rule, reference, seen);
+    *cov_robot = Matrix6::Zero();
+    Matrix6 B = Matrix6::Zero();  // hand-eye twist (flange frame) -> placement twist about c
+    std::vector<Matrix6> N(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      // Flange error about the flange origin -> about c.
+      N[i] = Shift(scans[i].T_base_flange.translation(), c);
+      // The hand-eye's left perturbation turns the camera about its own origin (R = exp(w)
+      // R_hat, t unchanged): in the base frame about the camera's position, rotated by the
+      // flange's orientation.
+      const Matrix6 Nh =
+          Shift(scans[i].T_base_flange * calibration.T_flange_camera.translation(), c);
+      Matrix6 Rb = Matrix6::Zero();
+      Rb.block<3, 3>(0, 0) = Rb.block<3, 3>(3, 3) = scans[i].T_base_flange.linear();
+      B += A[i] * Nh * Rb;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (A[i].isZero()) continue;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (A[j].isZero()) continue;
+        const double rho = i == j ? 1.0 : options.robot_correlation;
+        if (rho == 0) continue;
+        *cov_robot += rho * A[i] * N[i] * D * N[j].transpose() * A[j].transpose();
+      }
+    }
+    *cov_he = Matrix6::Zero();
+    if (calibration.covariance) *cov_he = B * *calibration.covariance * B.transpose();
+  };
   for (const Cluster& cl : fused) {
     HoleFeature f;
     Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
@@ -430,34 +474,8 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
                                            : holes::HoleKind::kUnknown;
     f.depth = depth_n > 0 && f.kind == holes::HoleKind::kBlind ? depth_sum / depth_n : -1;
     // The placement's error at the centre, from the robot and the hand-eye.
-    const std::vector<Matrix6> A = PlacementWeights(T, f.center, ro.prior_sigma_mm,
-                                                    ro.prior_sigma_deg, rule, reference, f.views);
-    Matrix6 cov_robot = Matrix6::Zero();
-    Matrix6 B = Matrix6::Zero();  // hand-eye twist (flange frame) -> placement twist about c
-    std::vector<Matrix6> N(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      // Flange error about the flange origin -> about c.
-      N[i] = Shift(scans[i].T_base_flange.translation(), f.center);
-      // The hand-eye's left perturbation turns the camera about its own origin (R = exp(w)
-      // R_hat, t unchanged): in the base frame about the camera's position, rotated by the
-      // flange's orientation.
-      const Matrix6 Nh =
-          Shift(scans[i].T_base_flange * calibration.T_flange_camera.translation(), f.center);
-      Matrix6 Rb = Matrix6::Zero();
-      Rb.block<3, 3>(0, 0) = Rb.block<3, 3>(3, 3) = scans[i].T_base_flange.linear();
-      B += A[i] * Nh * Rb;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (A[i].isZero()) continue;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (A[j].isZero()) continue;
-        const double rho = i == j ? 1.0 : options.robot_correlation;
-        if (rho == 0) continue;
-        cov_robot += rho * A[i] * N[i] * D * N[j].transpose() * A[j].transpose();
-      }
-    }
-    Matrix6 cov_he = Matrix6::Zero();
-    if (calibration.covariance) cov_he = B * *calibration.covariance * B.transpose();
+    Matrix6 cov_robot, cov_he;
+    placement(f.center, f.views, &cov_robot, &cov_he);
     f.covariance_robot = cov_robot.block<3, 3>(3, 3);
     f.covariance_hand_eye = cov_he.block<3, 3>(3, 3);
     f.covariance = f.covariance_recognition + f.covariance_robot + f.covariance_hand_eye;
@@ -474,8 +492,13 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
     std::size_t total = 0;
     for (const auto& v : views) total += v.points.size();
     splice.reserve(total);
-    for (std::size_t i = 0; i < n; ++i)
+    std::vector<std::size_t> first(n + 1,
+                                   0);  // the splice's points of view i: [first[i], first[i+1])
+    for (std::size_t i = 0; i < n; ++i) {
+      first[i] = splice.size();
       for (const auto& p : views[i].points) splice.push_back(T[i] * p);
+    }
+    first[n] = splice.size();
     segment::Options so = options.segment_options;
     so.threads = options.threads;
     const segment::Result sr =
@@ -491,6 +514,30 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
         c.arc_deg = region.arc_deg;
         c.rms = region.rms;
         c.points = region.indices.size();
+        Points3 held;
+        held.reserve(region.indices.size());
+        std::vector<char> in_view(n, 0);
+        for (const auto k : region.indices) {
+          const auto idx = static_cast<std::size_t>(k);
+          held.push_back(splice[idx]);
+          const auto v = std::upper_bound(first.begin(), first.end(), idx) - first.begin() - 1;
+          in_view[static_cast<std::size_t>(v)] = 1;
+        }
+        for (std::size_t i = 0; i < n; ++i)
+          if (in_view[i]) c.views.push_back(static_cast<int>(i));
+        const cylinder::FitBound fb = cylinder::Bound(region.cylinder, held, region.rms);
+        c.point = fb.point;
+        c.covariance_recognition = fb.PointCovariance();
+        c.radius_sd = fb.radius_sd_mm;
+        Matrix6 cov_robot, cov_he;
+        placement(c.point, c.views, &cov_robot, &cov_he);
+        c.covariance_robot = cov_robot.block<3, 3>(3, 3);
+        c.covariance_hand_eye = cov_he.block<3, 3>(3, 3);
+        c.covariance = c.covariance_recognition + c.covariance_robot + c.covariance_hand_eye;
+        const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - c.axis * c.axis.transpose();
+        const double rot_var = (P * (cov_robot + cov_he).block<3, 3>(0, 0) * P).trace() / 2;
+        const double fit_rad = fb.axis_sd_deg * kDeg;                       // both axes
+        c.axis_sd_deg = std::sqrt(fit_rad * fit_rad / 2 + rot_var) / kDeg;  // per axis across it
         r.cylinders.push_back(c);
       }
     }

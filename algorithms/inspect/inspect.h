@@ -106,12 +106,23 @@ struct HoleFeature {
 };
 
 struct CylinderFeature {
-  Vec3 point = Vec3::Zero();  // on the axis, base frame
+  Vec3 point =
+      Vec3::Zero();  // on the axis, base frame: the axis point nearest its points' centroid
   Vec3 axis = Vec3::UnitZ();
   double radius = 0;
   bool inner = false;  // a bore (normals toward the axis)
   double arc_deg = 0, rms = 0;
   std::size_t points = 0;
+  std::vector<int> views;  // the scans whose points it holds
+  // The axis point's covariance (mm^2; rank 2 in the recognition part: nothing along the axis)
+  // as for holes: the fit's first-order bound at its RMS (cylinder::Bound, on the splice's
+  // voxel samples), the robot's and the hand-eye's at the point; the axis direction's and the
+  // radius's standard deviations (the radius: the fit's alone).
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d covariance_recognition = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d covariance_robot = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d covariance_hand_eye = Eigen::Matrix3d::Zero();
+  double axis_sd_deg = 0, radius_sd = 0;
 };
 
 struct RegisteredScan {
