@@ -296,7 +296,58 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
   }
   for (const auto& h : setup.part.holes()) run.truth_centers.push_back(h.center);
   run.evaluation = EvaluateInspection(run.result, setup.part.holes(), T_true, T_prior, o, cal);
+  run.evaluation.cylinders =
+      MatchCylinders(run.result, setup.part.surfaces(), &run.evaluation.cylinders_spurious);
   return run;
+}
+
+std::vector<InspectCylinderMatch> MatchCylinders(const inspect::Result& result,
+                                                 const std::vector<generators::Surface>& surfaces,
+                                                 int* spurious) {
+  std::vector<InspectCylinderMatch> out;
+  *spurious = 0;
+  for (std::size_t k = 0; k < result.cylinders.size(); ++k) {
+    const inspect::CylinderFeature& f = result.cylinders[k];
+    const generators::Surface* best = nullptr;
+    double best_d = 1;
+    for (const auto& t : surfaces) {
+      if (t.type != generators::Surface::Type::kCylinder) continue;
+      if (std::abs(f.radius - t.radius) > std::min(0.05 * t.radius, 0.5)) continue;
+      if (std::abs(t.axis.dot(f.axis)) < std::cos(2 * kDeg)) continue;
+      const Vec3 w = f.point - t.point;
+      const double d = (w - t.axis * t.axis.dot(w)).norm();
+      if (d < best_d) {
+        best_d = d;
+        best = &t;
+      }
+    }
+    if (best == nullptr) {
+      ++*spurious;
+      continue;
+    }
+    InspectCylinderMatch m;
+    m.found = static_cast<int>(k);
+    m.surface = best->id;
+    const Vec3 a = best->axis.normalized();
+    const Vec3 w = f.point - best->point;
+    const Vec3 e = w - a * a.dot(w);
+    const Vec3 e1 = a.unitOrthogonal(), e2 = a.cross(e1);
+    Eigen::Matrix2d C;
+    C << e1.dot(f.covariance * e1), e1.dot(f.covariance * e2), e2.dot(f.covariance * e1),
+        e2.dot(f.covariance * e2);
+    const Eigen::Vector2d ev(e1.dot(e), e2.dot(e));
+    m.point_err = e.norm();
+    m.nees_point = C.determinant() > 0 ? ev.dot(C.inverse() * ev) / 2 : std::nan("");
+    m.radius_err = f.radius - best->radius;
+    m.nees_radius =
+        f.radius_sd > 0 ? m.radius_err * m.radius_err / (f.radius_sd * f.radius_sd) : std::nan("");
+    m.angle_deg = std::acos(std::min(1.0, std::abs(a.dot(f.axis.normalized())))) / kDeg;
+    m.nees_axis = f.axis_sd_deg > 0
+                      ? m.angle_deg * m.angle_deg / (2 * f.axis_sd_deg * f.axis_sd_deg)
+                      : std::nan("");
+    out.push_back(m);
+  }
+  return out;
 }
 
 Record InspectRecord(const InspectRun& run) {
@@ -327,6 +378,27 @@ Record InspectRecord(const InspectRun& run) {
   if (e.matches.size() >= 2) {
     r.metrics["distance_mean"] = e.distance_mean;
     r.metrics["distance_max"] = e.distance_max;
+  }
+  r.metrics["cylinders_found"] = static_cast<double>(run.result.cylinders.size());
+  r.metrics["cylinders_matched"] = static_cast<double>(e.cylinders.size());
+  r.metrics["cylinders_spurious"] = e.cylinders_spurious;
+  if (!e.cylinders.empty()) {
+    double pe = 0, re = 0, ae = 0, np = 0, nr = 0, na = 0;
+    for (const auto& m : e.cylinders) {
+      pe += m.point_err;
+      re += std::abs(m.radius_err);
+      ae += m.angle_deg;
+      np += m.nees_point;
+      nr += m.nees_radius;
+      na += m.nees_axis;
+    }
+    const double k = static_cast<double>(e.cylinders.size());
+    r.metrics["cyl_point_mean"] = pe / k;
+    r.metrics["cyl_radius_mean"] = re / k;
+    r.metrics["cyl_angle_mean"] = ae / k;
+    r.metrics["cyl_nees_point"] = np / k;
+    r.metrics["cyl_nees_radius"] = nr / k;
+    r.metrics["cyl_nees_axis"] = na / k;
   }
   r.metrics["plan_length"] = run.result.plan.length;
   r.metrics["plan_optimal"] = run.result.plan.optimal ? 1 : 0;

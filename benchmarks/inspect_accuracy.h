@@ -70,8 +70,27 @@ struct InspectHoleMatch {
   double nees = 0;   // e^T C^-1 e / 3
 };
 
+// A cylinder of the splice against the part's cylinder it lies on: errors across the true axis,
+// of the radius and of the axis direction, each normalised by what inspect reported (NEES:
+// the point's across the axis, 2 dof; the axis's 2 dof; the radius's 1 dof).
+struct InspectCylinderMatch {
+  int found = -1;    // index into Result::cylinders
+  int surface = -1;  // the part's Surface id
+  double point_err = 0, radius_err = 0, angle_deg = 0;
+  double nees_point = 0, nees_axis = 0, nees_radius = 0;
+};
+
+// Each reported cylinder matched to the true cylinder with its radius within 5 % and 0.5 mm,
+// its axis within 2 degrees and its axis point within 1 mm of the true axis (the nearest by
+// axis distance); the others are spurious.
+std::vector<InspectCylinderMatch> MatchCylinders(const inspect::Result& result,
+                                                 const std::vector<generators::Surface>& surfaces,
+                                                 int* spurious);
+
 struct InspectEvaluation {
   std::vector<InspectHoleMatch> matches;
+  std::vector<InspectCylinderMatch> cylinders;
+  int cylinders_spurious = 0;
   int holes_true = 0, holes_found = 0, missed = 0, duplicates = 0, spurious = 0;
   int kind_correct = 0, kind_unknown = 0;  // over the matched holes: through or blind
   double center_mean = 0, center_max = 0, distance_mean = 0, distance_max = 0;

@@ -19,8 +19,26 @@ struct Acc {
   int limit_n = 0, distance_n = 0;
   std::vector<double> nees;
   std::vector<int> nees_n;
+  // Cylinders: found, matched, spurious; sums of the per-run means weighted by the matches.
+  int cyl_found = 0, cyl_matched = 0, cyl_spurious = 0;
+  double cyl_point = 0, cyl_radius = 0, cyl_angle = 0;
+  std::vector<double> cyl_np, cyl_nr, cyl_na;
+  std::vector<int> cyl_n;
   void Add(const bench::Record& r) {
     ++runs;
+    cyl_found += static_cast<int>(r.Metric("cylinders_found", 0));
+    cyl_spurious += static_cast<int>(r.Metric("cylinders_spurious", 0));
+    const int cm = static_cast<int>(r.Metric("cylinders_matched", 0));
+    cyl_matched += cm;
+    if (cm > 0) {
+      cyl_point += cm * r.Metric("cyl_point_mean", 0);
+      cyl_radius += cm * r.Metric("cyl_radius_mean", 0);
+      cyl_angle += cm * r.Metric("cyl_angle_mean", 0);
+      cyl_np.push_back(r.Metric("cyl_nees_point", std::nan("")));
+      cyl_nr.push_back(r.Metric("cyl_nees_radius", std::nan("")));
+      cyl_na.push_back(r.Metric("cyl_nees_axis", std::nan("")));
+      cyl_n.push_back(cm);
+    }
     seconds += r.seconds;
     holes_true += static_cast<int>(r.Metric("holes_true", 0));
     const int m = static_cast<int>(r.Metric("matched", 0));
@@ -76,7 +94,38 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
            n.runs >= 2 ? Fmt(n.ci_low, 2) + "–" + Fmt(n.ci_high, 2) : "—",
            n.runs ? Fmt(n.pooled_p, 3) : "—", Fmt(a.seconds / a.runs, 1)});
   }
-  return t.Markdown() +
+  // The cylinders of the splices, where any was found.
+  Table ct({"case", "registration", "runs", "cylinders matched / found", "spurious",
+            "axis point error (mm)", "|dr| (mm)", "axis (deg)", "NEES point", "NEES axis",
+            "NEES radius"});
+  bool any_cylinder = false;
+  for (const auto& key : order) {
+    const Acc& a = acc.at(key);
+    if (a.cyl_found == 0) continue;
+    any_cylinder = true;
+    const double k = a.cyl_matched;
+    auto mean = [](const std::vector<double>& v) {
+      double s = 0;
+      for (double x : v) s += x;
+      return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
+    };
+    ct.Row({key.first, key.second, std::to_string(a.runs),
+            std::to_string(a.cyl_matched) + " / " + std::to_string(a.cyl_found),
+            std::to_string(a.cyl_spurious), Fmt(k ? a.cyl_point / k : std::nan(""), 4, true),
+            Fmt(k ? a.cyl_radius / k : std::nan(""), 4, true),
+            Fmt(k ? a.cyl_angle / k : std::nan(""), 4, true), Fmt(mean(a.cyl_np), 2, true),
+            Fmt(mean(a.cyl_na), 2, true), Fmt(mean(a.cyl_nr), 2, true)});
+  }
+  const std::string cylinders =
+      any_cylinder
+          ? "\nCylinders of the splices (region growing on the registration's samples) against "
+            "the part's cylinders (radius within 5 % and 0.5 mm, axis within 2 deg, axis point "
+            "within 1 mm): errors across the true axis, of the radius and of the direction, "
+            "and their NEES against the reported covariance (the runs' mean of each run's "
+            "mean; 1 when calibrated).\n\n" +
+                ct.Markdown()
+          : std::string();
+  return t.Markdown() + cylinders +
          "\n*kind ok / ?*: matched holes whose through or blind is right / not told. "
          "Centres in mm in the robot base; *limit*: what the pose priors allow (the "
          "registration's placement rule applied to the injected errors), *ratio* = centre "

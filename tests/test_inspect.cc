@@ -417,6 +417,41 @@ TEST(Inspect, CylindersCarryTheirUncertainty) {
                   .isZero(1e-15));
 }
 
+// The suite's cylinder check: a reported cylinder is matched to the true one it lies on, and
+// its errors are normalised by what it reported; one on no true cylinder is spurious.
+TEST(InspectSuite, CylindersMatchedAndNormalised) {
+  generators::Surface t;
+  t.id = 7;
+  t.type = generators::Surface::Type::kCylinder;
+  t.point = Vec3(0, 0, 0);
+  t.axis = Vec3::UnitZ();
+  t.radius = 20;
+  generators::Surface plane;
+  plane.id = 1;
+  inspect::Result r;
+  inspect::CylinderFeature f;
+  f.point = Vec3(0.03, -0.04, 12);  // 0.05 across the axis
+  f.axis = Vec3(std::sin(0.01 * kDeg), 0, std::cos(0.01 * kDeg));
+  f.radius = 20.02;
+  f.covariance = Eigen::Vector3d(0.03 * 0.03, 0.04 * 0.04, 1).asDiagonal();
+  f.radius_sd = 0.01;
+  f.axis_sd_deg = 0.01;
+  r.cylinders.push_back(f);
+  f.radius = 35;  // no such cylinder
+  r.cylinders.push_back(f);
+  int spurious = -1;
+  const auto m = bench::MatchCylinders(r, {plane, t}, &spurious);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(spurious, 1);
+  EXPECT_EQ(m[0].surface, 7);
+  EXPECT_NEAR(m[0].point_err, 0.05, 1e-12);
+  EXPECT_NEAR(m[0].nees_point, 1.0, 1e-9);  // (1 + 1) / 2
+  EXPECT_NEAR(m[0].radius_err, 0.02, 1e-12);
+  EXPECT_NEAR(m[0].nees_radius, 4.0, 1e-9);
+  EXPECT_NEAR(m[0].angle_deg, 0.01, 1e-9);
+  EXPECT_NEAR(m[0].nees_axis, 0.5, 1e-6);  // one axis' worth over two
+}
+
 // The suite's consistency check: runs whose errors are drawn from the reported covariance have
 // a mean NEES near 1 with 1 inside the interval; the same errors against a covariance four
 // times too small have 4 and a pooled p below 1e-6; one run has no interval; runs without
