@@ -301,6 +301,31 @@ std::vector<inspect::Scan> SpecimenScans(const generators::SceneSetup** setup_ou
   return bench::ScansOf(it->second);
 }
 
+// Where a camera-frame point lands in the base frame when 4000 hand-eyes are drawn as left
+// perturbations of T_flange_camera (R = exp(w) R_hat, t = t_hat + dt) from the covariance C
+// (rotation, then translation): the covariance of its displacement.
+Eigen::Matrix3d DrawnHandEyeCovariance(const Isometry3& T_base_flange,
+                                       const Isometry3& T_flange_camera,
+                                       const Eigen::Matrix<double, 6, 6>& C, const Vec3& point,
+                                       std::uint64_t seed) {
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> L(C);
+  Rng rng(seed);
+  const Vec3 x0 = T_base_flange * T_flange_camera * point;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    Eigen::Matrix<double, 6, 1> z;
+    for (int a = 0; a < 6; ++a) z(a) = rng.Normal();
+    const Eigen::Matrix<double, 6, 1> d = L.matrixL() * z;
+    Isometry3 X = T_flange_camera;
+    X.linear() = generators::RotationExp(d.head<3>()) * X.linear();
+    X.translation() += d.tail<3>();
+    const Vec3 e = T_base_flange * X * point - x0;
+    S += e * e.transpose() / n;
+  }
+  return S;
+}
+
 // The hand-eye part of a hole's covariance is what its stated convention gives: hand-eyes drawn
 // as left perturbations of T_flange_camera (R = exp(w) R_hat, t = t_hat + dt) from the stated
 // covariance move the hole seen by one view (pose_prior places it by that view) with the
@@ -336,21 +361,8 @@ TEST(Inspect, HandEyeCovarianceFollowsTheLeftPerturbation) {
   const auto r = inspect::Inspect({scan}, cal, o, &det);
   ASSERT_EQ(r.holes.size(), 1u) << r.summary.message;
   const Eigen::Matrix3d reported = r.holes[0].covariance_hand_eye;
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> L(C);
-  Rng rng(9);
-  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  const Vec3 x0 = scan.T_base_flange * cal.T_flange_camera * h.center;
-  const int n = 4000;
-  for (int k = 0; k < n; ++k) {
-    Eigen::Matrix<double, 6, 1> z;
-    for (int a = 0; a < 6; ++a) z(a) = rng.Normal();
-    const Eigen::Matrix<double, 6, 1> d = L.matrixL() * z;
-    Isometry3 X = cal.T_flange_camera;
-    X.linear() = generators::RotationExp(d.head<3>()) * X.linear();
-    X.translation() += d.tail<3>();
-    const Vec3 e = scan.T_base_flange * X * h.center - x0;
-    S += e * e.transpose() / n;
-  }
+  const Eigen::Matrix3d S =
+      DrawnHandEyeCovariance(scan.T_base_flange, cal.T_flange_camera, C, h.center, 9);
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(S(a, a) / reported(a, a), 1, 0.15) << "axis " << a;
 }
 
@@ -396,21 +408,9 @@ TEST(Inspect, CylindersCarryTheirUncertainty) {
   EXPECT_GT(c.axis_sd_deg, 0);
   EXPECT_TRUE(c.covariance_robot.allFinite());
   // The hand-eye part against the draws.
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> L(C);
-  Rng rng(11);
   const Vec3 cam = (scan.T_base_flange * cal.T_flange_camera).inverse() * c.point;
-  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  const int n = 4000;
-  for (int k = 0; k < n; ++k) {
-    Eigen::Matrix<double, 6, 1> z;
-    for (int a = 0; a < 6; ++a) z(a) = rng.Normal();
-    const Eigen::Matrix<double, 6, 1> d = L.matrixL() * z;
-    Isometry3 X = cal.T_flange_camera;
-    X.linear() = generators::RotationExp(d.head<3>()) * X.linear();
-    X.translation() += d.tail<3>();
-    const Vec3 e = scan.T_base_flange * X * cam - c.point;
-    S += e * e.transpose() / n;
-  }
+  const Eigen::Matrix3d S =
+      DrawnHandEyeCovariance(scan.T_base_flange, cal.T_flange_camera, C, cam, 11);
   for (int a = 0; a < 3; ++a)
     EXPECT_NEAR(S(a, a) / c.covariance_hand_eye(a, a), 1, 0.15) << "axis " << a;
   EXPECT_TRUE((c.covariance - c.covariance_recognition - c.covariance_robot - c.covariance_hand_eye)

@@ -398,12 +398,17 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
   }();
   const int reference = ro.reference;
   // The placement's error at a point c seen by the views `seen`, from the robot and the
-  // hand-eye (6x6 twists about c: rotation, then translation).
-  auto placement = [&](const Vec3& c, const std::vector<int>& seen, Matrix6* cov_robot,
-                       Matrix6* cov_he) {
+  // hand-eye: the point's 3x3 parts and the variance of a direction `axis` at c (per axis
+  // across it, rad^2).
+  struct PlacementError {
+    Eigen::Matrix3d robot, hand_eye;
+    double axis_var = 0;
+  };
+  auto placement_error = [&](const Vec3& c, const Vec3& axis, const std::vector<int>& seen) {
+    // Twists about c (rotation, then translation).
+    Matrix6 cov_robot = Matrix6::Zero(), cov_he = Matrix6::Zero();
     const std::vector<Matrix6> A =
         PlacementWeights(T, c, ro.prior_sigma_mm, ro.prior_sigma_deg, rule, reference, seen);
-    *cov_robot = Matrix6::Zero();
     Matrix6 B = Matrix6::Zero();  // hand-eye twist (flange frame) -> placement twist about c
     std::vector<Matrix6> N(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -424,11 +429,16 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
         if (A[j].isZero()) continue;
         const double rho = i == j ? 1.0 : options.robot_correlation;
         if (rho == 0) continue;
-        *cov_robot += rho * A[i] * N[i] * D * N[j].transpose() * A[j].transpose();
+        cov_robot += rho * A[i] * N[i] * D * N[j].transpose() * A[j].transpose();
       }
     }
-    *cov_he = Matrix6::Zero();
-    if (calibration.covariance) *cov_he = B * *calibration.covariance * B.transpose();
+    if (calibration.covariance) cov_he = B * *calibration.covariance * B.transpose();
+    PlacementError e;
+    e.robot = cov_robot.block<3, 3>(3, 3);
+    e.hand_eye = cov_he.block<3, 3>(3, 3);
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - axis * axis.transpose();
+    e.axis_var = (P * (cov_robot + cov_he).block<3, 3>(0, 0) * P).trace() / 2;
+    return e;
   };
   for (const Cluster& cl : fused) {
     HoleFeature f;
@@ -474,14 +484,11 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
                                            : holes::HoleKind::kUnknown;
     f.depth = depth_n > 0 && f.kind == holes::HoleKind::kBlind ? depth_sum / depth_n : -1;
     // The placement's error at the centre, from the robot and the hand-eye.
-    Matrix6 cov_robot, cov_he;
-    placement(f.center, f.views, &cov_robot, &cov_he);
-    f.covariance_robot = cov_robot.block<3, 3>(3, 3);
-    f.covariance_hand_eye = cov_he.block<3, 3>(3, 3);
+    const PlacementError pe = placement_error(f.center, f.axis, f.views);
+    f.covariance_robot = pe.robot;
+    f.covariance_hand_eye = pe.hand_eye;
     f.covariance = f.covariance_recognition + f.covariance_robot + f.covariance_hand_eye;
-    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - f.axis * f.axis.transpose();
-    const double rot_var = (P * (cov_robot + cov_he).block<3, 3>(0, 0) * P).trace() / 2;
-    f.axis_sd_deg = std::sqrt(1 / axis_info + rot_var) / kDeg;
+    f.axis_sd_deg = std::sqrt(1 / axis_info + pe.axis_var) / kDeg;
     r.holes.push_back(std::move(f));
   }
 
@@ -529,15 +536,12 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
         c.point = fb.point;
         c.covariance_recognition = fb.PointCovariance();
         c.radius_sd = fb.radius_sd_mm;
-        Matrix6 cov_robot, cov_he;
-        placement(c.point, c.views, &cov_robot, &cov_he);
-        c.covariance_robot = cov_robot.block<3, 3>(3, 3);
-        c.covariance_hand_eye = cov_he.block<3, 3>(3, 3);
+        const PlacementError pe = placement_error(c.point, c.axis, c.views);
+        c.covariance_robot = pe.robot;
+        c.covariance_hand_eye = pe.hand_eye;
         c.covariance = c.covariance_recognition + c.covariance_robot + c.covariance_hand_eye;
-        const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - c.axis * c.axis.transpose();
-        const double rot_var = (P * (cov_robot + cov_he).block<3, 3>(0, 0) * P).trace() / 2;
-        const double fit_rad = fb.axis_sd_deg * kDeg;                       // both axes
-        c.axis_sd_deg = std::sqrt(fit_rad * fit_rad / 2 + rot_var) / kDeg;  // per axis across it
+        const double fit_rad = fb.axis_sd_deg * kDeg;                           // both axes
+        c.axis_sd_deg = std::sqrt(fit_rad * fit_rad / 2 + pe.axis_var) / kDeg;  // per axis
         r.cylinders.push_back(c);
       }
     }
