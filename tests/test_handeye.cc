@@ -11,8 +11,11 @@
 #include <map>
 #include <set>
 
+#include "algorithms/calibration/camera_calibration.h"
+#include "algorithms/core/rng.h"
 #include "algorithms/handeye/handeye.h"
 #include "datasets/handeye_reference.h"
+#include "generators/calibration_session.h"
 #include "tests/handeye_sampler.h"
 #include "tests/test_util.h"
 
@@ -283,6 +286,56 @@ Input FromReference(const datasets::HandEyeReference& ref) {
 
 // Tabb DS1: every pose-pair method runs; the robot-world methods (ours and OpenCV's) agree
 // with Tabb's reference X and Z within 1 degree and 50 mm, as OpenCV's regression test asks.
+// Daniilidis' two null vectors have parallel real parts, so one root of the unit-norm
+// quadratic is spurious (at infinity on exact data); with noise it could win the rule of the
+// largest |q|^2 and gave X 180 degrees off, its translation 1e6 mm away. These generated
+// sessions (the calibration suite's, 5 and 40 views, seeds where it happened) must now give
+// what Park and OpenCV's Daniilidis give: within a degree of the truth.
+TEST(HandEyeDaniilidis, NoSpuriousRootOnGeneratedSessions) {
+  struct Case {
+    const char* dataset;
+    int views;
+    double px;
+    int session;
+  };
+  for (const Case& c :
+       {Case{"calibration/v40_px0.2_r0", 40, 0.2, 23}, Case{"calibration/v5_px0.2_r0", 5, 0.2, 65},
+        Case{"calibration/v40_px1_r0", 40, 1.0, 15}}) {
+    generators::CalibrationSessionSpec spec;
+    spec.views = c.views;
+    spec.pixel_sigma = c.px;
+    spec.repeatability_mm = spec.repeatability_deg = 0;
+    spec.accuracy_mm = spec.accuracy_deg = 0;
+    const auto s = generators::GenerateCalibrationSession(
+        spec, DeriveSeed(1, c.dataset, static_cast<std::uint64_t>(c.session)));
+    calibration::CameraProblem cp;
+    cp.model = s.model;
+    cp.views = s.image;
+    cp.width = spec.width;
+    cp.height = spec.height;
+    calibration::CameraOptions co;
+    co.covariance = false;
+    const auto K =
+        calibration::CameraCalibrators().Get("zhang").Calibrate(cp, spec.intrinsics.model, co);
+    ASSERT_TRUE(IsUsable(K.termination));
+    Input in;
+    in.model = s.model;
+    for (int i = 0; i < c.views; ++i) {
+      View v;
+      v.T_base_flange = s.T_base_flange[static_cast<std::size_t>(i)];
+      const auto p =
+          calibration::SolvePlanarPnP(K.intrinsics, s.model, s.image[static_cast<std::size_t>(i)]);
+      ASSERT_TRUE(IsUsable(p.termination));
+      v.T_camera_target = p.T_camera_target;
+      in.views.push_back(v);
+    }
+    const Result r = Solvers().Get("daniilidis").Solve(in, Options{});
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    EXPECT_LT(RotationErrorDeg(r.T_flange_camera, spec.T_flange_camera), 1) << c.dataset;
+    EXPECT_LT(TranslationErrorMm(r.T_flange_camera, spec.T_flange_camera), 10) << c.dataset;
+  }
+}
+
 TEST(HandEyeReference, TabbDs1) {
   const auto ref = datasets::ReadTabb(castbench::testing::DataDir() + "/handeye/tabb_ds1");
   ASSERT_EQ(ref.T_base_flange.size(), 88u);

@@ -1,4 +1,5 @@
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/handeye/methods.h"
@@ -85,16 +86,29 @@ bool Daniilidis::SolvePairs(const std::vector<Isometry3>& F, const std::vector<I
     roots[nroots++] = qq / qa;
     if (std::abs(qq) > 1e-300) roots[nroots++] = qc / qq;
   }
-  double best = -1;
+  // Of the roots, the one whose unit dual quaternion fits the motions best: its residual
+  // x^T S x = l1^2 e1 + l2^2 e2 (v1, v2 orthonormal eigenvectors). Daniilidis' rule, the
+  // largest |l1 u1 + l2 u2|^2, breaks a tie (noise-free data: both residuals 0). The real
+  // parts of the null space are parallel ((q, q') and (0, q) span it), so one root is
+  // spurious: at infinity on exact data, and with noise a huge ratio whose |u|^2 comes from
+  // the noise in the nearly vanishing real part; it can win Daniilidis' rule and gave X
+  // 180 degrees off with a translation of 1e6 mm on sessions of 5 to 40 views.
+  const double e1 = std::max(0.0, es.eigenvalues()(0)), e2 = std::max(0.0, es.eigenvalues()(1));
+  double best = -1, best_cost = 0;
   for (int k = 0; k < nroots; ++k) {
     const double s = roots[k];
     // |l1 u1 + l2 u2|^2 with (l1, l2) = (s, 1) or (1, s).
     const double f = in_s ? s * s * uu11 + 2 * s * uu12 + uu22 : uu11 + 2 * s * uu12 + s * s * uu22;
-    if (f > best) {
+    if (!(f > 0)) continue;
+    const double l = 1.0 / std::sqrt(f);
+    const double m1 = in_s ? s * l : l, m2 = in_s ? l : s * l;
+    const double cost = m1 * m1 * e1 + m2 * m2 * e2;
+    const double tie = 1e-12 * (e1 + e2 + 1e-300) * (m1 * m1 + m2 * m2 + 1);
+    if (best < 0 || cost < best_cost - tie || (std::abs(cost - best_cost) <= tie && f > best)) {
       best = f;
-      const double l = 1.0 / std::sqrt(f);
-      l1 = in_s ? s * l : l;
-      l2 = in_s ? l : s * l;
+      best_cost = cost;
+      l1 = m1;
+      l2 = m2;
     }
   }
   if (!(best > 0)) {
