@@ -116,8 +116,11 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
             }
             handeye::Options ho;
             ho.pixel_sigma = px;
-            ho.robot_sigma_mm = robot;
-            ho.robot_sigma_deg = robot * kRobotDegPerMm;
+            // ml's prior on each reported flange pose: the repeatability and, where the robot
+            // has one, its absolute-accuracy error, both as independent per pose (the
+            // accuracy field is smooth, so this overstates how much the poses' errors differ).
+            ho.robot_sigma_mm = std::hypot(robot, spec.accuracy_mm);
+            ho.robot_sigma_deg = std::hypot(robot * kRobotDegPerMm, spec.accuracy_deg);
             ho.model = Kt.model;
             if (IsUsable(zhang.termination)) ho.intrinsics = zhang.intrinsics;
             // The session's bound: ml's covariance (run even when ml is not among the methods).

@@ -216,3 +216,31 @@ TEST(CalibrationSuite, CircleGridTargetsAreCellsOfTheirOwn) {
 
 }  // namespace
 }  // namespace castbench::bench
+
+namespace castbench::bench {
+namespace {
+
+// With an absolute-accuracy error in the sessions, ml's prior on each flange pose includes
+// it (as the inspect suite's calibration does): its bound grows to cover it. Measured over 30
+// sessions (15 views, 0.2 px, 0.06 mm, 0.3 mm accuracy): ml's translation RMS 0.816 mm against
+// a bound of 0.223 before, 0.650 mm against 0.500 after; park 0.697 mm.
+TEST(CalibrationSuite, MlPriorIncludesTheRobotsAccuracy) {
+  CalibrationSuiteOptions o;
+  o.views = {8};
+  o.pixel_sigmas = {0.2};
+  o.robot_sigmas = {0.06};
+  o.methods = {"ml"};
+  o.sessions = 1;
+  auto bound = [&](double accuracy) {
+    o.accuracy_mm = accuracy;
+    for (const auto& r : RunCalibrationSuite(o, nullptr))
+      if (r.method == "ml") return r.Metric("crb_trans_mm");
+    return -1.0;
+  };
+  const double without = bound(0), with = bound(0.3);
+  EXPECT_GT(without, 0);
+  EXPECT_GT(with, 1.5 * without);
+}
+
+}  // namespace
+}  // namespace castbench::bench
