@@ -75,11 +75,7 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
               return rec;
             };
             // The camera baseline: Zhang (ours) and cv::calibrateCamera on the same corners.
-            calibration::CameraProblem cp;
-            cp.model = s.model;
-            cp.views = s.image;
-            cp.width = spec.width;
-            cp.height = spec.height;
+            const calibration::CameraProblem cp = generators::CameraProblemOf(s);
             calibration::CameraOptions co;
             co.covariance = false;
             calibration::CameraCalibration zhang;

@@ -20,15 +20,7 @@ const generators::CalibrationSessionData& Session() {
   return s;
 }
 
-calibration::CameraProblem Problem() {
-  const auto& s = Session();
-  calibration::CameraProblem p;
-  p.model = s.model;
-  p.views = s.image;
-  p.width = s.spec.width;
-  p.height = s.spec.height;
-  return p;
-}
+calibration::CameraProblem Problem() { return generators::CameraProblemOf(Session()); }
 
 }  // namespace
 

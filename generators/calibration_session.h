@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/calibration/camera_calibration.h"
 #include "algorithms/calibration/camera_model.h"
 #include "algorithms/core/types.h"
 #include "generators/scenes.h"
@@ -73,6 +74,17 @@ struct CalibrationSessionData {
 // Throws std::invalid_argument for a bad spec or a target that cannot be fitted in the image.
 CalibrationSessionData GenerateCalibrationSession(const CalibrationSessionSpec& spec,
                                                   std::uint64_t seed);
+
+// The session as the camera calibrators take it: the target's points, every view's observed
+// image points and the image size.
+inline calibration::CameraProblem CameraProblemOf(const CalibrationSessionData& s) {
+  calibration::CameraProblem p;
+  p.model = s.model;
+  p.views = s.image;
+  p.width = s.spec.width;
+  p.height = s.spec.height;
+  return p;
+}
 
 // truth.json text: the spec's noise levels, intrinsics (model, K, distortion, the 10-parameter
 // block), T_flange_camera, T_base_target and per view the true and reported T_base_flange and

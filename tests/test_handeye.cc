@@ -308,11 +308,7 @@ TEST(HandEyeDaniilidis, NoSpuriousRootOnGeneratedSessions) {
     spec.accuracy_mm = spec.accuracy_deg = 0;
     const auto s = generators::GenerateCalibrationSession(
         spec, DeriveSeed(1, c.dataset, static_cast<std::uint64_t>(c.session)));
-    calibration::CameraProblem cp;
-    cp.model = s.model;
-    cp.views = s.image;
-    cp.width = spec.width;
-    cp.height = spec.height;
+    const calibration::CameraProblem cp = generators::CameraProblemOf(s);
     calibration::CameraOptions co;
     co.covariance = false;
     const auto K =
