@@ -23,7 +23,6 @@ struct HandEyeArgs {
   bool json = false;
 };
 
-
 void RunHandEye(const HandEyeArgs& a) {
   const handeye::Solver& solver = handeye::Solvers().Get(a.method);  // unknown -> exit 2
   handeye::Options o;
@@ -40,6 +39,7 @@ void RunHandEye(const HandEyeArgs& a) {
   in.width = s.width;
   in.height = s.height;
   in.model = s.model;
+  in.circle_radius = s.circle_diameter / 2;
   bool all_images = true;
   for (std::size_t i = 0; i < s.views.size(); ++i) {
     const auto& v = s.views[i];

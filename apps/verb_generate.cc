@@ -12,9 +12,9 @@
 
 #include "algorithms/core/timer.h"
 #include "apps/cli.h"
-#include "datasets/point_cloud.h"
 #include "datasets/calibration_session.h"
 #include "datasets/inspect_session.h"
+#include "datasets/point_cloud.h"
 #include "generators/calibration_session.h"
 #include "generators/scenes.h"
 #include "generators/truth.h"
@@ -84,6 +84,8 @@ void RunCalibrationSession(const GenerateArgs& a,
   s.width = g.spec.width;
   s.height = g.spec.height;
   s.model = g.model;
+  if (g.spec.target == generators::CalibrationTarget::kCircleGrid)
+    s.circle_diameter = g.spec.circle_diameter;
   for (std::size_t k = 0; k < g.image.size(); ++k) {
     datasets::CalibrationView v;
     v.T_base_flange = g.T_base_flange[k];

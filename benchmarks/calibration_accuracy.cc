@@ -100,6 +100,7 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
             in.width = spec.width;
             in.height = spec.height;
             in.model = s.model;
+            if (target == "circles") in.circle_radius = spec.circle_diameter / 2;
             for (int i = 0; i < views; ++i) {
               handeye::View v;
               v.T_base_flange = s.T_base_flange[i];

@@ -72,6 +72,11 @@ CalibrationSession ReadCalibrationSession(const std::string& path) {
       (k == 0 ? s.width : s.height) = static_cast<int>(v);
     }
   }
+  if (j.contains("circle_diameter")) {
+    s.circle_diameter = Number(j["circle_diameter"], path, "circle_diameter");
+    if (!(s.circle_diameter > 0 && s.circle_diameter < 1e6))
+      throw FormatError(path, 0, "circle_diameter: expected a positive number of mm");
+  }
   if (!j.contains("model")) throw FormatError(path, 0, "missing field \"model\"");
   const Json& model = Array(j["model"], path, "model");
   for (std::size_t i = 0; i < model.size(); ++i) {
@@ -126,6 +131,7 @@ CalibrationSession ReadCalibrationSession(const std::string& path) {
 std::string CalibrationSessionJson(const CalibrationSession& s) {
   Json j;
   if (s.width > 0 && s.height > 0) j["image_size"] = {s.width, s.height};
+  if (s.circle_diameter > 0) j["circle_diameter"] = s.circle_diameter;
   Json model = Json::array();
   for (const auto& X : s.model) model.push_back({X.x(), X.y(), X.z()});
   j["model"] = model;

@@ -1,6 +1,8 @@
 // Calibration sessions: a planar target seen by a camera on the robot flange from N poses.
 // JSON (DESIGN.md): {"image_size": [w, h], "model": [[X, Y, 0], ...] (target frame, mm),
 //   "views": [{"T_base_flange": [16, row-major, mm], "image": [[u, v], ...]}]}
+// A circle grid's session adds "circle_diameter" (mm): its model points are the circles'
+// centres and its image points the centres of their imaged ellipses.
 // A view may carry "T_camera_target" (16) instead of "image" (pose pairs: the hand-eye closed
 // forms only). Zhang's folder format (Model.txt + data*.txt) is read into the same struct
 // (no flange poses). Readers throw datasets::FormatError naming the file and the problem.
@@ -24,6 +26,7 @@ struct CalibrationSession {
   int width = 0, height = 0;  // image size in pixels (0 if unknown)
   Points3 model;              // target points (mm, target frame, Z = 0)
   std::vector<CalibrationView> views;
+  double circle_diameter = 0;  // > 0: a circle grid (see above); 0: corners
 };
 
 // Session JSON (above). Validates, naming the file and the field (views[3].image[5]): the

@@ -441,6 +441,12 @@ TEST_F(SessionFiles, RoundTrip) {
     EXPECT_EQ(r.views[k].T_base_flange->matrix(), s.views[k].T_base_flange->matrix());
   }
   EXPECT_EQ(datasets::CalibrationSessionJson(r), datasets::CalibrationSessionJson(s));
+  EXPECT_EQ(r.circle_diameter, 0);
+  // A circle grid's diameter travels with the session.
+  auto c = s;
+  c.circle_diameter = 10;
+  datasets::WriteCalibrationSession(c, p);
+  EXPECT_EQ(datasets::ReadCalibrationSession(p).circle_diameter, 10);
 }
 
 // Each bad file throws FormatError naming the file and the field.
@@ -482,6 +488,8 @@ TEST_F(SessionFiles, BadSessionsRejected) {
       {"no_image", session(model, v + "," + v + ",{\"T_base_flange\": " + id + "}"), "neither"},
       {"bad_size", "{\"image_size\": [0, 480], \"model\": " + model + ", \"views\": []}",
        "image_size"},
+      {"bad_circle_diameter", "{\"circle_diameter\": -10, \"model\": " + model + ", \"views\": []}",
+       "circle_diameter"},
   };
   for (const auto& c : cases) {
     const std::string p = Write(c.name + ".json", c.text);

@@ -332,6 +332,47 @@ TEST(HandEyeDaniilidis, NoSpuriousRootOnGeneratedSessions) {
   }
 }
 
+// A circle grid's image points are its ellipses' centres, off the projected circle centres by
+// the perspective (up to a few tenths of a pixel here). Told the circles' radius, ml models
+// that and recovers a noise-free session exactly; taking the points as projected centres, it
+// is biased.
+TEST(HandEyeMl, CircleGridEllipseCentres) {
+  generators::CalibrationSessionSpec spec;
+  spec.views = 8;
+  spec.target = generators::CalibrationTarget::kCircleGrid;
+  spec.pixel_sigma = 1e-9;
+  spec.repeatability_mm = spec.repeatability_deg = 0;
+  spec.accuracy_mm = spec.accuracy_deg = 0;
+  const auto s = generators::GenerateCalibrationSession(spec, 17);
+  Input in;
+  in.model = s.model;
+  in.width = spec.width;
+  in.height = spec.height;
+  for (std::size_t i = 0; i < s.image.size(); ++i) {
+    View v;
+    v.T_base_flange = s.T_base_flange[i];
+    v.image = s.image[i];
+    in.views.push_back(v);
+  }
+  Options o;
+  o.pixel_sigma = 0.2;
+  o.robot_sigma_mm = o.robot_sigma_deg = 0;
+  o.compute_covariance = false;
+  const Solver& ml = Solvers().Get("ml");
+  const Result plain = ml.Solve(in, o);
+  in.circle_radius = spec.circle_diameter / 2;
+  const Result circles = ml.Solve(in, o);
+  ASSERT_TRUE(IsUsable(plain.summary.termination)) << plain.summary.message;
+  ASSERT_TRUE(IsUsable(circles.summary.termination)) << circles.summary.message;
+  EXPECT_LT(circles.summary.rms_px, 1e-5);
+  EXPECT_GT(plain.summary.rms_px, 1e-3);
+  EXPECT_LT(TranslationErrorMm(circles.T_flange_camera, spec.T_flange_camera), 1e-4);
+  EXPECT_LT(RotationErrorDeg(circles.T_flange_camera, spec.T_flange_camera), 1e-5);
+  EXPECT_GT(TranslationErrorMm(plain.T_flange_camera, spec.T_flange_camera), 1e-3);
+  in.circle_radius = -1;
+  EXPECT_EQ(ml.Solve(in, o).summary.termination, Termination::kInvalidInput);
+}
+
 TEST(HandEyeReference, TabbDs1) {
   const auto ref = datasets::ReadTabb(castbench::testing::DataDir() + "/handeye/tabb_ds1");
   ASSERT_EQ(ref.T_base_flange.size(), 88u);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "algorithms/handeye/circle_grid.h"
 #include "algorithms/handeye/methods.h"
 
 namespace castbench::handeye {
@@ -184,7 +185,11 @@ double ReprojectionRms(const Input& input, const calibration::Intrinsics& K, con
     const Isometry3& F = T_base_flange ? (*T_base_flange)[i] : v.T_base_flange;
     const Isometry3 T_ct = (F * X).inverse(Eigen::Isometry) * Z;
     for (std::size_t k = 0; k < input.model.size(); ++k) {
-      const Vec3 Xc = T_ct * input.model[k];
+      Vec3 Xc = T_ct * input.model[k];
+      if (input.circle_radius > 0) {  // the ellipse's centre (circle_grid.h)
+        const Vec3 r1 = T_ct.linear().col(0), r2 = T_ct.linear().col(1);
+        Xc = EllipseCentreRay(Xc, r1, r2, input.circle_radius);
+      }
       s += (calibration::Project(K, Xc) - v.image[k]).squaredNorm();
       ++n;
     }

@@ -46,6 +46,11 @@ struct Input {
   int width = 0, height = 0;  // image size in pixels (0 if unknown)
   Points3 model;              // target points, mm, target frame
   std::vector<View> views;
+  // > 0: the model points are the centres of circles of this radius (mm; a circle grid), and
+  // each image point is the centre of its circle's imaged ellipse, which lies off the
+  // projected centre by the perspective. ml models that; the closed forms take the points as
+  // they are (their PnP poses carry the bias).
+  double circle_radius = 0;
 };
 
 struct Options {

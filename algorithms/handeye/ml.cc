@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "algorithms/calibration/camera_calibration.h"
+#include "algorithms/handeye/circle_grid.h"
 #include "algorithms/handeye/methods.h"
 
 namespace castbench::handeye {
@@ -17,9 +18,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 // One corner of one view. Parameters: intrinsics[10], q_fc[4] (Eigen x y z w), t_fc[3],
 // q_bt[4], t_bt[3] and, with a robot prior, the flange correction (w, u)[6].
+// A circle grid's point (circle_radius > 0) is the centre of its imaged ellipse
+// (circle_grid.h).
 struct CornerError {
-  CornerError(const Vec3& P, const Vec2& uv, const Isometry3& F, double inv_sigma)
-      : P_(P), uv_(uv), inv_sigma_(inv_sigma) {
+  CornerError(const Vec3& P, const Vec2& uv, const Isometry3& F, double inv_sigma,
+              double circle_radius = 0)
+      : P_(P), uv_(uv), inv_sigma_(inv_sigma), rho_(circle_radius) {
     const Eigen::Matrix3d Rt = F.linear().transpose();
     for (int i = 0; i < 9; ++i) RT_[i] = Rt(i / 3, i % 3);  // row-major R^T
     for (int i = 0; i < 3; ++i) t_[i] = F.translation()(i);
@@ -31,22 +35,32 @@ struct CornerError {
     using Q = Eigen::Quaternion<T>;
     using V3 = Eigen::Matrix<T, 3, 1>;
     const Eigen::Map<const Q> qx(q_fc), qz(q_bt);
+    // A target point to camera coordinates.
+    auto to_camera = [&](const V3& P) {
+      // Base coordinates, then flange: R_f^T (p - t_f), R_f = R_rep exp(w), t_f = t_rep + u.
+      V3 pb = qz * P + Eigen::Map<const V3>(t_bt);
+      V3 d(pb(0) - T(t_[0]), pb(1) - T(t_[1]), pb(2) - T(t_[2]));
+      if (corr) d -= Eigen::Map<const V3>(corr + 3);
+      V3 r;
+      for (int i = 0; i < 3; ++i)
+        r(i) = T(RT_[3 * i]) * d(0) + T(RT_[3 * i + 1]) * d(1) + T(RT_[3 * i + 2]) * d(2);
+      V3 pf = r;
+      if (corr) {
+        const T mw[3] = {-corr[0], -corr[1], -corr[2]};
+        ceres::AngleAxisRotatePoint(mw, r.data(), pf.data());
+      }
+      // Camera: R_x^T (p_f - t_x).
+      return V3(qx.conjugate() * (pf - Eigen::Map<const V3>(t_fc)));
+    };
     const V3 P = P_.cast<T>();
-    // Base coordinates, then flange: R_f^T (p - t_f), R_f = R_rep exp(w), t_f = t_rep + u.
-    V3 pb = qz * P + Eigen::Map<const V3>(t_bt);
-    V3 d(pb(0) - T(t_[0]), pb(1) - T(t_[1]), pb(2) - T(t_[2]));
-    if (corr) d -= Eigen::Map<const V3>(corr + 3);
-    V3 r;
-    for (int i = 0; i < 3; ++i)
-      r(i) = T(RT_[3 * i]) * d(0) + T(RT_[3 * i + 1]) * d(1) + T(RT_[3 * i + 2]) * d(2);
-    V3 pf = r;
-    if (corr) {
-      const T mw[3] = {-corr[0], -corr[1], -corr[2]};
-      ceres::AngleAxisRotatePoint(mw, r.data(), pf.data());
-    }
-    // Camera: R_x^T (p_f - t_x).
-    const V3 pc = qx.conjugate() * (pf - Eigen::Map<const V3>(t_fc));
+    V3 pc = to_camera(P);
     if (!(pc(2) > T(0))) return false;
+    if (rho_ > 0) {  // the imaged ellipse's centre
+      const V3 r1 = to_camera(V3(P(0) + T(1), P(1), P(2))) - pc;
+      const V3 r2 = to_camera(V3(P(0), P(1) + T(1), P(2))) - pc;
+      pc = EllipseCentreRay(pc, r1, r2, T(rho_));
+      if (!(pc(2) > T(0))) return false;
+    }
     T uv[2];
     calibration::Project(intr, pc.data(), uv);
     residual[0] = (uv[0] - T(uv_(0))) * T(inv_sigma_);
@@ -57,6 +71,7 @@ struct CornerError {
   Vec3 P_;
   Vec2 uv_;
   double inv_sigma_;
+  double rho_ = 0;
   double RT_[9];
   double t_[3];
 };
@@ -119,6 +134,8 @@ Result MaximumLikelihood::Solve(const Input& input, const Options& options) cons
     return finish(Termination::kInvalidInput, "ml needs at least 4 model points");
   }
   if (!AllFinite(input.model)) return finish(Termination::kInvalidInput, "non-finite model");
+  if (!(std::isfinite(input.circle_radius) && input.circle_radius >= 0))
+    return finish(Termination::kInvalidInput, "circle_radius must be finite and >= 0");
   for (std::size_t i = 0; i < input.views.size(); ++i) {
     if (input.views[i].image.size() != input.model.size()) {
       return finish(Termination::kInvalidInput,
@@ -171,7 +188,8 @@ Result MaximumLikelihood::Solve(const Input& input, const Options& options) cons
   const double inv_px = 1.0 / options.pixel_sigma;
   for (std::size_t i = 0; i < input.views.size(); ++i) {
     for (std::size_t k = 0; k < input.model.size(); ++k) {
-      CornerError e(input.model[k], input.views[i].image[k], input.views[i].T_base_flange, inv_px);
+      CornerError e(input.model[k], input.views[i].image[k], input.views[i].T_base_flange, inv_px,
+                    input.circle_radius);
       if (prior) {
         problem.AddResidualBlock(
             new ceres::AutoDiffCostFunction<CornerWithPrior, 2, 10, 4, 3, 4, 3, 6>(
