@@ -127,7 +127,8 @@ TEST_P(SegmentConformance, TwoPlanesAtAnAngle) {
 const char* KnownCylinderWeakness(const std::string& method) {
   if (method == "cgal_region_growing")
     return "CGAL 5.5's Least_squares_cylinder_fit_region refits the cylinder per BFS layer "
-           "from the first few points and stops growing after 13-40 degree strips";
+           "from the first few points: one surface stays below IoU 0.9 (0.89) beside a "
+           "spurious strip (13-40 degree strips while its fit read dangling references)";
   return nullptr;
 }
 

@@ -41,10 +41,31 @@ using NeighborQuery = PS::K_neighbor_query<Kernel, PwnVector, PointMap>;
 using PlaneRegion = PS::Least_squares_plane_fit_region<QuietKernel, PwnVector, PointMap, NormalMap>;
 using PlaneSorting =
     PS::Least_squares_plane_fit_sorting<QuietKernel, PwnVector, NeighborQuery, PointMap>;
+// The cylinder pass runs over point indices. CGAL 5.5's Least_squares_cylinder_fit_region::
+// update hands cylinder_fit a range whose items are copies (its lambda returns the item by
+// value), and cylinder_fit binds `const Point_3& p0 = get(point_map, item)`: with a pair
+// item and First_of_pair_property_map that reference dangles once the copy is gone (ASan:
+// stack-use-after-scope in fitting.h), so the fit read dead stack and the regions it grew
+// were not the points' cylinders. With an index as the item, get() returns a reference into
+// our own vectors, which outlive the fit.
+template <class V>
+struct IndexMap {
+  using key_type = std::size_t;
+  using value_type = V;
+  using reference = const V&;
+  using category = boost::lvalue_property_map_tag;
+  const std::vector<V>* values = nullptr;
+  friend reference get(const IndexMap& m, std::size_t i) { return (*m.values)[i]; }
+};
+using IndexVector = std::vector<std::size_t>;
+using IndexPointMap = IndexMap<Kernel::Point_3>;
+using IndexNormalMap = IndexMap<Kernel::Vector_3>;
+using IndexNeighborQuery = PS::K_neighbor_query<Kernel, IndexVector, IndexPointMap>;
 using CylinderRegion =
-    PS::Least_squares_cylinder_fit_region<QuietKernel, PwnVector, PointMap, NormalMap>;
-using CylinderSorting = PS::Least_squares_cylinder_fit_sorting<QuietKernel, PwnVector,
-                                                               NeighborQuery, PointMap, NormalMap>;
+    PS::Least_squares_cylinder_fit_region<QuietKernel, IndexVector, IndexPointMap, IndexNormalMap>;
+using CylinderSorting =
+    PS::Least_squares_cylinder_fit_sorting<QuietKernel, IndexVector, IndexNeighborQuery,
+                                           IndexPointMap, IndexNormalMap>;
 
 // The cylinder region shuffles its points with std::rand: one run at a time, reseeded.
 std::mutex& RandMutex() {
@@ -90,24 +111,42 @@ Result CgalRegionGrowing::Segment(const Points3& P, const Normals3* N,
       const std::lock_guard<std::mutex> lock(RandMutex());
       std::srand(
           static_cast<unsigned>(DeriveSeed(options.seed, "cgal_region_growing") & 0x7fffffff));
-      NeighborQuery nq(pts, k);
-      CylinderRegion region(pts, w.epsilon, options.normal_angle_deg, w.min_points,
-                            options.min_radius, options.max_radius);
-      CylinderSorting sorting(pts, nq);
+      std::vector<Kernel::Point_3> points;
+      std::vector<Kernel::Vector_3> normals;
+      points.reserve(pts.size());
+      normals.reserve(pts.size());
+      for (const auto& [p, n] : pts) {
+        points.push_back(p);
+        normals.push_back(n);
+      }
+      IndexVector ids(pts.size());
+      for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+      const IndexPointMap pm{&points};
+      const IndexNormalMap nm{&normals};
+      IndexNeighborQuery nq(ids, k, pm);
+      CylinderRegion region(ids, w.epsilon, options.normal_angle_deg, w.min_points,
+                            options.min_radius, options.max_radius, pm, nm);
+      CylinderSorting sorting(ids, nq, pm, nm);
       sorting.sort();
-      CGAL::Shape_detection::Region_growing<PwnVector, NeighborQuery, CylinderRegion,
+      CGAL::Shape_detection::Region_growing<IndexVector, IndexNeighborQuery, CylinderRegion,
                                             typename CylinderSorting::Seed_map>
-          rg(pts, nq, region, sorting.seed_map());
+          rg(ids, nq, region, sorting.seed_map());
       std::vector<std::vector<std::size_t>> regions;
       rg.detect(std::back_inserter(regions));
       for (const auto& reg : regions) {
+        // With the fit reading the right points, CGAL's cylinder growing also takes flat
+        // patches, which a cylinder of large radius fits within its distance threshold. A
+        // region the shared model selection (FitBest) calls a plane goes back to the plane
+        // pass, as the cylinder fit's failures sent every region there before.
         Proposal p;
-        p.type = PrimitiveType::kCylinder;
-        for (std::size_t i : reg) {
-          p.indices.push_back(all[i]);
-          taken[all[i]] = 1;
-        }
+        for (std::size_t i : reg) p.indices.push_back(all[i]);
         std::sort(p.indices.begin(), p.indices.end());
+        Region best;
+        if (!FitBest(w.points, &w.normals, p.indices, w.noise, options, &best) ||
+            best.type != PrimitiveType::kCylinder)
+          continue;
+        p.type = PrimitiveType::kCylinder;
+        for (int i : p.indices) taken[i] = 1;
         proposals.push_back(std::move(p));
       }
     }
