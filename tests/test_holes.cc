@@ -212,6 +212,75 @@ TEST(Holes, ThroughOrBlindOnTheTiltedPlate) {
   EXPECT_GE(4 * known, 3 * total) << known << " of " << total;
 }
 
+// Seen at 70 degrees, a rim splits when linked: the far edge's samples carry the wall's
+// normals (or ones blended with them), the near edge's the face's, and the near edge is ragged
+// (rows h / cos(70) apart, samples lost at the jump). The extraction gathers the arcs on one
+// circle and closes gaps the face shows no opening across. Seeds the suites do not use; the
+// build before this (open arcs rejected) found 18 of these 32 holes.
+TEST(Holes, SteepViewRimsCloseAcrossTheirSplit) {
+  int expected = 0, found = 0, false_holes = 0;
+  double centre_sum = 0;
+  for (std::uint64_t seed : {31u, 32u})
+    for (const char* sampling : {"0", "1"}) {
+      const auto* info = generators::FindScene("tilted-plate");
+      const auto params = generators::ResolveParams(
+          *info,
+          {{"view_angle", "70"}, {"spacing", "0.2"}, {"noise", "0.03"}, {"sampling", sampling}});
+      const auto scans =
+          generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
+      const Isometry3 T = scans.setup.views[0].T_base_camera;
+      Points3 P;
+      for (const auto& p : scans.scans[0].xyz)
+        if (p.allFinite()) P.push_back(T * p.cast<double>());
+      holes::Options o;
+      o.viewpoint = T.translation();
+      const auto r = holes::DetectHoles(P, o);
+      ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+      expected += static_cast<int>(scans.setup.part.holes().size());
+      for (const auto& h : r.holes) {
+        const generators::Hole* t = nullptr;
+        for (const auto& th : scans.setup.part.holes())
+          if ((th.center - h.center).norm() < 0.5 * th.diameter) t = &th;
+        if (!t) {
+          ++false_holes;
+          continue;
+        }
+        ++found;
+        centre_sum += (t->center - h.center).norm();
+        EXPECT_LT((t->center - h.center).norm(), 0.5) << "seed " << seed << " D " << t->diameter;
+      }
+    }
+  EXPECT_EQ(false_holes, 0);
+  EXPECT_GE(found, 27) << "of " << expected;
+  EXPECT_LT(centre_sum / std::max(found, 1), 0.05);
+}
+
+TEST(HolesGeometry, OpenGapsFollowTheLinkNotTheBins) {
+  // 18 samples 20 degrees apart on a circle of radius 5: chords of 1.74, within a link of 2,
+  // so closed, though they fill only half of 36 bins; with a link of 1.5 every gap is open.
+  Points3 ring;
+  for (int k = 0; k < 18; ++k) {
+    const double a = k * 20 * 3.14159265358979323846 / 180;
+    ring.emplace_back(5 * std::cos(a), 5 * std::sin(a), 0);
+  }
+  const Vec3 c = Vec3::Zero(), z = Vec3::UnitZ();
+  EXPECT_NEAR(holes::internal::Coverage(ring, c, z), 0.5, 1e-12);
+  EXPECT_NEAR(holes::internal::ClosedFraction(ring, c, z, 2.0), 1.0, 1e-12);
+  EXPECT_TRUE(holes::internal::OpenGaps(ring, c, z, 2.0).empty());
+  EXPECT_NEAR(holes::internal::ClosedFraction(ring, c, z, 1.5), 0.0, 1e-9);
+  // An arc of 300 degrees: one gap of 60 (it wraps past +-180), whatever the link.
+  Points3 arc;
+  for (int k = 0; k <= 300; ++k) {
+    const double a = (k - 150) * 3.14159265358979323846 / 180;
+    arc.emplace_back(5 * std::cos(a), 5 * std::sin(a), 0);
+  }
+  const auto gaps = holes::internal::OpenGaps(arc, c, z, 2.0);
+  ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_NEAR((gaps[0].second - gaps[0].first) * 180 / 3.14159265358979323846, 60, 1e-9);
+  EXPECT_NEAR(holes::internal::ClosedFraction(arc, c, z, 2.0), 300.0 / 360, 1e-9);
+  EXPECT_NEAR(holes::internal::ClosedFraction({}, c, z, 2.0), 0.0, 1e-12);
+}
+
 TEST(Holes, EmptyCloudIsDegenerate) {
   const auto r = holes::DetectHoles({});
   EXPECT_EQ(r.summary.termination, Termination::kDegenerate);

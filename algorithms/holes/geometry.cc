@@ -42,6 +42,39 @@ double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins) 
   return static_cast<double>(std::count(bins.begin(), bins.end(), 1)) / nbins;
 }
 
+std::vector<std::pair<double, double>> OpenGaps(const Points3& pts, const Vec3& c, const Vec3& axis,
+                                                double link) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::vector<std::pair<double, double>> gaps;
+  if (pts.empty()) {
+    gaps.emplace_back(-kPi, kPi);
+    return gaps;
+  }
+  Vec3 u, v;
+  circle::PlaneBasis(axis, &u, &v);
+  std::vector<std::pair<double, Vec3>> a;
+  a.reserve(pts.size());
+  for (const auto& p : pts) {
+    const Vec3 d = p - c;
+    a.emplace_back(std::atan2(v.dot(d), u.dot(d)), p);
+  }
+  std::sort(a.begin(), a.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const bool wrap = k + 1 == a.size();
+    const auto& next = a[wrap ? 0 : k + 1];
+    if ((next.second - a[k].second).norm() > link || a.size() == 1)
+      gaps.emplace_back(a[k].first, next.first + (wrap ? 2 * kPi : 0));
+  }
+  return gaps;
+}
+
+double ClosedFraction(const Points3& pts, const Vec3& c, const Vec3& axis, double link) {
+  constexpr double kPi = 3.14159265358979323846;
+  double open = 0;
+  for (const auto& [from, to] : OpenGaps(pts, c, axis, link)) open += to - from;
+  return std::max(0.0, 1 - open / (2 * kPi));
+}
+
 Vec3 Face::NormalAt(const Vec3& x) const {
   if (type == FaceType::kPlane) return normal;
   Vec3 d = x - AxisFoot(body, x);

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "algorithms/core/types.h"
@@ -19,6 +20,18 @@ double Median(std::vector<double> v);
 
 // Fraction of `nbins` angular bins about the axis (c, axis) that `pts` occupy.
 double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins = 36);
+
+// The gaps between angularly consecutive `pts` about the axis (c, axis) whose chord is longer
+// than `link`, as [from, to] angles in radians of atan2(v.p, u.p) in PlaneBasis(axis) (to may
+// exceed pi for the gap that wraps). The rolling circle marks consecutive samples of an edge
+// within 2 alpha of each other (they share an empty disc), so a closed rim sampled sparsely
+// (a steep view's near edge) has no such gap however few of Coverage's bins it fills; an open
+// arc has one as wide as its opening.
+std::vector<std::pair<double, double>> OpenGaps(const Points3& pts, const Vec3& c, const Vec3& axis,
+                                                double link);
+
+// 1 less the angles of OpenGaps over the turn.
+double ClosedFraction(const Points3& pts, const Vec3& c, const Vec3& axis, double link);
 
 enum class FaceType { kPlane, kCylinder };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -322,7 +323,53 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   const circle::Fitter& fitter2 = circle::Fitters().Get(options.circle);
   const circle::Fitter& geometric = circle::Fitters().Get("geometric");
   const plane::Fitter& plane_ls = plane::Fitters().Get("least_squares");
-  for (auto& rim : rims) {
+  // The rim each boundary point was linked into; a rim that gave a hole, or that another
+  // rim took in (below), is not looked at again.
+  std::vector<int> rim_index(P.size(), -1);
+  for (std::size_t k = 0; k < rims.size(); ++k)
+    for (int i : rims[k]) rim_index[i] = static_cast<int>(k);
+  std::vector<std::uint8_t> done(rims.size(), 0);  // 1 taken in by another rim, 2 gave a hole
+  const double tan_cone = std::tan(30 * kDegToRad);
+  // The gap outward of a rim sample at p on the circle (c, n): the distance to the nearest
+  // sample within 30 degrees of outward, on the face (normal along n, height within half the
+  // distance), up to `gap_reach`. The edge lies within it: about h across a rim seen head-on,
+  // h / cos(tilt) across the rows of a steep view's near edge, where the face ends in a jump.
+  const double gap_reach = std::max(8 * h, 1.5);
+  auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
+    const Vec3 d = p - c;
+    Vec3 u = d - n.dot(d) * n;
+    const double un = u.norm();
+    if (!(un > 0)) return 0.0;
+    u /= un;
+    double g = gap_reach;
+    grid.ForEachInBox(p, gap_reach, [&](int j) {
+      const Vec3 q = P[j] - p;
+      const double along = q.dot(u);
+      if (!(along > 0 && along < g)) return true;
+      const double up = n.dot(q);
+      if ((q - along * u - up * n).norm() > tan_cone * along ||
+          std::abs(up) > std::max(4 * sigma, 0.5 * along) || N[j].squaredNorm() == 0 ||
+          std::abs(N[j].dot(n)) < cos_face)
+        return true;
+      g = along;
+      return true;
+    });
+    return g;
+  };
+  // The radial residual of p about the circle less the outward allowance (a sample may sit
+  // up to its outward gap plus the noise outside the edge, `band` already allows some), and
+  // its height.
+  auto residual = [&](const Vec3& p, const circle::Circle3& ci, double band, double* height) {
+    const Vec3 d = p - ci.center;
+    *height = ci.normal.dot(d);
+    const double e = (d - *height * ci.normal).norm() - ci.radius;
+    if (e <= 0) return e;
+    const double slack = std::max(0.0, outward_gap(p, ci.center, ci.normal) + 4 * sigma - band);
+    return std::max(0.0, e - slack);
+  };
+  for (std::size_t ri = 0; ri < rims.size(); ++ri) {
+    if (done[ri]) continue;
+    std::vector<int> rim = rims[ri];
     if (static_cast<int>(rim.size()) < options.min_rim_points) {
       ++summary->rejected_small;
       continue;
@@ -340,28 +387,194 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       ++summary->rejected_fit;
       continue;
     }
-    for (int round = 0; round < 2; ++round) {
-      std::vector<int> kept;
-      Points3 in;
-      for (std::size_t t = 0; t < pts.size(); ++t) {
-        const Vec3 d = pts[t] - fit.circle.center;
-        const double hn = fit.circle.normal.dot(d);
-        const double e = (d - hn * fit.circle.normal).norm() - fit.circle.radius;
-        if (hn * hn + e * e <= band * band) {
-          kept.push_back(rim[t]);
-          in.push_back(pts[t]);
+    auto refine = [&]() {
+      for (int round = 0; round < 2; ++round) {
+        std::vector<int> kept;
+        Points3 in;
+        for (std::size_t t = 0; t < pts.size(); ++t) {
+          double hn = 0;
+          const double e = residual(pts[t], fit.circle, band, &hn);
+          if (hn * hn + e * e <= band * band) {
+            kept.push_back(rim[t]);
+            in.push_back(pts[t]);
+          }
         }
+        if (static_cast<int>(in.size()) < options.min_rim_points) break;
+        const circle::Result3 f = circle::Fit3D(geometric, plane_ls, in, circle::Options{});
+        if (!IsUsable(f.summary.termination)) break;
+        fit = f;
+        rim.swap(kept);
+        pts.swap(in);
       }
-      if (static_cast<int>(in.size()) < options.min_rim_points) break;
-      const circle::Result3 f = circle::Fit3D(geometric, plane_ls, in, circle::Options{});
-      if (!IsUsable(f.summary.termination)) break;
-      fit = f;
-      rim.swap(kept);
-      pts.swap(in);
-    }
+    };
+    // Whether the boundary points on the fitted circle close a rim: those inward within the
+    // band and outward within the band plus twice the rim's typical outward gap (a steep
+    // view's near edge is ragged: the rolling circle touches samples a row or two back), from
+    // rims that gave no hole, leave gaps longer than the link distance over at most
+    // 1 - min_coverage of the turn. A gap counts as closed where the face shows no opening
+    // across it: face samples beyond the rim and none within it, in the gap's sector (an
+    // outlier or a dropout at the jump edge leaves no empty disc for the rolling circle there),
+    // if it is at most one step more than a link.
+    auto closed = [&]() {
+      const Vec3& cc = fit.circle.center;
+      const Vec3& cn = fit.circle.normal;
+      const double cr = fit.circle.radius;
+      std::vector<double> gaps;
+      for (const auto& p : pts) gaps.push_back(outward_gap(p, cc, cn));
+      const double out = band + 2 * internal::Median(gaps);
+      Points3 on;
+      gb.ForEachInBox(cc, cr + out, [&](int j) {
+        if (done[rim_index[j]] == 2) return true;
+        const Vec3 d = P[j] - cc;
+        const double hn = cn.dot(d);
+        const double e = (d - hn * cn).norm() - cr;
+        if (std::abs(hn) <= band && e >= -band && e <= out) on.push_back(P[j]);
+        return true;
+      });
+      const auto gaps_open = internal::OpenGaps(on, cc, cn, link);
+      // Face samples (normal along the axis, within the band of the circle's plane) within
+      // the rim (rho 0.5 r .. r - band) and beyond it (r + band .. the outer radius), by angle;
+      // gathered once, and only if a gap may be bridged.
+      const double outer = cr + out + link;
+      std::vector<std::pair<double, bool>> face;  // angle, within
+      bool face_read = false;
+      Vec3 u, v;
+      circle::PlaneBasis(cn, &u, &v);
+      double open = 0;
+      for (const auto& [from, to] : gaps_open) {
+        // Bridged: at most one missing step (a chord within 2 links) with the face around it.
+        const double chord = 2 * cr * std::sin(std::min(to - from, kPi) / 2);
+        if (chord > 2 * link) {
+          open += to - from;
+          continue;
+        }
+        if (!face_read) {
+          face_read = true;
+          grid.ForEachInBox(cc, outer, [&](int j) {
+            const Vec3 d = P[j] - cc;
+            const double hn = cn.dot(d);
+            if (std::abs(hn) > band || N[j].squaredNorm() == 0 || std::abs(N[j].dot(cn)) < cos_face)
+              return true;
+            const double rho = (d - hn * cn).norm();
+            const bool within = rho >= 0.5 * cr && rho <= cr - band;
+            if (within || (rho > cr + band && rho <= outer))
+              face.emplace_back(std::atan2(v.dot(d), u.dot(d)), within);
+            return true;
+          });
+        }
+        std::size_t inside = 0, beyond = 0;
+        for (const auto& [angle, within] : face) {
+          const double ang = angle < from ? angle + 2 * kPi : angle;
+          if (ang <= to) ++(within ? inside : beyond);
+        }
+        if (beyond < 3 ||
+            static_cast<double>(inside) > std::max(1.0, 0.05 * static_cast<double>(beyond)))
+          open += to - from;
+      }
+      return 1 - open / (2 * kPi);
+    };
+    refine();
     if (static_cast<int>(rim.size()) < options.min_rim_points) {
       ++summary->rejected_small;
       continue;
+    }
+    double closure = closed();
+    // An open arc may be part of a rim that linking split: in a steep view the far edge's
+    // samples carry the wall's normals (or ones blended with them) and the near edge's the
+    // face's. Take in every boundary point near the arc's circle from rims that gave no hole,
+    // fit the circle again (RANSAC, refinement) and keep the union if it closes the rim.
+    if (closure < options.min_coverage && 2 * fit.circle.radius >= options.min_diameter &&
+        2 * fit.circle.radius <= options.max_diameter) {
+      const std::vector<int> rim0 = rim;
+      const Points3 pts0 = pts;
+      const circle::Result3 fit0 = fit;
+      // An arc's circle is loosely held (its radius most of all), so the gathering band is
+      // wider; the RANSAC circle of what it gathers, then the refinement, decide.
+      const double wide = std::max({band, 0.1 * fit.circle.radius, 0.5});
+      std::vector<int> gathered;
+      gb.ForEachInBox(fit.circle.center, fit.circle.radius + wide + gap_reach, [&](int j) {
+        if (done[rim_index[j]] == 2) return true;
+        double hn = 0;
+        const double e = residual(P[j], fit.circle, wide, &hn);
+        if (hn * hn + e * e <= wide * wide) gathered.push_back(j);
+        return true;
+      });
+      double closure2 = 0;
+      if (gathered.size() > rim.size()) {
+        Points3 gp;
+        for (int i : gathered) gp.push_back(P[i]);
+        const circle::Result3 g = circle::Fit3D("ransac", gp, ro);
+        if (IsUsable(g.summary.termination)) {
+          rim = gathered;
+          pts = gp;
+          fit = g;
+          // The circle of the tight samples on the face decides: the near edge scatters its
+          // samples up to a row or two outward, while the far edge (a crease into the wall
+          // seen beyond it) holds them within the noise, with the wall's first samples below
+          // it. The face from the annulus about the circle; on a plane, the samples within
+          // the noise of it, in its plane, trimmed three times to 2.5 robust standard
+          // deviations (MAD) of the radial residual.
+          {
+            const Vec3 gc = fit.circle.center, gn = fit.circle.normal;
+            const double gr = fit.circle.radius;
+            const double rin = gr + 2 * h, rout = rin + std::min(std::max(gr, 1.0), 3.0);
+            const double gslab = std::max(4 * h, 0.5) + rout * rout / (2 * options.min_face_radius);
+            Points3 ann;
+            grid.ForEachInBox(gc, std::max(rout, gslab), [&](int j) {
+              const Vec3 d = P[j] - gc;
+              const double hn = gn.dot(d);
+              const double rho = (d - hn * gn).norm();
+              if (std::abs(hn) <= gslab && rho > rin && rho < rout && N[j].squaredNorm() > 0 &&
+                  std::abs(N[j].dot(gn)) >= cos_face)
+                ann.push_back(P[j]);
+              return true;
+            });
+            internal::Face gf;
+            if (internal::FitFace(ann, gn, sigma, std::max(2 * gr, options.min_face_radius / 2),
+                                  1e4, &gf) &&
+                gf.type == internal::FaceType::kPlane) {
+              Vec3 fu, fv;
+              circle::PlaneBasis(gf.normal, &fu, &fv);
+              Points2 q2;
+              for (const auto& p : pts) q2.emplace_back(fu.dot(p - gc), fv.dot(p - gc));
+              circle::Circle2 ci{Vec2::Zero(), gr};
+              bool ok = false;
+              for (int round = 0; round < 5; ++round) {
+                Points2 tight;
+                for (const auto& q : q2) {
+                  const double e = (q - ci.center).norm() - ci.radius;
+                  if (e <= std::max(3 * sigma, 0.5 * band) && e >= -wide) tight.push_back(q);
+                }
+                if (static_cast<int>(tight.size()) < options.min_rim_points) break;
+                const circle::Result f2 = geometric.Fit(tight, circle::Options{});
+                if (!IsUsable(f2.summary.termination)) break;
+                ci = f2.circle;
+                ok = true;
+              }
+              if (ok) {
+                const Vec3 c3 = gc + fu * ci.center.x() + fv * ci.center.y();
+                fit.circle.center = c3 - gf.Offset(c3) * gf.normal;
+                fit.circle.normal = gf.normal;
+                fit.circle.radius = ci.radius;
+              }
+            }
+          }
+          closure2 = closed();
+          refine();
+        }
+      }
+      if (static_cast<int>(rim.size()) >= options.min_rim_points &&
+          closure2 >= options.min_coverage) {
+        closure = closure2;
+        std::map<int, std::size_t> taken;
+        for (int i : gathered) ++taken[rim_index[i]];
+        for (const auto& [k, count] : taken)
+          if (k != static_cast<int>(ri) && 2 * count >= rims[k].size()) done[k] = 1;
+      } else {
+        rim = rim0;
+        pts = pts0;
+        fit = fit0;
+      }
     }
     const double r = fit.circle.radius;
     const Vec3 c = fit.circle.center;
@@ -370,8 +583,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // circle seen along the axis); the axis oriented like the rim points' normals.
     double ss = 0, along = 0;
     for (std::size_t t = 0; t < pts.size(); ++t) {
-      const Vec3 d = pts[t] - c;
-      const double e = (d - n * n.dot(d)).norm() - r;
+      double hn = 0;
+      const double e = residual(pts[t], fit.circle, band, &hn);
       ss += e * e;
       along += n.dot(N[rim[t]]);
     }
@@ -383,7 +596,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       continue;
     }
     const double coverage = internal::Coverage(pts, c, n);
-    if (coverage < options.min_coverage) {
+    if (closure < options.min_coverage) {
       ++summary->rejected_open;
       continue;
     }
@@ -764,7 +977,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       hole.center_covariance = uv * across * uv.transpose() + normal_var * axis * axis.transpose();
       hole.axis_sd_deg = axis_sd / kDegToRad;
     }
-    for (int i : rim) hole.rim.push_back(static_cast<std::size_t>(i));
+    // The same hole twice (two rims of one hole, each closed by gathering the other's
+    // points): the first stands.
+    if (std::any_of(holes.begin(), holes.end(), [&](const Hole& o) {
+          return (o.center - hole.center).norm() < 0.25 * std::min(o.diameter, hole.diameter) &&
+                 std::abs(o.diameter - hole.diameter) < 0.25 * std::min(o.diameter, hole.diameter);
+        }))
+      continue;
+    for (int i : rim) {
+      hole.rim.push_back(static_cast<std::size_t>(i));
+      done[rim_index[i]] = 2;
+    }
+    done[ri] = 2;
     holes.push_back(std::move(hole));
   }
   return holes;

@@ -7,7 +7,14 @@
 // on a grid sampling, but consecutive ones share an empty disc, so lie within 2 alpha). A rim
 // is a hole rim if it (1) has at least `min_rim_points` points, (2) fits a 3D circle (plane,
 // then geometric circle) with a diameter in range and an RMS within `max_rms_spacings`
-// spacings, (3) is closed (at least `min_coverage` of 36 angular bins occupied), and (4) has
+// spacings (a sample may sit outside the edge by its outward gap, the distance to the next
+// face sample outward: about h head-on, h / cos(tilt) across a steep view's rows), (3) is
+// closed: the boundary points on the circle (outward within the band plus twice the typical
+// gap) leave gaps longer than the link over at most 1 - `min_coverage` of the turn, a gap of
+// at most two links counting as closed where the face has samples beyond it and none within
+// it (a dropout or an outlier at the jump edge); an open arc first gathers the boundary points
+// of the other rims near its circle (a steep view splits a rim: the far edge's samples carry
+// the wall's normals, the near edge's the face's) and takes the union if that closes; and (4) has
 // material outside and none inside in its plane: in a slab of +-max(4h, 0.5 mm) about the
 // rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least
 // min_density of the density of the ring beyond it and the ring at least that of the
@@ -67,7 +74,7 @@ struct Options {
   int min_rim_points = 24;
   double min_diameter = 1.0, max_diameter = 60.0;  // mm
   double max_rms_spacings = 1.5;
-  double min_coverage = 0.9;
+  double min_coverage = 0.9;  // the closed fraction of the turn, (3) above
   bool correct_bias = true;
   double bias_fraction = -1;  // < 0: the calibrated f(h)
   // Same-surface tests across creases (a face and the bore wall below its rim):
