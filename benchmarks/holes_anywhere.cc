@@ -72,9 +72,9 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
     c_max = std::max(c_max, bd);
     d_max = std::max(d_max, de);
     a_max = std::max(a_max, ae);
-    from_wall += h.axis_source == "wall";
+    from_wall += h.axis_source != "face";  // "wall", or "wall+face" (fused)
     da_sum += std::abs(h.diameter_area - t.diameter);
-    if (h.axis_source != "wall") {
+    if (h.axis_source == "face") {
       ++rim_n;
       dr_sum += h.diameter_uncorrected - t.diameter;
       dc_sum += std::abs(h.diameter - t.diameter);

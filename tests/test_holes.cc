@@ -248,6 +248,12 @@ TEST(Holes, SteepViewRimsCloseAcrossTheirSplit) {
         ++found;
         centre_sum += (t->center - h.center).norm();
         EXPECT_LT((t->center - h.center).norm(), 0.5) << "seed " << seed << " D " << t->diameter;
+        // The wall's axis fused with the face's normal (a band of wall at this view tilts a
+        // wall-only axis by up to 3 degrees on these seeds).
+        EXPECT_LT(
+            std::acos(std::min(1.0, std::abs(h.axis.dot(t->axis)))) * 180 / 3.14159265358979323846,
+            0.2)
+            << "seed " << seed << " D " << t->diameter << " axis from " << h.axis_source;
       }
     }
   EXPECT_EQ(false_holes, 0);

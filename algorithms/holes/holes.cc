@@ -865,7 +865,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     }
     hole.wall_points = wall.size();
     double wall_depth_mean = 0, wall_depth_sd = 0;
-    Points3 wall_used;  // the wall fit's inliers, when the axis comes from the wall
+    Points3 wall_used;             // the wall fit's inliers, when the axis comes from the wall
+    Vec3 wall_mid = Vec3::Zero();  // the wall axis's point level with the inliers' centroid
     hole.axis_source = "face";
     hole.diameter = 2 * r_rim;
     if (wall.size() >= static_cast<std::size_t>(options.min_wall_points)) {
@@ -882,6 +883,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
             face.Pierce(w.point, w.axis, &pierce) && (pierce - center).norm() <= 0.25 * r_rim) {
           axis = w.axis.dot(axis) < 0 ? -w.axis : w.axis;
           center = pierce;
+          Vec3 mid = Vec3::Zero();
+          for (const auto& p : w.inliers) mid += p;
+          mid /= static_cast<double>(std::max<std::size_t>(w.inliers.size(), 1));
+          wall_mid = w.point + w.axis * w.axis.dot(mid - w.point);
           hole.diameter = 2 * w.radius;
           hole.axis_source = "wall";
           hole.wall_rms = w.rms;
@@ -927,6 +932,45 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       };
       ClassifyKind(seen, t, &hole);
     }
+    // The wall's axis and the face's normal, fused when they agree: a hole drilled square to
+    // its face has its axis along the normal, which the face's thousands of samples fix far
+    // better than a short or partly seen wall (at a steep view the wall shows a narrow band).
+    // Agreeing: the angle between them within the 99 % chi-square (2 dof) of their summed
+    // variances; then the inverse-variance mean, through the wall's axis at the wall's middle,
+    // pierced into the face. An oblique hole keeps the wall's axis.
+    const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
+    const double n_face = static_cast<double>(annulus.size());
+    const double face_axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
+    double fused_axis_sd = -1;
+    if (hole.axis_source == "wall") {
+      Vec3 u, v;
+      circle::PlaneBasis(axis, &u, &v);
+      const internal::WallBound wb = internal::WallCenterBound(wall_used, center, axis, u, v);
+      Points2 q2;
+      for (const auto& p : wall_used) {
+        const Vec3 d = p - center;
+        const Vec3 w = d - d.dot(axis) * axis;
+        q2.emplace_back(u.dot(w), v.dot(w));
+      }
+      const double rms = std::max(hole.wall_rms, 1e-6);
+      const double var_w =
+          wb.valid ? rms * rms * RimCorrelation(q2, 0.5 * hole.diameter) * 0.5 * wb.tilt.trace()
+                   : -1;
+      Vec3 nf = face.NormalAt(center);
+      if (nf.dot(axis) < 0) nf = -nf;
+      const double var_f = face_axis_sd * face_axis_sd;
+      const double ang = std::acos(std::clamp(nf.dot(axis), -1.0, 1.0));
+      Vec3 pierce;
+      if (var_w > 0 && ang * ang <= 9.21 * (var_w + var_f)) {
+        const Vec3 fused = (axis / var_w + nf / var_f).normalized();
+        if (face.Pierce(wall_mid, fused, &pierce) && (pierce - center).norm() <= 0.25 * r_rim) {
+          axis = fused;
+          center = pierce;
+          hole.axis_source = "wall+face";
+          fused_axis_sd = std::sqrt(1 / (1 / var_w + 1 / var_f));
+        }
+      }
+    }
     hole.center = center;
     hole.axis = axis;
     hole.rms = cut.rms;
@@ -936,8 +980,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       circle::PlaneBasis(axis, &u, &v);
       Eigen::Matrix2d across = Eigen::Matrix2d::Zero();
       double axis_sd = 0;  // radians
-      const double n_face = static_cast<double>(annulus.size());
-      const internal::WallBound wb = hole.axis_source == "wall"
+      const bool from_wall = hole.axis_source != "face";
+      const internal::WallBound wb = from_wall
                                          ? internal::WallCenterBound(wall_used, center, axis, u, v)
                                          : internal::WallBound{};
       if (wb.valid) {
@@ -954,7 +998,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         const double s2 = rms * rms * RimCorrelation(q2, 0.5 * hole.diameter);
         across = s2 * wb.across;
         axis_sd = std::sqrt(s2 * 0.5 * wb.tilt.trace());
-      } else if (hole.axis_source == "wall") {
+      } else if (from_wall) {
         const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
         axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
         const double lever = wall_depth_mean * axis_sd;
@@ -967,9 +1011,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
             q2, circle::Circle2{Vec2::Zero(), cut.radius}, std::max(cut.rms, 1e-6));
         if (kcr.valid)
           across = RimCorrelation(q2, cut.radius) * kcr.covariance.topLeftCorner<2, 2>();
-        const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
-        axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
+        axis_sd = face_axis_sd;
       }
+      if (fused_axis_sd >= 0) axis_sd = fused_axis_sd;
       Eigen::Matrix<double, 3, 2> uv;
       uv.col(0) = u;
       uv.col(1) = v;

@@ -104,7 +104,7 @@ enum class FaceKind { kPlane, kCylinder };
 struct Hole {
   Vec3 center = Vec3::Zero();       // where the axis pierces the undrilled face
   Vec3 axis = Vec3::UnitZ();        // unit, out of the material
-  double diameter = 0;              // from the wall if seen (axis_source "wall"), else the rim
+  double diameter = 0;              // from the wall if seen (axis_source "wall..."), else the rim
                                     // fit, bias-corrected
   double diameter_uncorrected = 0;  // the plain rim fit
   double diameter_area = 0;         // from the face's sample count about the axis (0: not measured)
@@ -119,7 +119,9 @@ struct Hole {
   Vec3 face_normal = Vec3::UnitZ();  // plane: unit normal; cylinder: its axis
   double face_radius = 0;            // cylinder face radius
   double face_rms = 0;
-  std::string axis_source = "face";  // "wall" or "face"
+  // "wall", "face", or "wall+face": the wall's axis fused with the face's normal (they agree
+  // within their uncertainties, as for a hole drilled square to its face)
+  std::string axis_source = "face";
   std::size_t wall_points = 0;
   double wall_rms = 0, wall_arc_deg = 0;
   double rms = 0;                // rim points' radial RMS about the fitted circle (mm)
