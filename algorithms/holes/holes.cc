@@ -367,6 +367,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double slack = std::max(0.0, outward_gap(p, ci.center, ci.normal) + 4 * sigma - band);
     return std::max(0.0, e - slack);
   };
+  std::vector<std::uint8_t> in_rim(P.size(), 0);  // scratch: the points of the current rim
+  std::size_t peeled = 0;                         // points of rims split off others
   for (std::size_t ri = 0; ri < rims.size(); ++ri) {
     if (done[ri]) continue;
     std::vector<int> rim = rims[ri];
@@ -474,6 +476,25 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       return 1 - open / (2 * kPi);
     };
     refine();
+    // What the circle left of the rim is a rim of its own, looked at later: on a sparse face
+    // (a steep view of jittered samples) stray boundary points can link the rims of several
+    // holes into one component, and one circle takes only one of them. The points so looked
+    // at again total at most the boundary points (a cloud sampled as coarsely as the
+    // rolling circle is wide is nearly all boundary, in one component).
+    {
+      for (int i : rim) in_rim[i] = 1;
+      std::vector<int> rest;
+      for (int i : rims[ri])
+        if (!in_rim[i]) rest.push_back(i);
+      for (int i : rim) in_rim[i] = 0;
+      if (static_cast<int>(rest.size()) >= options.min_rim_points &&
+          rest.size() < rims[ri].size() && peeled + rest.size() <= B.size()) {
+        peeled += rest.size();
+        for (int i : rest) rim_index[i] = static_cast<int>(rims.size());
+        rims.push_back(std::move(rest));
+        done.push_back(0);
+      }
+    }
     if (static_cast<int>(rim.size()) < options.min_rim_points) {
       ++summary->rejected_small;
       continue;
