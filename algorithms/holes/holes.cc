@@ -962,11 +962,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
     const double n_face = static_cast<double>(annulus.size());
     const double face_axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
-    double fused_axis_sd = -1;
-    if (hole.axis_source == "wall") {
-      Vec3 u, v;
-      circle::PlaneBasis(axis, &u, &v);
-      const internal::WallBound wb = internal::WallCenterBound(wall_used, center, axis, u, v);
+    // The wall fit's bound at (center, axis) (in the basis u, v across the axis), with *s2 its
+    // residual variance inflated for the correlation of the residuals around the wall (as for
+    // the rim). The wall's own RMS, not the cloud's noise: the wall is seen at a graze, so the
+    // depth noise lies mostly along it.
+    auto wall_bound = [&](const Vec3& u, const Vec3& v, double* s2) {
       Points2 q2;
       for (const auto& p : wall_used) {
         const Vec3 d = p - center;
@@ -974,9 +974,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         q2.emplace_back(u.dot(w), v.dot(w));
       }
       const double rms = std::max(hole.wall_rms, 1e-6);
-      const double var_w =
-          wb.valid ? rms * rms * RimCorrelation(q2, 0.5 * hole.diameter) * 0.5 * wb.tilt.trace()
-                   : -1;
+      *s2 = rms * rms * RimCorrelation(q2, 0.5 * hole.diameter);
+      return internal::WallCenterBound(wall_used, center, axis, u, v);
+    };
+    double fused_axis_sd = -1;
+    if (hole.axis_source == "wall") {
+      Vec3 u, v;
+      circle::PlaneBasis(axis, &u, &v);
+      double s2 = 0;
+      const internal::WallBound wb = wall_bound(u, v, &s2);
+      const double var_w = wb.valid ? s2 * 0.5 * wb.tilt.trace() : -1;
       Vec3 nf = face.NormalAt(center);
       if (nf.dot(axis) < 0) nf = -nf;
       const double var_f = face_axis_sd * face_axis_sd;
@@ -1002,21 +1009,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       Eigen::Matrix2d across = Eigen::Matrix2d::Zero();
       double axis_sd = 0;  // radians
       const bool from_wall = hole.axis_source != "face";
-      const internal::WallBound wb = from_wall
-                                         ? internal::WallCenterBound(wall_used, center, axis, u, v)
-                                         : internal::WallBound{};
+      double s2 = 0;
+      const internal::WallBound wb = from_wall ? wall_bound(u, v, &s2) : internal::WallBound{};
       if (wb.valid) {
-        // The wall fit's bound at its residual variance, inflated for the correlation of the
-        // residuals around the wall (as for the rim). The wall's own RMS, not the cloud's
-        // noise: the wall is seen at a graze, so the depth noise lies mostly along it.
-        Points2 q2;
-        for (const auto& p : wall_used) {
-          const Vec3 d = p - center;
-          const Vec3 w = d - d.dot(axis) * axis;
-          q2.emplace_back(u.dot(w), v.dot(w));
-        }
-        const double rms = std::max(hole.wall_rms, 1e-6);
-        const double s2 = rms * rms * RimCorrelation(q2, 0.5 * hole.diameter);
         across = s2 * wb.across;
         axis_sd = std::sqrt(s2 * 0.5 * wb.tilt.trace());
       } else if (from_wall) {
