@@ -279,7 +279,7 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--time-limit", a->time_limit, "Seconds per time-limited run")->default_val(2.0);
   cmd->add_option("--instances", a->instances, "Instances per (dataset, size)")
       ->default_val(2)
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--sizes", a->sizes, "Feature counts (tour_comparison)")->delimiter(',');
   cmd->add_option("--methods", a->methods, "Methods (default: all)")->delimiter(',');
   cmd->add_option("--datasets", a->datasets, "Catalogue datasets (registration: scenes)")

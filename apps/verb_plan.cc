@@ -129,7 +129,7 @@ void AddPlanVerb(CLI::App& app) {
                   "Extra start point x,y,z not in the input (the end "
                   "effector's initial point O)");
   cmd->add_option("--start-node", a->start_node, "Start at node K of the input (0-based)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 2147483647));
   cmd->add_flag("--closed", a->closed, "Closed tour (return to the start); default open path");
   cmd->add_option("--method", a->method, "Tour method (castbench list)")->default_val("auto");
   cmd->add_option("--time-limit", a->time_limit, "Seconds for time-limited methods")

@@ -45,6 +45,8 @@ expect 2 'castbench: error' -- "$BIN"
 expect 2 'castbench: error: .*unknown suite' -- "$BIN" evaluate --suite nope --out "$TMP/o"
 expect 2 'castbench: error: .*unknown report' -- "$BIN" report nope --out "$TMP/o"
 expect 2 'castbench: error: .*--targets' -- "$BIN" evaluate --suite calibration --targets checkers --out "$TMP/o"
+expect 2 'castbench: error: --instances: Value 0 not in range 1 to' -- "$BIN" evaluate --suite tsplib --instances 0 --out "$TMP/o"
+expect 2 'castbench: error: --start-node: Value -1 not in range 0 to' -- "$BIN" plan --input "$TMP/abc.xyz" --start-node -1
 # Evaluate + report: records, then a table.
 expect 0 'wrote' -- "$BIN" evaluate --suite tour_comparison --sizes 4,6 --instances 1 --time-limit 0.05 --out "$TMP/e" --quiet
 expect 0 'wrote' -- "$BIN" report tour --records "$TMP/e/tour_comparison.jsonl" --out "$TMP/e"
