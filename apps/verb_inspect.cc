@@ -131,22 +131,22 @@ void RunInspect(const InspectArgs& a) {
       holes.push_back(o);
     }
     Json cyl = Json::array();
-    for (const auto& c : r.cylinders) {
-      cyl.push_back({{"point", ToJson(c.point)},
-                     {"axis", ToJson(c.axis)},
-                     {"radius", c.radius},
-                     {"kind", c.inner ? "inner" : "outer"},
-                     {"points", c.points},
-                     {"rms", c.rms},
-                     {"arc_deg", c.arc_deg},
-                     {"views", c.views},
-                     {"covariance", Covariance9(c.covariance)},
+    for (const auto& cy : r.cylinders) {
+      cyl.push_back({{"point", ToJson(cy.point)},
+                     {"axis", ToJson(cy.axis)},
+                     {"radius", cy.radius},
+                     {"kind", cy.inner ? "inner" : "outer"},
+                     {"points", cy.points},
+                     {"rms", cy.rms},
+                     {"arc_deg", cy.arc_deg},
+                     {"views", cy.views},
+                     {"covariance", Covariance9(cy.covariance)},
                      {"covariance_parts",
-                      {{"recognition", Covariance9(c.covariance_recognition)},
-                       {"robot", Covariance9(c.covariance_robot)},
-                       {"hand_eye", Covariance9(c.covariance_hand_eye)}}},
-                     {"axis_sd_deg", c.axis_sd_deg},
-                     {"radius_sd", c.radius_sd}});
+                      {{"recognition", Covariance9(cy.covariance_recognition)},
+                       {"robot", Covariance9(cy.covariance_robot)},
+                       {"hand_eye", Covariance9(cy.covariance_hand_eye)}}},
+                     {"axis_sd_deg", cy.axis_sd_deg},
+                     {"radius_sd", cy.radius_sd}});
     }
     Json reg = Json::array();
     for (std::size_t i = 0; i < r.registration.size(); ++i) {
