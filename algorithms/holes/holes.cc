@@ -529,12 +529,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           rim = gathered;
           pts = gp;
           fit = g;
-          // The circle of the tight samples on the face decides: the near edge scatters its
-          // samples up to a row or two outward, while the far edge (a crease into the wall
-          // seen beyond it) holds them within the noise, with the wall's first samples below
-          // it. The face from the annulus about the circle; on a plane, the samples within
-          // the noise of it, in its plane, trimmed three times to 2.5 robust standard
-          // deviations (MAD) of the radial residual.
+          // The circle of the inner samples in the face's plane decides: the near edge
+          // scatters its samples up to a row or two outward, while the far edge (a crease into
+          // the wall seen beyond it) and the wall's first samples below it lie on the circle
+          // seen along the axis. The face from the annulus about the circle; on a plane, the
+          // gathered samples in its plane, refitted five times to those at most
+          // max(3 sigma, band / 2) outside the circle (none dropped inward within the band).
           {
             const Vec3 gc = fit.circle.center, gn = fit.circle.normal;
             const double gr = fit.circle.radius;
