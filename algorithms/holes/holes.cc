@@ -534,7 +534,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           // the wall seen beyond it) and the wall's first samples below it lie on the circle
           // seen along the axis. The face from the annulus about the circle; on a plane, the
           // gathered samples in its plane, refitted five times to those at most
-          // max(3 sigma, band / 2) outside the circle (none dropped inward within the band).
+          // max(3 sigma, band / 2) outside the circle (and inward within the gathering band).
           {
             const Vec3 gc = fit.circle.center, gn = fit.circle.normal;
             const double gr = fit.circle.radius;
