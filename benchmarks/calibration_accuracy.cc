@@ -96,21 +96,12 @@ std::vector<Record> RunCalibrationSuite(const CalibrationSuiteOptions& o, std::o
             }
             // The session as the hand-eye methods see it: corners, reported flange poses, and
             // the PnP pose pairs from Zhang's intrinsics (computed once for every method).
-            handeye::Input in;
-            in.width = spec.width;
-            in.height = spec.height;
-            in.model = s.model;
-            if (target == "circles") in.circle_radius = spec.circle_diameter / 2;
-            for (int i = 0; i < views; ++i) {
-              handeye::View v;
-              v.T_base_flange = s.T_base_flange[i];
-              v.image = s.image[i];
-              if (IsUsable(zhang.termination)) {
-                const auto p = calibration::SolvePlanarPnP(zhang.intrinsics, s.model, s.image[i]);
+            handeye::Input in = generators::HandEyeInputOf(s, static_cast<std::size_t>(views));
+            if (IsUsable(zhang.termination))
+              for (auto& v : in.views) {
+                const auto p = calibration::SolvePlanarPnP(zhang.intrinsics, s.model, v.image);
                 if (IsUsable(p.termination)) v.T_camera_target = p.T_camera_target;
               }
-              in.views.push_back(v);
-            }
             handeye::Options ho;
             ho.pixel_sigma = px;
             // ml's prior on each reported flange pose: the repeatability and, where the robot

@@ -51,16 +51,7 @@ inspect::Calibration CalibrateRig(const InspectCase& c, std::uint64_t seed) {
   spec.repeatability_deg = c.repeatability_deg;
   spec.T_flange_camera = generators::DefaultHandEye();
   const auto s = generators::GenerateCalibrationSession(spec, seed);
-  handeye::Input in;
-  in.width = spec.width;
-  in.height = spec.height;
-  in.model = s.model;
-  for (std::size_t i = 0; i < s.image.size(); ++i) {
-    handeye::View v;
-    v.T_base_flange = s.T_base_flange[i];
-    v.image = s.image[i];
-    in.views.push_back(v);
-  }
+  const handeye::Input in = generators::HandEyeInputOf(s);
   handeye::Options ho;
   ho.pixel_sigma = std::max(c.pixel_sigma, 1e-3);
   ho.robot_sigma_mm = std::hypot(c.accuracy_mm, c.repeatability_mm);

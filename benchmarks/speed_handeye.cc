@@ -35,20 +35,10 @@ const SpeedSession& TargetSession() {
     spec.accuracy_mm = 0;
     spec.accuracy_deg = 0;
     s->data = generators::GenerateCalibrationSession(spec, 20261215);
-    calibration::CameraProblem cp;
-    cp.model = s->data.model;
-    cp.views = s->data.image;
-    cp.width = spec.width;
-    cp.height = spec.height;
-    const auto cam = calibration::CalibrateCamera(cp, spec.intrinsics.model);
-    s->corners.model = s->data.model;
-    s->corners.width = spec.width;
-    s->corners.height = spec.height;
-    for (int i = 0; i < spec.views; ++i) {
-      handeye::View v;
-      v.T_base_flange = s->data.T_base_flange[i];
-      v.image = s->data.image[i];
-      s->corners.views.push_back(v);
+    const auto cam =
+        calibration::CalibrateCamera(generators::CameraProblemOf(s->data), spec.intrinsics.model);
+    s->corners = generators::HandEyeInputOf(s->data);
+    for (const auto& v : s->corners.views) {
       handeye::View p;
       p.T_base_flange = v.T_base_flange;
       p.T_camera_target =

@@ -22,6 +22,7 @@
 // Seeded: session `seed` draws from Rng(DeriveSeed(seed, "calibration-session", ...)).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@
 #include "algorithms/calibration/camera_calibration.h"
 #include "algorithms/calibration/camera_model.h"
 #include "algorithms/core/types.h"
+#include "algorithms/handeye/handeye.h"
 #include "generators/scenes.h"
 
 namespace castbench::generators {
@@ -84,6 +86,27 @@ inline calibration::CameraProblem CameraProblemOf(const CalibrationSessionData& 
   p.width = s.spec.width;
   p.height = s.spec.height;
   return p;
+}
+
+// The session as the hand-eye methods take it: the target's points, the image size, for a
+// circle grid its circles' radius, and per view (the first `views`, all by default) the
+// reported flange pose and the observed image points. No camera-target poses: the pose-pair
+// methods need PnP poses from intrinsics of the caller's choosing.
+inline handeye::Input HandEyeInputOf(const CalibrationSessionData& s,
+                                     std::size_t views = static_cast<std::size_t>(-1)) {
+  handeye::Input in;
+  in.model = s.model;
+  in.width = s.spec.width;
+  in.height = s.spec.height;
+  if (s.spec.target == CalibrationTarget::kCircleGrid)
+    in.circle_radius = s.spec.circle_diameter / 2;
+  for (std::size_t i = 0; i < std::min(views, s.image.size()); ++i) {
+    handeye::View v;
+    v.T_base_flange = s.T_base_flange[i];
+    v.image = s.image[i];
+    in.views.push_back(v);
+  }
+  return in;
 }
 
 // truth.json text: the spec's noise levels, intrinsics (model, K, distortion, the 10-parameter

@@ -344,16 +344,9 @@ TEST(HandEyeMl, CircleGridEllipseCentres) {
   spec.repeatability_mm = spec.repeatability_deg = 0;
   spec.accuracy_mm = spec.accuracy_deg = 0;
   const auto s = generators::GenerateCalibrationSession(spec, 17);
-  Input in;
-  in.model = s.model;
-  in.width = spec.width;
-  in.height = spec.height;
-  for (std::size_t i = 0; i < s.image.size(); ++i) {
-    View v;
-    v.T_base_flange = s.T_base_flange[i];
-    v.image = s.image[i];
-    in.views.push_back(v);
-  }
+  Input in = generators::HandEyeInputOf(s);
+  EXPECT_EQ(in.circle_radius, spec.circle_diameter / 2);
+  in.circle_radius = 0;  // the points taken as projected centres
   Options o;
   o.pixel_sigma = 0.2;
   o.robot_sigma_mm = o.robot_sigma_deg = 0;
