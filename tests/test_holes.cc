@@ -261,6 +261,13 @@ TEST(Holes, SteepViewRimsCloseAcrossTheirSplit) {
   EXPECT_LT(centre_sum / std::max(found, 1), 0.05);
 }
 
+// The turn the open gaps leave, in degrees.
+double OpenDegrees(const Points3& pts, const Vec3& c, const Vec3& axis, double link) {
+  double open = 0;
+  for (const auto& [from, to] : holes::internal::OpenGaps(pts, c, axis, link)) open += to - from;
+  return open * 180 / 3.14159265358979323846;
+}
+
 TEST(HolesGeometry, OpenGapsFollowTheLinkNotTheBins) {
   // 18 samples 20 degrees apart on a circle of radius 5: chords of 1.74, within a link of 2,
   // so closed, though they fill only half of 36 bins; with a link of 1.5 every gap is open.
@@ -271,9 +278,9 @@ TEST(HolesGeometry, OpenGapsFollowTheLinkNotTheBins) {
   }
   const Vec3 c = Vec3::Zero(), z = Vec3::UnitZ();
   EXPECT_NEAR(holes::internal::Coverage(ring, c, z), 0.5, 1e-12);
-  EXPECT_NEAR(holes::internal::ClosedFraction(ring, c, z, 2.0), 1.0, 1e-12);
+  EXPECT_NEAR(OpenDegrees(ring, c, z, 2.0), 0, 1e-12);
   EXPECT_TRUE(holes::internal::OpenGaps(ring, c, z, 2.0).empty());
-  EXPECT_NEAR(holes::internal::ClosedFraction(ring, c, z, 1.5), 0.0, 1e-9);
+  EXPECT_NEAR(OpenDegrees(ring, c, z, 1.5), 360, 1e-9);
   // An arc of 300 degrees: one gap of 60 (it wraps past +-180), whatever the link.
   Points3 arc;
   for (int k = 0; k <= 300; ++k) {
@@ -283,8 +290,8 @@ TEST(HolesGeometry, OpenGapsFollowTheLinkNotTheBins) {
   const auto gaps = holes::internal::OpenGaps(arc, c, z, 2.0);
   ASSERT_EQ(gaps.size(), 1u);
   EXPECT_NEAR((gaps[0].second - gaps[0].first) * 180 / 3.14159265358979323846, 60, 1e-9);
-  EXPECT_NEAR(holes::internal::ClosedFraction(arc, c, z, 2.0), 300.0 / 360, 1e-9);
-  EXPECT_NEAR(holes::internal::ClosedFraction({}, c, z, 2.0), 0.0, 1e-12);
+  EXPECT_NEAR(OpenDegrees(arc, c, z, 2.0), 60, 1e-9);
+  EXPECT_NEAR(OpenDegrees({}, c, z, 2.0), 360, 1e-9);
 }
 
 TEST(Holes, EmptyCloudIsDegenerate) {

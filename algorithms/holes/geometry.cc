@@ -68,13 +68,6 @@ std::vector<std::pair<double, double>> OpenGaps(const Points3& pts, const Vec3& 
   return gaps;
 }
 
-double ClosedFraction(const Points3& pts, const Vec3& c, const Vec3& axis, double link) {
-  constexpr double kPi = 3.14159265358979323846;
-  double open = 0;
-  for (const auto& [from, to] : OpenGaps(pts, c, axis, link)) open += to - from;
-  return std::max(0.0, 1 - open / (2 * kPi));
-}
-
 Vec3 Face::NormalAt(const Vec3& x) const {
   if (type == FaceType::kPlane) return normal;
   Vec3 d = x - AxisFoot(body, x);

@@ -30,9 +30,6 @@ double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins =
 std::vector<std::pair<double, double>> OpenGaps(const Points3& pts, const Vec3& c, const Vec3& axis,
                                                 double link);
 
-// 1 less the angles of OpenGaps over the turn.
-double ClosedFraction(const Points3& pts, const Vec3& c, const Vec3& axis, double link);
-
 enum class FaceType { kPlane, kCylinder };
 
 struct Face {

@@ -367,6 +367,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double slack = std::max(0.0, outward_gap(p, ci.center, ci.normal) + 4 * sigma - band);
     return std::max(0.0, e - slack);
   };
+  // Whether p lies within `band` of the circle (height and radial residual), with the outward
+  // allowance; the outward gap is looked up only for a sample outside the band without it.
+  auto on_circle = [&](const Vec3& p, const circle::Circle3& ci, double band) {
+    const Vec3 d = p - ci.center;
+    const double hn = ci.normal.dot(d);
+    const double e = (d - hn * ci.normal).norm() - ci.radius;
+    if (hn * hn + e * e <= band * band) return true;
+    if (e <= 0 || std::abs(hn) > band) return false;
+    double height = 0;
+    const double r = residual(p, ci, band, &height);
+    return height * height + r * r <= band * band;
+  };
   std::vector<std::uint8_t> in_rim(P.size(), 0);  // scratch: the points of the current rim
   std::size_t peeled = 0;                         // points of rims split off others
   for (std::size_t ri = 0; ri < rims.size(); ++ri) {
@@ -394,9 +406,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         std::vector<int> kept;
         Points3 in;
         for (std::size_t t = 0; t < pts.size(); ++t) {
-          double hn = 0;
-          const double e = residual(pts[t], fit.circle, band, &hn);
-          if (hn * hn + e * e <= band * band) {
+          if (on_circle(pts[t], fit.circle, band)) {
             kept.push_back(rim[t]);
             in.push_back(pts[t]);
           }
@@ -515,9 +525,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       std::vector<int> gathered;
       gb.ForEachInBox(fit.circle.center, fit.circle.radius + wide + gap_reach, [&](int j) {
         if (done[rim_index[j]] == 2) return true;
-        double hn = 0;
-        const double e = residual(P[j], fit.circle, wide, &hn);
-        if (hn * hn + e * e <= wide * wide) gathered.push_back(j);
+        if (on_circle(P[j], fit.circle, wide)) gathered.push_back(j);
         return true;
       });
       double closure2 = 0;
