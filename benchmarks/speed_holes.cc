@@ -8,11 +8,14 @@
 // (sweep_rolling_band) >= 5x faster than pcl_angle with a higher F1.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "algorithms/boundary/boundary.h"
+#include "algorithms/core/timer.h"
 #include "algorithms/filter/filter.h"
 #include "algorithms/holes/holes.h"
 #include "algorithms/spatial/grid.h"
@@ -97,8 +100,11 @@ void BM_Whole(benchmark::State& state, const std::string& pipeline) {
   const holes::Pipeline& p = holes::Pipelines().Get(pipeline);
   holes::Result r;
   std::size_t n = 0;
+  double read_seconds = 0;
   for (auto _ : state) {
+    const Stopwatch w;
     const auto cloud = datasets::ReadPointCloud(s.ply);
+    read_seconds = w.Seconds();
     n = cloud.points.size();
     r = p.Detect(cloud.points, holes::Options{});
     benchmark::DoNotOptimize(r.holes.data());
@@ -106,8 +112,82 @@ void BM_Whole(benchmark::State& state, const std::string& pipeline) {
   const auto e = EvaluateHoles(s.scan, r);
   state.counters["points"] = static_cast<double>(n);
   state.counters["holes"] = static_cast<double>(r.holes.size());
+  // The stages of the last iteration, wall seconds: where the time goes.
+  state.counters["s_read"] = read_seconds;
+  state.counters["s_filter"] = r.summary.seconds_filter;
+  state.counters["s_normals"] = r.summary.seconds_normals;
+  state.counters["s_boundary"] = r.summary.seconds_boundary;
+  state.counters["s_holes"] = r.summary.seconds_holes;
   state.counters["center_err_mean"] = e.center_err_mean;
   state.counters["diam_err_mean"] = e.diam_err_mean;
+}
+
+// The specimen scanned at another spacing, the field of view kept (the image's pixels scaled
+// by 0.15 / spacing): 0.3, 0.15 and 0.075 mm give about 0.32 M, 1.29 M and 5.15 M points.
+// Written once per spacing as a binary PLY.
+struct SpecimenFile {
+  std::string ply;
+  PlateScan truth;  // the part's holes only (no labels: the scaling runs score holes alone)
+};
+
+const SpecimenFile& GetSpecimenAt(double spacing) {
+  static std::map<double, std::unique_ptr<SpecimenFile>> cache;
+  auto& slot = cache[spacing];
+  if (slot) return *slot;
+  slot = std::make_unique<SpecimenFile>();
+  const double scale = 0.15 / spacing;
+  const auto params = generators::ResolveParams(
+      *generators::FindScene("paper-specimen"),
+      {{"spacing", std::to_string(spacing)},
+       {"width", std::to_string(static_cast<int>(std::lround(1280 * scale)))},
+       {"height", std::to_string(static_cast<int>(std::lround(1024 * scale)))}});
+  const auto scans = generators::GenerateScene(generators::BuildScene("paper-specimen", params), 1);
+  const generators::Spliced spliced = generators::Splice(scans);
+  datasets::CloudFile c;
+  c.width = static_cast<int>(spliced.points.size());
+  for (const auto& p : spliced.points) c.xyz.push_back(p.cast<float>());
+  slot->ply = (std::filesystem::temp_directory_path() /
+               ("castbench_speed_holes_" + std::to_string(spacing) + ".ply"))
+                  .string();
+  datasets::WritePly(slot->ply, c, datasets::Encoding::kBinary);
+  for (const auto& h : scans.setup.part.holes())
+    slot->truth.truth.push_back({h.center, h.axis, h.diameter});
+  return *slot;
+}
+
+// Cost against size (issue 9: no faster than the points; <= 4 s at 5.15 M points): the whole
+// castbench pipeline, read included, at three spacings.
+void BM_Scaling(benchmark::State& state, double spacing) {
+  const SpecimenFile& s = GetSpecimenAt(spacing);
+  holes::Result r;
+  std::size_t n = 0;
+  double read_seconds = 0;
+  for (auto _ : state) {
+    const Stopwatch w;
+    const auto cloud = datasets::ReadPointCloud(s.ply);
+    read_seconds = w.Seconds();
+    n = cloud.points.size();
+    r = holes::Pipelines().Get("castbench").Detect(cloud.points, holes::Options{});
+    benchmark::DoNotOptimize(r.holes.data());
+  }
+  std::size_t matched = 0;
+  double center_err = 0;
+  for (const auto& t : s.truth.truth)
+    for (const auto& h : r.holes)
+      if ((h.center - t.center).norm() < 0.25 * t.diameter) {
+        ++matched;
+        center_err += (h.center - t.center).norm();
+        break;
+      }
+  state.counters["points"] = static_cast<double>(n);
+  state.counters["holes"] = static_cast<double>(r.holes.size());
+  state.counters["holes_true"] = static_cast<double>(matched);
+  state.counters["center_err_mean"] = matched ? center_err / static_cast<double>(matched) : 0;
+  state.counters["s_read"] = read_seconds;
+  state.counters["s_filter"] = r.summary.seconds_filter;
+  state.counters["s_normals"] = r.summary.seconds_normals;
+  state.counters["s_boundary"] = r.summary.seconds_boundary;
+  state.counters["s_holes"] = r.summary.seconds_holes;
 }
 
 void BM_Boundary(benchmark::State& state, const std::string& method) {
@@ -136,6 +216,14 @@ void RegisterHolesBenchmarks() {
   for (const char* p : {"castbench", "pcl_peer"})
     benchmark::RegisterBenchmark((std::string("holes/whole/") + p).c_str(), BM_Whole,
                                  std::string(p))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime()
+        ->Iterations(1);
+  for (const char* spacing : {"0.3", "0.15", "0.075"})
+    benchmark::RegisterBenchmark(
+        (std::string("holes/scaling/castbench/spacing:") + spacing).c_str(), BM_Scaling,
+        std::stod(spacing))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime()

@@ -123,16 +123,19 @@ TEST(SweepRollingCircle, EqualsPaperOnRandomVolumesWithRandomNormals) {
   }
 }
 
+// 0.1 mm: 25 samples per alpha/2 cell, where the sweep's prefilter tries the thinned
+// witnesses (one per alpha/4 cell) first; the marks must not change.
 TEST(SweepRollingCircle, EqualsPaperOnGeneratedScans) {
-  for (double spacing : {0.3, 0.2}) {
+  for (double spacing : {0.3, 0.2, 0.1}) {
     bench::PlateSpec spec;
     spec.spacing = spacing;
     spec.noise = 0.03;
     spec.outliers = 0.003;
     spec.holes = 1;
     spec.multipath = 100;  // many spurious clusters in the hole: tilted normals, sparse Q
-    spec.width = static_cast<int>(40 / spacing);
-    spec.height = static_cast<int>(32 / spacing);
+    const double field = spacing < 0.15 ? 24 : 40;  // mm across: the paper test is quadratic
+    spec.width = static_cast<int>(field / spacing);
+    spec.height = static_cast<int>(0.8 * field / spacing);
     const auto scan = bench::GeneratePlate(spec);
     ASSERT_GT(scan.points.size(), 1000u);
     ExpectSweepEqualsPaper(scan.points, boundary::EstimateTangentNormals(scan.points, 3 * spacing),

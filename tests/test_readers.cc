@@ -1,6 +1,10 @@
 // TSPLIB and point-file readers: every layout and metric, and the errors for bad files.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "datasets/file_text.h"
 #include "datasets/point_file.h"
 #include "datasets/tsplib.h"
 
@@ -32,6 +36,31 @@ std::string Explicit(const std::string& format) {
     s += "\n";
   }
   return s + "EOF\n";
+}
+
+// Every byte of a regular file (NUL and CR included, in one read sized from the file); a file
+// whose size the system reports as 0 but which has content (procfs) read to its end; a
+// directory and a missing file named.
+TEST(FileText, WholeFileWhateverItsReportedSize) {
+  const auto path = std::filesystem::temp_directory_path() / "castbench_file_text.bin";
+  std::string bytes;
+  for (int i = 0; i < 200000; ++i) bytes.push_back(static_cast<char>((i * 7919) % 256));
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  EXPECT_EQ(ReadFileText(path.string()), bytes);
+  std::filesystem::remove(path);
+  const std::string status = ReadFileText("/proc/self/status");
+  EXPECT_NE(status.find("Name:"), std::string::npos);
+  EXPECT_GT(status.size(), 100u);
+  try {
+    ReadFileText(std::filesystem::temp_directory_path().string());
+    ADD_FAILURE() << "a directory was read";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ReadFileText("/nonexistent/castbench.ply"), FormatError);
 }
 
 TEST(Tsplib, EveryExplicitLayout) {

@@ -18,6 +18,7 @@ bool Options::IsValid(std::string* why) const {
   if (!(tile_normal_deg > 0 && tile_normal_deg < 90)) return fail("tile_normal_deg in (0, 90)");
   if (!std::isfinite(band) || band >= alpha) return fail("band must be finite and < alpha");
   if (!(band_spacings >= 0 && band_spacings < 10)) return fail("band_spacings in [0, 10)");
+  if (!std::isfinite(spacing)) return fail("spacing must be finite");
   if (!(same_surface_deg >= 0 && same_surface_deg < 90)) return fail("same_surface_deg in [0, 90)");
   if (!(same_surface_tolerance >= 0) || !std::isfinite(same_surface_tolerance))
     return fail("same_surface_tolerance must be finite and >= 0");

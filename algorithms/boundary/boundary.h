@@ -40,6 +40,9 @@ struct Options {
   // from the image edge) over the specimen and nine sweep plates of seed 1 among 0.5, 0.6,
   // 0.75, 0.9, 1 (0.927 0.943 0.955 0.906 0.828; pcl_angle 0.926), and again on seed 7.
   double band_spacings = 0.75;
+  // sweep_rolling_band: the cloud's point spacing h, mm, when the caller has it (the hole
+  // pipeline estimates it once); <= 0: spatial::EstimateSpacing of the points.
+  double spacing = 0;
   // Same-surface test (paper_rolling_circle, sweep_rolling_circle, sweep_rolling_band): a
   // neighbour q of p counts only if it lies near p's tangent plane, |n.(q - p)| <=
   // tan(same_surface_deg) t + same_surface_tolerance, t its tangential distance. Across a

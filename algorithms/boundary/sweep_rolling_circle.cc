@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 
 #include "algorithms/boundary/local_frame.h"
 #include "algorithms/boundary/methods.h"
@@ -210,6 +211,13 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
   const double global_band = options.band > 0 ? options.band : options.band_spacings * h;
   std::vector<double> bands;
   if (with_band && !(options.band > 0)) bands = LocalBands(P, N, grid, same, options, h);
+  // Prefilter witnesses on a dense cloud (more than 8 samples per alpha/2 cell on average, 2
+  // per alpha/4 cell): the first sample of each alpha/4 cell first. Any sample is a valid
+  // witness, so a point they cover is interior as before; one they leave uncovered is tried
+  // with every sample, then exactly. The marks do not change, only the work: most interior
+  // points are covered by a third of their neighbours.
+  std::optional<spatial::Grid> thin;
+  if (grid.stored() > 8 * grid.runs().size()) thin.emplace(P, a / 4);
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<Vec2> Q1;
@@ -232,7 +240,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       // projected distance; for rho = alpha, s < sqrt(2) alpha).
       unsigned mask[3] = {0, 0, 0};
       unsigned full = 0;
-      grid.ForEachInBox(p, pre_r, [&](int j) {
+      auto witness = [&](int j) {
         const Vec3 d = P[j] - p;
         const double x = u.dot(d), y = v.dot(d);
         const double s2 = x * x + y * y;
@@ -246,7 +254,14 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
           full &= mask[t] == 0xFFu ? 1u : 0u;
         }
         return full == 0;
-      });
+      };
+      if (thin) {
+        thin->ForEachRunInBox(p, pre_r, [&](const spatial::Grid::Run& run) {
+          return witness(thin->order()[run.begin]);
+        });
+        if (full) continue;
+      }
+      grid.ForEachInBox(p, pre_r, witness);
       if (full) continue;  // every circle covered: interior
       ++local_tested;
       // Exact, in two steps. Q1, the points of Q in the box of half-edge alpha (3D distance
@@ -314,7 +329,7 @@ Result SweepRollingCircle::Detect(const Points3& P, const Normals3& N,
 
 Result SweepRollingBand::Detect(const Points3& P, const Normals3& N, const Options& options) const {
   if (options.band > 0) return Sweep(P, N, options, true, 0);
-  const double h = spatial::EstimateSpacing(P);
+  const double h = options.spacing > 0 ? options.spacing : spatial::EstimateSpacing(P);
   if (!(h > 0)) return Sweep(P, N, options, false, 0);
   return Sweep(P, N, options, true, h);
 }

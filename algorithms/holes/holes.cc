@@ -1150,6 +1150,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;
   bo.threads = options.threads;
+  if (!(bo.spacing > 0)) bo.spacing = h;  // the same estimate, of the same points
   if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
     bo.same_surface_deg = options.same_surface_deg;
     bo.same_surface_tolerance = options.same_surface_sigmas * r.summary.noise;

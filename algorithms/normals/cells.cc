@@ -1,5 +1,6 @@
 #include <Eigen/Eigenvalues>
 #include <functional>
+#include <limits>
 #include <queue>
 
 #include "algorithms/normals/internal.h"
@@ -92,6 +93,9 @@ void OrientCells(const Vec3& centroid, CellPca* c) {
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return c->curvature[a] < c->curvature[b]; });
   std::vector<int> component;
+  // Prim's order with lazy deletion; an entry no lighter than one already queued for its node
+  // is not pushed (it could only pop after that one, when the node is done).
+  std::vector<float> queued(n, std::numeric_limits<float>::infinity());
   for (int root : order) {
     if (done[root]) continue;
     component.clear();
@@ -108,7 +112,10 @@ void OrientCells(const Vec3& centroid, CellPca* c) {
       c->grid.ForEachRunInBlock(static_cast<std::size_t>(v), [&](const spatial::Grid::Run& run) {
         const int u = static_cast<int>(&run - runs.data());
         if (done[u] || !c->ok[u]) return;
-        pq.push({static_cast<float>(1.0 - std::fabs(N[u].dot(N[v]))), u, v});
+        const auto w = static_cast<float>(1.0 - std::fabs(N[u].dot(N[v])));
+        if (!(w < queued[u])) return;
+        queued[u] = w;
+        pq.push({w, u, v});
       });
     }
     double outward = 0;

@@ -50,15 +50,23 @@ Result Estimator::Estimate(const Points3& points, const Options& options) const 
     finish();
     return r;
   }
+  // The finite points. When every point is (a scan of millions usually is), the method
+  // works on the cloud itself and writes into r: no copy of the points, its normals or its
+  // flags.
+  std::size_t n_finite = 0;
+  for (const auto& p : points) n_finite += p.allFinite() ? 1 : 0;
+  r.summary.non_finite = n - n_finite;
+  const bool all = n_finite == n;
   std::vector<std::size_t> index;
   Points3 finite;
-  for (std::size_t i = 0; i < n; ++i)
-    if (points[i].allFinite()) index.push_back(i);
-  r.summary.non_finite = n - index.size();
-  const bool all = index.size() == n;
   if (!all) {
-    finite.reserve(index.size());
-    for (auto i : index) finite.push_back(points[i]);
+    index.reserve(n_finite);
+    finite.reserve(n_finite);
+    for (std::size_t i = 0; i < n; ++i)
+      if (points[i].allFinite()) {
+        index.push_back(i);
+        finite.push_back(points[i]);
+      }
   }
   const Points3& F = all ? points : finite;
   if (F.size() < 3) {
@@ -85,9 +93,12 @@ Result Estimator::Estimate(const Points3& points, const Options& options) const 
       return r;
     }
   }
-  Result sub;
-  sub.normals.assign(F.size(), Vec3::Zero());
-  sub.valid.assign(F.size(), 0);
+  Result sub_storage;
+  Result& sub = all ? r : sub_storage;
+  if (!all) {
+    sub.normals.assign(F.size(), Vec3::Zero());
+    sub.valid.assign(F.size(), 0);
+  }
   Termination t = Termination::kFailed;
   try {
     t = Compute(F, options, &sub);
@@ -97,6 +108,11 @@ Result Estimator::Estimate(const Points3& points, const Options& options) const 
   }
   r.summary.spacing = sub.summary.spacing;
   if (!IsUsable(t)) {
+    if (all) {  // nothing of a failed method's partial output stands
+      r.normals.assign(n, Vec3::Zero());
+      r.valid.assign(n, 0);
+      r.curvature.clear();
+    }
     r.summary.termination = t;
     r.summary.message = sub.summary.message;
     finish();
@@ -116,13 +132,20 @@ Result Estimator::Estimate(const Points3& points, const Options& options) const 
   if (!OrientsItself())
     Orient(F, sub.valid, options.viewpoint, options.cell, options.threads, &sub.normals);
   const bool curv = sub.curvature.size() == F.size();
-  if (curv) r.curvature.assign(n, 0.0);
-  for (std::size_t s = 0; s < F.size(); ++s) {
-    const std::size_t i = all ? s : index[s];
-    r.normals[i] = sub.normals[s];
-    r.valid[i] = sub.valid[s];
+  if (all) {
     if (curv)
-      r.curvature[i] = sub.valid[s] && std::isfinite(sub.curvature[s]) ? sub.curvature[s] : 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!(r.valid[i] && std::isfinite(r.curvature[i]))) r.curvature[i] = 0;
+    if (!curv) r.curvature.clear();
+  } else {
+    if (curv) r.curvature.assign(n, 0.0);
+    for (std::size_t s = 0; s < F.size(); ++s) {
+      const std::size_t i = index[s];
+      r.normals[i] = sub.normals[s];
+      r.valid[i] = sub.valid[s];
+      if (curv)
+        r.curvature[i] = sub.valid[s] && std::isfinite(sub.curvature[s]) ? sub.curvature[s] : 0;
+    }
   }
   finish();
   r.summary.message = sub.summary.message;

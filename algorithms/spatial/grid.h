@@ -35,11 +35,11 @@ class Grid {
   const std::vector<int>& order() const { return order_; }
   const std::vector<Run>& runs() const { return runs_; }
 
-  // fn(index) for every stored point in the cells overlapping the cube [q - r, q + r];
-  // the caller tests the distance. fn returns false to stop early.
+  // fn(run) for every run (non-empty cell) overlapping the cube [q - r, q + r]. fn returns
+  // false to stop early; then so does this (false; true when every run was visited).
   template <typename F>
-  void ForEachInBox(const Vec3& q, double r, F&& fn) const {
-    if (order_.empty()) return;
+  bool ForEachRunInBox(const Vec3& q, double r, F&& fn) const {
+    if (order_.empty()) return true;
     const double qa = q(ax_[0]), qb = q(ax_[1]), qc = q(ax_[2]);
     const int a0 = ClampCol(static_cast<int>(std::floor((qa - r - oa_) / col_cell_)), na_);
     const int a1 = ClampCol(static_cast<int>(std::floor((qa + r - oa_) / col_cell_)), na_);
@@ -53,10 +53,21 @@ class Grid {
           const Run& run = runs_[k];
           if (run.zc < zlo) continue;
           if (run.zc > zhi) break;
-          for (std::uint32_t t = run.begin; t < run.end; ++t)
-            if (!fn(order_[t])) return;
+          if (!fn(run)) return false;
         }
       }
+    return true;
+  }
+
+  // fn(index) for every stored point in the cells overlapping the cube [q - r, q + r];
+  // the caller tests the distance. fn returns false to stop early.
+  template <typename F>
+  void ForEachInBox(const Vec3& q, double r, F&& fn) const {
+    ForEachRunInBox(q, r, [&](const Run& run) {
+      for (std::uint32_t t = run.begin; t < run.end; ++t)
+        if (!fn(order_[t])) return false;
+      return true;
+    });
   }
 
   // fn(run) for every run (non-empty cell) in the 3 x 3 x 3 block of cells around `run`,
