@@ -80,18 +80,29 @@ void FreeArcs(const std::vector<Vec2>& Q, double alpha, double rho,
   if (cur < a0 + kTwoPi) arcs->emplace_back(cur, a0 + kTwoPi);
 }
 
-// Removes q's blocked interval from the arcs (each shifted copy by -2 pi, 0, 2 pi).
+// Per open arc, its middle centre and the squared reach alpha + rho * half-width: the centres
+// of an arc lie within rho * half-width of its middle centre (chord <= arc), so a point farther
+// than the reach from it blocks none of the arc.
+using ArcReach = std::vector<std::pair<Vec2, double>>;
+void Reach(const std::vector<std::pair<double, double>>& arcs, double alpha, double rho,
+           ArcReach* out) {
+  out->clear();
+  for (const auto& [x, y] : arcs) {
+    const double mid = (x + y) / 2, half = (y - x) / 2;
+    const double reach = alpha + rho * half;
+    out->emplace_back(Vec2(rho * std::cos(mid), rho * std::sin(mid)), reach * reach);
+  }
+}
+
+// Removes q's blocked interval from the arcs (each shifted copy by -2 pi, 0, 2 pi); `near`,
+// the arcs' Reach, is kept up to date.
 void Subtract(const Vec2& q, double alpha, double rho, double k,
               std::vector<std::pair<double, double>>* arcs,
-              std::vector<std::pair<double, double>>* tmp) {
+              std::vector<std::pair<double, double>>* tmp, ArcReach* near) {
   double lo, hi;
   bool have = false;
-  for (const auto& [x, y] : *arcs) {
-    // The centres of an arc lie within rho * half-width of its middle centre (chord <= arc).
-    const double mid = (x + y) / 2, half = (y - x) / 2;
-    const Vec2 cm(rho * std::cos(mid), rho * std::sin(mid));
-    const double reach = alpha + rho * half;
-    if ((q - cm).squaredNorm() <= reach * reach) {
+  for (const auto& [cm, reach2] : *near) {
+    if ((q - cm).squaredNorm() <= reach2) {
       have = true;
       break;
     }
@@ -122,6 +133,7 @@ void Subtract(const Vec2& q, double alpha, double rho, double k,
     for (int t = 0; t < np; ++t) tmp->push_back(pieces[t]);
   }
   arcs->swap(*tmp);
+  Reach(*arcs, alpha, rho, near);
 }
 
 // The sampling's gap at a point: in p's tangent plane, among its same-surface neighbours
@@ -220,9 +232,10 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
   if (grid.stored() > 8 * grid.runs().size()) thin.emplace(P, a / 4);
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
-    std::vector<Vec2> Q1;
     std::vector<std::pair<Vec2, double>> Far;  // projection, squared 3D distance
+    std::vector<Vec2> Q1;
     std::vector<std::pair<double, double>> iv, arcs, tmp;
+    ArcReach near;
     std::size_t local_tested = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       if (N[i].squaredNorm() == 0) continue;
@@ -238,13 +251,23 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       // Prefilter, per circle of centres: a neighbour with w > 45 degrees in each of the 8
       // octants covers it. w > 45 degrees iff rho^2 - alpha^2 + s^2 < sqrt(2) rho s (s the
       // projected distance; for rho = alpha, s < sqrt(2) alpha).
+      // Witnesses are taken in three rings: within 0.87 alpha (the box of half-edge alpha / 2),
+      // thinned first on a dense cloud; then, where those leave an octant open (a sparse
+      // cloud, or near a border), in the box of half-edge alpha within 2 alpha, the neighbours
+      // the exact test's first step takes (w > 45 degrees needs s < sqrt(2) alpha).
+      auto in_box = [a](const Vec3& d) {
+        return std::abs(d.x()) <= a && std::abs(d.y()) <= a && std::abs(d.z()) <= a &&
+               d.squaredNorm() <= 4 * a * a;
+      };
       unsigned mask[3] = {0, 0, 0};
       unsigned full = 0;
+      bool wide = false;  // the third ring
       auto witness = [&](int j) {
         const Vec3 d = P[j] - p;
         const double x = u.dot(d), y = v.dot(d);
         const double s2 = x * x + y * y;
-        if (s2 <= internal::kCoincident2 || d.squaredNorm() > 0.75 * a * a) return true;
+        if (s2 <= internal::kCoincident2 || (wide ? !in_box(d) : d.squaredNorm() > 0.75 * a * a))
+          return true;
         if (!same(N[i], d)) return true;
         const unsigned bit = 1u << Octant(x, y);
         full = 1;
@@ -263,15 +286,42 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       }
       grid.ForEachInBox(p, pre_r, witness);
       if (full) continue;  // every circle covered: interior
+      wide = true;
+      if (thin) {
+        thin->ForEachRunInBox(
+            p, a, [&](const spatial::Grid::Run& run) { return witness(thin->order()[run.begin]); });
+      } else {
+        grid.ForEachInBox(p, a, witness);
+      }
+      if (full) continue;
       ++local_tested;
       // Exact, in two steps. Q1, the points of Q in the box of half-edge alpha (3D distance
       // <= 2 alpha), block the widest intervals: their free arcs are often empty already. The
       // rest of Q (3D distance <= rho + alpha) is then subtracted from the arcs that remain,
-      // skipping points too far from an arc to block any of it.
-      auto in_box = [a](const Vec3& d) {
-        return std::abs(d.x()) <= a && std::abs(d.y()) <= a && std::abs(d.z()) <= a &&
-               d.squaredNorm() <= 4 * a * a;
-      };
+      // skipping points too far from an arc to block any of it. On a dense cloud the thinned
+      // samples of the box come first: the intervals of a subset covering a circle of centres,
+      // so do all of Q's (covered[t]); only a circle they leave open is tested with all.
+      bool covered[3] = {mask[0] == 0xFFu, mask[1] == 0xFFu, mask[2] == 0xFFu};
+      if (thin) {
+        Q1.clear();
+        thin->ForEachRunInBox(p, a, [&](const spatial::Grid::Run& run) {
+          const int j = thin->order()[run.begin];
+          if (static_cast<std::size_t>(j) == i) return true;
+          const Vec3 d = P[j] - p;
+          if (!in_box(d) || !same(N[i], d)) return true;
+          const Vec2 q(u.dot(d), v.dot(d));
+          if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
+          return true;
+        });
+        bool all = true;
+        for (std::size_t t = 0; t < m; ++t) {
+          if (covered[t]) continue;
+          FreeArcs(Q1, a, rhos[t], &iv, &arcs);
+          covered[t] = arcs.empty();
+          all = all && covered[t];
+        }
+        if (all) continue;  // interior
+      }
       Q1.clear();
       grid.ForEachInBox(p, a, [&](int j) {
         if (static_cast<std::size_t>(j) == i) return true;
@@ -285,9 +335,10 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       bool have_far = false;
       std::size_t t = 0;
       for (; t < m && !found; ++t) {
-        if (mask[t] == 0xFFu) continue;
+        if (covered[t]) continue;
         FreeArcs(Q1, a, rhos[t], &iv, &arcs);
         if (arcs.empty()) continue;
+        Reach(arcs, a, rhos[t], &near);
         if (!have_far) {
           Far.clear();
           const double r2 = reach * reach;
@@ -307,7 +358,8 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
         if (!any) continue;  // Q empty: no p1, not a boundary point (paper step 4)
         const double member2 = (rhos[t] + a) * (rhos[t] + a);  // Q: 3D distance <= rho + alpha
         for (std::size_t f = 0; f < Far.size() && !arcs.empty(); ++f)
-          if (Far[f].second <= member2) Subtract(Far[f].first, a, rhos[t], k[t], &arcs, &tmp);
+          if (Far[f].second <= member2)
+            Subtract(Far[f].first, a, rhos[t], k[t], &arcs, &tmp, &near);
         found = !arcs.empty();
         if (found) break;
       }

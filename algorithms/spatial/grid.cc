@@ -40,33 +40,42 @@ Grid::Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* 
     col_cell_ *= std::sqrt(total / static_cast<double>(kMaxColumns)) * 1.01;
   }
   const std::size_t ncol = static_cast<std::size_t>(na_) * nb_;
-  std::vector<std::uint32_t> key(n, 0), start(ncol + 1, 0);
-  std::vector<int> zc(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!use(i)) continue;
-    const Vec3& p = points[i];
+  // A point's column and its cell along the column (>= 0: the origin is the minimum),
+  // computed in both passes below rather than stored (two arrays of n a pass apart).
+  auto column = [&](const Vec3& p) {
     const int a = ClampCol(static_cast<int>(std::floor((p(ax_[0]) - oa_) / col_cell_)), na_);
     const int b = ClampCol(static_cast<int>(std::floor((p(ax_[1]) - ob_) / col_cell_)), nb_);
-    key[i] = static_cast<std::uint32_t>(static_cast<std::size_t>(b) * na_ + a);
-    zc[i] = static_cast<int>(std::floor((p(ax_[2]) - oc_) / cell_));
-    ++start[key[i] + 1];
-  }
+    return static_cast<std::size_t>(b) * na_ + a;
+  };
+  auto cell_along = [&](const Vec3& p) {
+    return static_cast<std::uint32_t>(std::max(0.0, std::floor((p(ax_[2]) - oc_) / cell_)));
+  };
+  std::vector<std::uint32_t> start(ncol + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (use(i)) ++start[column(points[i]) + 1];
   for (std::size_t k = 0; k < ncol; ++k) start[k + 1] += start[k];
-  order_.resize(stored);
+  // Per column, (cell along, index) packed in one key and sorted as one integer: the order by
+  // cell, then index, without an indirect comparison.
+  std::vector<std::uint64_t> packed(stored);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
-      if (use(i)) order_[fill[key[i]]++] = static_cast<int>(i);
+      if (use(i)) {
+        const Vec3& p = points[i];
+        packed[fill[column(p)]++] = (static_cast<std::uint64_t>(cell_along(p)) << 32) | i;
+      }
   }
+  order_.resize(stored);
   col_start_.assign(ncol + 1, 0);
   for (std::size_t col = 0; col < ncol; ++col) {
-    const auto b = order_.begin() + start[col], e = order_.begin() + start[col + 1];
-    if (e - b > 1)
-      std::sort(b, e, [&](int x, int y) { return zc[x] != zc[y] ? zc[x] < zc[y] : x < y; });
+    const auto b = packed.begin() + start[col], e = packed.begin() + start[col + 1];
+    if (e - b > 1) std::sort(b, e);
     for (std::uint32_t t = start[col]; t < start[col + 1];) {
-      std::uint32_t u = t + 1;
-      while (u < start[col + 1] && zc[order_[u]] == zc[order_[t]]) ++u;
-      runs_.push_back({zc[order_[t]], t, u});
+      const std::uint64_t z = packed[t] >> 32;
+      std::uint32_t u = t;
+      for (; u < start[col + 1] && (packed[u] >> 32) == z; ++u)
+        order_[u] = static_cast<int>(packed[u] & 0xFFFFFFFFu);
+      runs_.push_back({static_cast<int>(z), t, u});
       run_col_.push_back(static_cast<std::uint32_t>(col));
       t = u;
     }
