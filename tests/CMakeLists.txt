@@ -18,7 +18,7 @@ target_link_libraries(castbench_tests PRIVATE castbench_tour castbench_plane cas
   castbench_registration castbench_inspect
   castbench_datasets castbench_cloud_io castbench_generators
   nlohmann_json::nlohmann_json castbench_accuracy castbench_reports GTest::gtest_main
-  Threads::Threads castbench_warnings)
+  Threads::Threads castbench_large_pages castbench_warnings)
 # Sanitizer builds run several times slower (the cli script took more than 900 s under ASan):
 # the sanitize preset scales every timeout.
 set(CASTBENCH_TIMEOUT_SCALE 1 CACHE STRING "Multiplier of the tests' timeouts")

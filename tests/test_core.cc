@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <memory>
+#include <new>
 #include <set>
+#include <vector>
 
 #include "algorithms/core/registry.h"
 #include "algorithms/core/rng.h"
@@ -16,6 +20,43 @@ struct Thing {
 struct Seven : Thing {
   int Value() const override { return 7; }
 };
+
+// apps/large_pages.cc, linked into this program: a block of 4 MiB or more starts 16 bytes
+// into a mapping aligned to a 2 MiB huge page; smaller blocks come from malloc; every form of
+// new gives memory that can be written whole and deleted; an impossible request is
+// std::bad_alloc, or nullptr from the nothrow form. (Under the sanitizers, which replace new
+// themselves, only the last part is checked, and not the impossible request: they abort on it.)
+TEST(LargePages, BlocksAreWritableAlignedAndReleased) {
+  for (std::size_t n : {std::size_t{1}, std::size_t{100}, std::size_t{4} << 20,
+                        (std::size_t{4} << 20) - 1, std::size_t{33} << 20}) {
+    std::vector<std::uint8_t> v(n, 7);
+    v.back() = 9;
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % 16, 0u) << n;
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+    const auto offset = reinterpret_cast<std::uintptr_t>(v.data()) % (std::size_t{2} << 20);
+    if (n >= (std::size_t{4} << 20)) {
+      EXPECT_EQ(offset, 16u) << n;
+    }
+#endif
+    EXPECT_EQ(v.front(), n == 1 ? 9 : 7) << n;
+    EXPECT_EQ(v.back(), 9) << n;
+  }
+  auto* a = new double[std::size_t{1} << 20];  // 8 MiB
+  a[(std::size_t{1} << 20) - 1] = 1.5;
+  delete[] a;
+  auto* b = new (std::nothrow) char[std::size_t{5} << 20];
+  ASSERT_NE(b, nullptr);
+  b[0] = 1;
+  delete[] b;
+  auto big = std::make_unique<std::uint8_t[]>(std::size_t{6} << 20);
+  big[(std::size_t{6} << 20) - 1] = 3;
+  EXPECT_EQ(big[0] + big[(std::size_t{6} << 20) - 1], 3);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  const std::size_t impossible = SIZE_MAX / 2;
+  EXPECT_THROW(static_cast<void>(::operator new(impossible)), std::bad_alloc);
+  EXPECT_EQ(::operator new(impossible, std::nothrow), nullptr);
+#endif
+}
 
 TEST(Registry, RegistersAndFindsByName) {
   Registry<Thing> r("thing");
