@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "algorithms/circle/fit3d.h"
@@ -320,6 +321,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   }
   summary->rims = rims.size();
   const spatial::Grid grid(P, std::max(1.0, 4 * h));
+  // For the bottom test's patch search, which links samples within 3 h: a grid of that cell
+  // scans a few samples per link where `grid` scans (4 h / 3 h)^2 to (1 mm / 3 h)^2 times as
+  // many. Built when a bottom is first tested.
+  std::optional<spatial::Grid> link_grid;
   const circle::Fitter& fitter2 = circle::Fitters().Get(options.circle);
   const circle::Fitter& geometric = circle::Fitters().Get("geometric");
   const plane::Fitter& plane_ls = plane::Fitters().Get("least_squares");
@@ -950,8 +955,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         return depth * std::sqrt(1 - cv * cv) / cv >= 4 * h;
       };
       t.extends_beyond = [&](double depth, double points) {
+        if (!link_grid) link_grid.emplace(P, 3 * h);
         return internal::PlaneExtendsBeyond(
-            grid, N, center - depth * axis, axis, t.tol, reach, 3 * h,
+            *link_grid, N, center - depth * axis, axis, t.tol, reach, 3 * h,
             // Wider than the bottom of any hole the options allow (a disc of diameter D has a
             // standard deviation of D / 4 along any direction): not another blind hole's
             // bottom at a similar depth.
