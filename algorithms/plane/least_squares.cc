@@ -26,15 +26,28 @@ Result FitLeastSquaresPlane(const Points3& points, const std::vector<int>* indic
   c += corr / static_cast<double>(n);
   // The SVD of the centred points, not the eigenvectors of their scatter matrix: the
   // singular values keep their relative accuracy (so a collinear cloud is recognised) and the
-  // normal's error grows like 1/gap of singular values, not of their squares.
-  Eigen::MatrixXd centred(static_cast<Eigen::Index>(std::max<std::size_t>(n, 3)), 3);
-  centred.setZero();
+  // normal's error grows like 1/gap of singular values, not of their squares. The n x 3 matrix
+  // A is not formed: its QR factor R (3 x 3, upper triangular) is accumulated one row at a time
+  // by Givens rotations, which are orthogonal and so backward stable like a Householder QR,
+  // and A = QR has the singular values and right singular vectors of R.
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
   double extent = 0;  // the largest coordinate magnitude: sets the rounding floor of the input
   for (std::size_t i = 0; i < n; ++i) {
-    centred.row(static_cast<Eigen::Index>(i)) = (at(i) - c).transpose();
+    Vec3 a = at(i) - c;
     extent = std::max(extent, at(i).cwiseAbs().maxCoeff());
+    for (int j = 0; j < 3; ++j) {
+      if (a(j) == 0) continue;
+      const double rho = std::sqrt(R(j, j) * R(j, j) + a(j) * a(j));
+      const double cs = R(j, j) / rho, sn = a(j) / rho;
+      for (int k = j; k < 3; ++k) {
+        const double rk = R(j, k);
+        R(j, k) = cs * rk + sn * a(k);
+        a(k) = cs * a(k) - sn * rk;
+      }
+      a(j) = 0;
+    }
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinV);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullV);
   const Vec3 s = svd.singularValues();  // descending
   // Width across the best line relative to its length (zero for collinear points), and in
   // absolute terms against the rounding of coordinates as large as `extent`.
