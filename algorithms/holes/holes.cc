@@ -276,7 +276,8 @@ const char* ToString(HoleKind k) {
 
 std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                                const std::vector<std::uint8_t>& boundary, double h,
-                               const Options& options, Summary* summary) {
+                               const Options& options, Summary* summary,
+                               const spatial::Grid* grid3h) {
   std::vector<Hole> holes;
   const double sigma = std::max(summary->noise, 1e-4);
   // Consecutive rolling-circle points share an empty disc, so lie within 2 alpha.
@@ -323,8 +324,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   const spatial::Grid grid(P, std::max(1.0, 4 * h));
   // For the bottom test's patch search, which links samples within 3 h: a grid of that cell
   // scans a few samples per link where `grid` scans (4 h / 3 h)^2 to (1 mm / 3 h)^2 times as
-  // many. Built when a bottom is first tested.
-  std::optional<spatial::Grid> link_grid;
+  // many. The caller's, else built when a bottom is first tested.
+  std::optional<spatial::Grid> own_link_grid;
+  auto link_grid = [&]() -> const spatial::Grid& {
+    if (grid3h != nullptr && &grid3h->points() == &P) return *grid3h;
+    if (!own_link_grid) own_link_grid.emplace(P, 3 * h);
+    return *own_link_grid;
+  };
   const circle::Fitter& fitter2 = circle::Fitters().Get(options.circle);
   const circle::Fitter& geometric = circle::Fitters().Get("geometric");
   const plane::Fitter& plane_ls = plane::Fitters().Get("least_squares");
@@ -955,9 +961,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         return depth * std::sqrt(1 - cv * cv) / cv >= 4 * h;
       };
       t.extends_beyond = [&](double depth, double points) {
-        if (!link_grid) link_grid.emplace(P, 3 * h);
         return internal::PlaneExtendsBeyond(
-            *link_grid, N, center - depth * axis, axis, t.tol, reach, 3 * h,
+            link_grid(), N, center - depth * axis, axis, t.tol, reach, 3 * h,
             // Wider than the bottom of any hole the options allow (a disc of diameter D has a
             // standard deviation of D / 4 along any direction): not another blind hole's
             // bottom at a similar depth.
@@ -1070,8 +1075,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
 
 double EstimateNoise(const Points3& P, double h, int samples) {
   if (P.size() < 10 || !(h > 0)) return 0;
+  return EstimateNoise(spatial::Grid(P, 3 * h), h, samples);
+}
+
+double EstimateNoise(const spatial::Grid& grid, double h, int samples) {
+  const Points3& P = grid.points();
+  if (P.size() < 10 || !(h > 0)) return 0;
   const double rad = 3 * h;
-  const spatial::Grid grid(P, rad);
   const std::size_t n = P.size();
   const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(samples));
   std::vector<double> rms;
@@ -1152,7 +1162,9 @@ Result DetectHoles(const Points3& points, const Options& options) {
   }
   const Normals3& N = nr.normals;
   r.summary.seconds_normals = w.Seconds();
-  r.summary.noise = EstimateNoise(F, h);
+  // One grid of cell 3 h for the noise estimate and the bottom tests' patch search.
+  const spatial::Grid grid3h(F, 3 * h);
+  r.summary.noise = EstimateNoise(grid3h, h);
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;
   bo.threads = options.threads;
@@ -1171,7 +1183,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   for (std::size_t k = 0; k < F.size(); ++k) r.boundary[index[k]] = br.boundary[k];
   r.summary.boundary_points = br.summary.boundary;
   w = Stopwatch();
-  r.holes = ExtractHoles(F, N, br.boundary, h, options, &r.summary);
+  r.holes = ExtractHoles(F, N, br.boundary, h, options, &r.summary, &grid3h);
   for (auto& hole : r.holes)
     for (auto& i : hole.rim) i = index[i];
   r.summary.seconds_holes = w.Seconds();

@@ -53,6 +53,7 @@
 #include "algorithms/core/types.h"
 #include "algorithms/filter/filter.h"
 #include "algorithms/normals/normals.h"
+#include "algorithms/spatial/grid.h"
 
 namespace castbench::holes {
 
@@ -182,13 +183,17 @@ const Registry<Pipeline>& Pipelines();
 // from the bore wall, the wall fit's (2 rms^2 / n for its axis point, plus the axis tilt's lever to
 // the face); along the axis, the face fit's rms^2 / n. The axis: the face plane's tilt, rms /
 // (sqrt(n) rho_rms) over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
+// `grid3h` (optional): a spatial::Grid of `points` with cell 3 h, when the caller has one.
 std::vector<Hole> ExtractHoles(const Points3& points, const Normals3& normals,
                                const std::vector<std::uint8_t>& boundary, double h,
-                               const Options& options, Summary* summary);
+                               const Options& options, Summary* summary,
+                               const spatial::Grid* grid3h = nullptr);
 
 // Noise sigma normal to the surface: the median over up to `samples` strided points of the
 // RMS distance of their neighbours within 3h from their least-squares plane, times the
-// small-sample factor; 0 if nothing can be estimated.
+// small-sample factor; 0 if nothing can be estimated. The second form searches `grid3h`, a
+// spatial::Grid of the points with cell 3 h.
 double EstimateNoise(const Points3& points, double h, int samples = 2048);
+double EstimateNoise(const spatial::Grid& grid3h, double h, int samples = 2048);
 
 }  // namespace castbench::holes
