@@ -234,7 +234,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<std::pair<Vec2, double>> Far;  // projection, squared 3D distance
     std::vector<Vec2> Q1;
-    std::vector<std::pair<double, double>> iv, arcs, tmp;
+    std::vector<std::pair<double, double>> iv, arcs, tmp, thin_arcs[3];
     ArcReach near;
     std::size_t local_tested = 0;
     for (std::size_t i = lo; i < hi; ++i) {
@@ -316,8 +316,8 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
         bool all = true;
         for (std::size_t t = 0; t < m; ++t) {
           if (covered[t]) continue;
-          FreeArcs(Q1, a, rhos[t], &iv, &arcs);
-          covered[t] = arcs.empty();
+          FreeArcs(Q1, a, rhos[t], &iv, &thin_arcs[t]);
+          covered[t] = thin_arcs[t].empty();
           all = all && covered[t];
         }
         if (all) continue;  // interior
@@ -336,9 +336,18 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       std::size_t t = 0;
       for (; t < m && !found; ++t) {
         if (covered[t]) continue;
-        FreeArcs(Q1, a, rhos[t], &iv, &arcs);
+        if (thin) {
+          // The thinned samples' free arcs, less every interval of Q1 near them: most of the
+          // box lies far from a border point's free arcs, and costs no interval.
+          arcs = thin_arcs[t];
+          Reach(arcs, a, rhos[t], &near);
+          for (std::size_t q = 0; q < Q1.size() && !arcs.empty(); ++q)
+            Subtract(Q1[q], a, rhos[t], k[t], &arcs, &tmp, &near);
+        } else {
+          FreeArcs(Q1, a, rhos[t], &iv, &arcs);
+          Reach(arcs, a, rhos[t], &near);
+        }
         if (arcs.empty()) continue;
-        Reach(arcs, a, rhos[t], &near);
         if (!have_far) {
           Far.clear();
           const double r2 = reach * reach;
