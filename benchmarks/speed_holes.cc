@@ -93,31 +93,38 @@ void BM_Pipeline(benchmark::State& state, const std::string& method) {
   state.counters["f1_part"] = e.f1_part;
 }
 
-// A whole registered pipeline (read included), for the ratio of ours to the PCL-only peer
-// measured in one run: holes/whole/castbench against holes/whole/pcl_peer.
-void BM_Whole(benchmark::State& state, const std::string& pipeline) {
-  const Specimen& s = GetSpecimen();
+// The timed loop of a whole registered pipeline on a PLY (read included); counters: points,
+// holes, and the last iteration's stages in wall seconds (where the time goes).
+holes::Result TimeWhole(benchmark::State& state, const std::string& ply,
+                        const std::string& pipeline) {
   const holes::Pipeline& p = holes::Pipelines().Get(pipeline);
   holes::Result r;
   std::size_t n = 0;
   double read_seconds = 0;
   for (auto _ : state) {
     const Stopwatch w;
-    const auto cloud = datasets::ReadPointCloud(s.ply);
+    const auto cloud = datasets::ReadPointCloud(ply);
     read_seconds = w.Seconds();
     n = cloud.points.size();
     r = p.Detect(cloud.points, holes::Options{});
     benchmark::DoNotOptimize(r.holes.data());
   }
-  const auto e = EvaluateHoles(s.scan, r);
   state.counters["points"] = static_cast<double>(n);
   state.counters["holes"] = static_cast<double>(r.holes.size());
-  // The stages of the last iteration, wall seconds: where the time goes.
   state.counters["s_read"] = read_seconds;
   state.counters["s_filter"] = r.summary.seconds_filter;
   state.counters["s_normals"] = r.summary.seconds_normals;
   state.counters["s_boundary"] = r.summary.seconds_boundary;
   state.counters["s_holes"] = r.summary.seconds_holes;
+  return r;
+}
+
+// A whole registered pipeline, for the ratio of ours to the PCL-only peer measured in one
+// run: holes/whole/castbench against holes/whole/pcl_peer.
+void BM_Whole(benchmark::State& state, const std::string& pipeline) {
+  const Specimen& s = GetSpecimen();
+  const holes::Result r = TimeWhole(state, s.ply, pipeline);
+  const auto e = EvaluateHoles(s.scan, r);
   state.counters["center_err_mean"] = e.center_err_mean;
   state.counters["diam_err_mean"] = e.diam_err_mean;
 }
@@ -159,17 +166,7 @@ const SpecimenFile& GetSpecimenAt(double spacing) {
 // castbench pipeline, read included, at three spacings.
 void BM_Scaling(benchmark::State& state, double spacing) {
   const SpecimenFile& s = GetSpecimenAt(spacing);
-  holes::Result r;
-  std::size_t n = 0;
-  double read_seconds = 0;
-  for (auto _ : state) {
-    const Stopwatch w;
-    const auto cloud = datasets::ReadPointCloud(s.ply);
-    read_seconds = w.Seconds();
-    n = cloud.points.size();
-    r = holes::Pipelines().Get("castbench").Detect(cloud.points, holes::Options{});
-    benchmark::DoNotOptimize(r.holes.data());
-  }
+  const holes::Result r = TimeWhole(state, s.ply, "castbench");
   std::size_t matched = 0;
   double center_err = 0;
   for (const auto& t : s.truth.truth)
@@ -179,15 +176,8 @@ void BM_Scaling(benchmark::State& state, double spacing) {
         center_err += (h.center - t.center).norm();
         break;
       }
-  state.counters["points"] = static_cast<double>(n);
-  state.counters["holes"] = static_cast<double>(r.holes.size());
   state.counters["holes_true"] = static_cast<double>(matched);
   state.counters["center_err_mean"] = matched ? center_err / static_cast<double>(matched) : 0;
-  state.counters["s_read"] = read_seconds;
-  state.counters["s_filter"] = r.summary.seconds_filter;
-  state.counters["s_normals"] = r.summary.seconds_normals;
-  state.counters["s_boundary"] = r.summary.seconds_boundary;
-  state.counters["s_holes"] = r.summary.seconds_holes;
 }
 
 void BM_Boundary(benchmark::State& state, const std::string& method) {

@@ -302,17 +302,18 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       // samples of the box come first: the intervals of a subset covering a circle of centres,
       // so do all of Q's (covered[t]); only a circle they leave open is tested with all.
       bool covered[3] = {mask[0] == 0xFFu, mask[1] == 0xFFu, mask[2] == 0xFFu};
+      auto add_q1 = [&](int j) {  // Q1: in the box of half-edge alpha, on p's surface
+        if (static_cast<std::size_t>(j) == i) return true;
+        const Vec3 d = P[j] - p;
+        if (!in_box(d) || !same(N[i], d)) return true;
+        const Vec2 q(u.dot(d), v.dot(d));
+        if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
+        return true;
+      };
       if (thin) {
         Q1.clear();
-        thin->ForEachRunInBox(p, a, [&](const spatial::Grid::Run& run) {
-          const int j = thin->order()[run.begin];
-          if (static_cast<std::size_t>(j) == i) return true;
-          const Vec3 d = P[j] - p;
-          if (!in_box(d) || !same(N[i], d)) return true;
-          const Vec2 q(u.dot(d), v.dot(d));
-          if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
-          return true;
-        });
+        thin->ForEachRunInBox(
+            p, a, [&](const spatial::Grid::Run& run) { return add_q1(thin->order()[run.begin]); });
         bool all = true;
         for (std::size_t t = 0; t < m; ++t) {
           if (covered[t]) continue;
@@ -323,14 +324,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
         if (all) continue;  // interior
       }
       Q1.clear();
-      grid.ForEachInBox(p, a, [&](int j) {
-        if (static_cast<std::size_t>(j) == i) return true;
-        const Vec3 d = P[j] - p;
-        if (!in_box(d) || !same(N[i], d)) return true;
-        const Vec2 q(u.dot(d), v.dot(d));
-        if (q.squaredNorm() > internal::kCoincident2) Q1.push_back(q);
-        return true;
-      });
+      grid.ForEachInBox(p, a, add_q1);
       bool found = false;
       bool have_far = false;
       std::size_t t = 0;
