@@ -11,8 +11,9 @@
 // glibc.malloc.hugetlb=1), which a user running castbench would have to know.
 //
 // So the global operator new and delete are replaced: a request of at least 4 MiB gets a
-// mapping of its own, 2 MiB-aligned and marked MADV_HUGEPAGE, and is unmapped on delete;
-// smaller ones go to malloc as before. Each block carries a 16-byte header saying which. Where
+// mapping of its own, starting on a 2 MiB boundary and marked MADV_HUGEPAGE, and is unmapped
+// on delete; smaller ones go to malloc as before. Each block carries a 16-byte header, just
+// before it, saying which. Where
 // transparent huge pages are off, the advice is ignored and the mapping behaves like glibc's
 // own for large blocks. The aligned forms (std::align_val_t) are left to the library.
 //
@@ -35,26 +36,31 @@ constexpr std::size_t kHuge = std::size_t{2} << 20;   // the huge page
 constexpr std::uint64_t kMallocBlock = 0x6d616c6c6f63cb01ULL, kMappedBlock = 0x6d6d61707065cb02ULL;
 
 struct Header {
-  std::uint64_t length;  // mapped blocks: the mapping's length from the header on
+  std::uint64_t length;  // mapped blocks: the mapping's length (the header page and the body)
   std::uint64_t kind;
 };
 static_assert(sizeof(Header) == kHeader);
 
+// The block starts on a huge page, and its header sits at the end of the one small page kept
+// mapped before it: a request of exactly 2^k MiB (a vector's doubled capacity) spills into no
+// extra huge page.
+constexpr std::size_t kPage = 4096;
+
 void* Mapped(std::size_t n) {
   if (n > SIZE_MAX / 2) return nullptr;
-  const std::size_t body = (n + kHeader + kHuge - 1) / kHuge * kHuge;
-  const std::size_t length = body + kHuge;  // room to align the start to a huge page
+  const std::size_t body = (n + kHuge - 1) / kHuge * kHuge;
+  const std::size_t length = kPage + body + kHuge;  // room for the header page and alignment
   void* m = mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (m == MAP_FAILED) return nullptr;
   const auto base = reinterpret_cast<std::uintptr_t>(m);
-  const std::uintptr_t start = (base + kHuge - 1) & ~(kHuge - 1), end = start + body;
-  if (start > base) munmap(m, start - base);
+  const std::uintptr_t start = (base + kPage + kHuge - 1) & ~(kHuge - 1), end = start + body;
+  if (start - kPage > base) munmap(m, start - kPage - base);
   if (base + length > end) munmap(reinterpret_cast<void*>(end), base + length - end);
   madvise(reinterpret_cast<void*>(start), body, MADV_HUGEPAGE);  // a hint; ignored if THP is off
-  auto* h = reinterpret_cast<Header*>(start);
-  h->length = body;
+  auto* h = reinterpret_cast<Header*>(start - kHeader);
+  h->length = kPage + body;
   h->kind = kMappedBlock;
-  return reinterpret_cast<char*>(start) + kHeader;
+  return reinterpret_cast<void*>(start);
 }
 
 void* Small(std::size_t n) {
@@ -82,7 +88,7 @@ void Release(void* p) noexcept {
   if (p == nullptr) return;
   auto* h = reinterpret_cast<Header*>(static_cast<char*>(p) - kHeader);
   if (h->kind == kMappedBlock)
-    munmap(h, h->length);
+    munmap(static_cast<char*>(p) - kPage, h->length);
   else
     std::free(h);
 }

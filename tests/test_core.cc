@@ -21,8 +21,8 @@ struct Seven : Thing {
   int Value() const override { return 7; }
 };
 
-// apps/large_pages.cc, linked into this program: a block of 4 MiB or more starts 16 bytes
-// into a mapping aligned to a 2 MiB huge page; smaller blocks come from malloc; every form of
+// apps/large_pages.cc, linked into this program: a block of 4 MiB or more starts on a 2 MiB
+// huge page; smaller blocks come from malloc; every form of
 // new gives memory that can be written whole and deleted; an impossible request is
 // std::bad_alloc, or nullptr from the nothrow form. (Under the sanitizers, which replace new
 // themselves, only the last part is checked, and not the impossible request: they abort on it.)
@@ -35,7 +35,7 @@ TEST(LargePages, BlocksAreWritableAlignedAndReleased) {
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
     const auto offset = reinterpret_cast<std::uintptr_t>(v.data()) % (std::size_t{2} << 20);
     if (n >= (std::size_t{4} << 20)) {
-      EXPECT_EQ(offset, 16u) << n;
+      EXPECT_EQ(offset, 0u) << n;
     }
 #endif
     EXPECT_EQ(v.front(), n == 1 ? 9 : 7) << n;
