@@ -138,8 +138,9 @@ TEST_P(CylinderConformance, ReportedInliersLieOnTheCylinder) {
   const Options options;
   const Result r = fitter().Fit(s.points, &s.normals, options);
   const bool ransac = GetParam() == "cgal_ransac" || GetParam() == "pcl_ransac";
-  if (ransac)
+  if (ransac) {
     ASSERT_TRUE(IsUsable(r.summary.termination)) << GetParam() << ": " << r.summary.message;
+  }
   // A minimax or plain least-squares fit may give up on this input; not what is tested here.
   if (!IsUsable(r.summary.termination)) return;
   if (r.summary.inliers >= static_cast<long long>(s.points.size())) return;  // no subset

@@ -1152,6 +1152,10 @@ Result DetectHoles(const Points3& points, const Options& options) {
   normals::Options no = options.normals_options;
   no.threads = options.threads;
   if (!(no.cell > 0)) no.cell = 3 * h;
+  // One grid of cell 3 h for the cell normals (when that is their cell), the noise estimate
+  // and the bottom tests' patch search.
+  const spatial::Grid grid3h(F, 3 * h);
+  if (no.cell == 3 * h) no.cells_grid = &grid3h;
   if (options.viewpoint) no.viewpoint = options.viewpoint;
   const normals::Result nr = est.Estimate(F, no);
   // kDegenerate (no point has a normal): zero normals, so no boundary points, as before.
@@ -1162,8 +1166,6 @@ Result DetectHoles(const Points3& points, const Options& options) {
   }
   const Normals3& N = nr.normals;
   r.summary.seconds_normals = w.Seconds();
-  // One grid of cell 3 h for the noise estimate and the bottom tests' patch search.
-  const spatial::Grid grid3h(F, 3 * h);
   r.summary.noise = EstimateNoise(grid3h, h);
   w = Stopwatch();
   boundary::Options bo = options.boundary_options;

@@ -9,7 +9,7 @@
 namespace castbench::normals::internal {
 
 std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int threads,
-                                      double* spacing) {
+                                      double* spacing, const spatial::Grid* grid) {
   if (points.size() < 3) return std::nullopt;
   if (!(cell > 0)) {
     const double h = spatial::EstimateSpacing(points);
@@ -17,10 +17,15 @@ std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int th
     cell = 3 * h;
   }
   if (!(cell > 0) || !std::isfinite(cell)) return std::nullopt;
-  std::optional<CellPca> out(std::in_place, points, cell);
+  std::optional<CellPca> out;
+  if (grid != nullptr && &grid->points() == &points && grid->cell() == cell &&
+      grid->column_cell() == cell)
+    out.emplace(*grid);
+  else
+    out.emplace(points, cell);
   CellPca& c = *out;
-  const auto& order = c.grid.order();
-  const auto& runs = c.grid.runs();
+  const auto& order = c.grid().order();
+  const auto& runs = c.grid().runs();
   if (order.empty()) return std::nullopt;
   // Per-cell (run) moments about a common reference point: the first stored point.
   struct Moments {
@@ -52,7 +57,7 @@ std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int th
       double n = 0;
       Vec3 s = Vec3::Zero();
       Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-      c.grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
+      c.grid().ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
         const Moments& m = mom[&run - runs.data()];
         n += m.n;
         s += m.s;
@@ -76,7 +81,7 @@ std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int th
 }
 
 void OrientCells(const Vec3& centroid, CellPca* c) {
-  const auto& runs = c->grid.runs();
+  const auto& runs = c->grid().runs();
   const std::size_t n = runs.size();
   Normals3& N = c->normal;
   std::vector<char> done(n, 0);
@@ -109,7 +114,7 @@ void OrientCells(const Vec3& centroid, CellPca* c) {
       done[v] = 1;
       component.push_back(v);
       if (parent >= 0 && N[v].dot(N[parent]) < 0) N[v] = -N[v];
-      c->grid.ForEachRunInBlock(static_cast<std::size_t>(v), [&](const spatial::Grid::Run& run) {
+      c->grid().ForEachRunInBlock(static_cast<std::size_t>(v), [&](const spatial::Grid::Run& run) {
         const int u = static_cast<int>(&run - runs.data());
         if (done[u] || !c->ok[u]) return;
         const auto w = static_cast<float>(1.0 - std::fabs(N[u].dot(N[v])));

@@ -26,8 +26,8 @@ Termination CreaseAware::Compute(const Points3& P, const Options& options, Resul
   }
   if (!options.viewpoint) internal::OrientCells(internal::Centroid(P), &*c);
   r->curvature.assign(P.size(), 0.0);
-  const auto& runs = c->grid.runs();
-  const auto& order = c->grid.order();
+  const auto& runs = c->grid().runs();
+  const auto& order = c->grid().order();
   spatial::ParallelFor(
       runs.size(), options.threads,
       [&](std::size_t lo, std::size_t hi) {
@@ -35,7 +35,7 @@ Termination CreaseAware::Compute(const Points3& P, const Options& options, Resul
         for (std::size_t k = lo; k < hi; ++k) {
           cand.clear();
           if (c->ok[k]) cand.push_back(static_cast<int>(k));  // its own block first: ties keep it
-          c->grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
+          c->grid().ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
             const int u = static_cast<int>(&run - runs.data());
             if (u != static_cast<int>(k) && c->ok[u]) cand.push_back(u);
           });

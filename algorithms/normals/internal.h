@@ -139,17 +139,24 @@ void OrientOverKnn(const Points3& P, const KnnPca& g, const Vec3& centroid, Norm
 
 // Per-cell PCA: the scatter of the points in the 3 x 3 x 3 block of cells around each cell.
 struct CellPca {
-  explicit CellPca(const Points3& P, double cell) : grid(P, cell) {}
-  spatial::Grid grid;
+  explicit CellPca(const Points3& P, double cell) : own_(std::in_place, P, cell) {}
+  explicit CellPca(const spatial::Grid& g) : given_(&g) {}  // the caller's grid, kept alive
+  const spatial::Grid& grid() const { return own_ ? *own_ : *given_; }
   Normals3 normal;  // per run (non-empty cell); unit; zero where !ok
   std::vector<double> curvature, count;
   std::vector<double> lambda0;  // smallest eigenvalue of the block's covariance (mean square)
   Points3 mean;                 // block centroid
   std::vector<std::uint8_t> ok;
+
+ private:
+  std::optional<spatial::Grid> own_;
+  const spatial::Grid* given_ = nullptr;
 };
 // cell <= 0: 3 x the estimated spacing. Returns null for fewer than 3 points or no spacing.
+// `grid` (optional): a grid of these very points with this cell, used instead of a new one.
 std::optional<CellPca> ComputeCellPca(const Points3& P, double cell, int threads,
-                                      double* spacing = nullptr);
+                                      double* spacing = nullptr,
+                                      const spatial::Grid* grid = nullptr);
 // Orients the cells' normals: Hoppe's propagation over the block adjacency, then each
 // component away from `centroid` (weighted by the cells' point counts).
 void OrientCells(const Vec3& centroid, CellPca* c);

@@ -172,14 +172,14 @@ void Orient(const Points3& points, const std::vector<std::uint8_t>& valid,
   std::optional<internal::CellPca> c = internal::ComputeCellPca(points, cell, threads);
   if (!c) return;
   internal::OrientCells(internal::Centroid(points), &*c);
-  const auto& runs = c->grid.runs();
-  const auto& order = c->grid.order();
+  const auto& runs = c->grid().runs();
+  const auto& order = c->grid().order();
   for (std::size_t k = 0; k < runs.size(); ++k) {
     // The reference: the cell's own normal, else the fullest oriented cell of its block.
     int ref = c->ok[k] ? static_cast<int>(k) : -1;
     if (ref < 0) {
       double best = 0;
-      c->grid.ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
+      c->grid().ForEachRunInBlock(k, [&](const spatial::Grid::Run& run) {
         const int u = static_cast<int>(&run - runs.data());
         if (c->ok[u] && c->count[u] > best) {
           best = c->count[u];
@@ -222,8 +222,8 @@ Normals3 CellNormals(const Points3& points, double cell, int threads,
   Normals3 normals(points.size(), Vec3::Zero());
   const std::optional<internal::CellPca> c = internal::ComputeCellPca(points, cell, threads);
   if (!c) return normals;
-  const auto& runs = c->grid.runs();
-  const auto& order = c->grid.order();
+  const auto& runs = c->grid().runs();
+  const auto& order = c->grid().order();
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!c->ok[k]) continue;
     for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t) {

@@ -35,6 +35,10 @@
 #include "algorithms/core/termination.h"
 #include "algorithms/core/types.h"
 
+namespace castbench::spatial {
+class Grid;
+}
+
 namespace castbench::normals {
 
 struct Options {
@@ -42,6 +46,9 @@ struct Options {
   std::optional<Vec3> viewpoint;  // orient toward it if set
   int threads = 0;                // 0: hardware concurrency; results do not depend on it
   double cell = 0;                // pca_cells and the orientation cells: edge, mm (0: 3 x spacing)
+  // pca_cells: a spatial::Grid of the very points given, with edge `cell`, that the caller has
+  // built anyway (the hole pipeline's 3 h grid); used instead of building one. Not owned.
+  const spatial::Grid* cells_grid = nullptr;
   // cgal_jet: degree of the fitted jet (2: osculating quadric).
   int jet_degree = 2;
   // cgal_vcm: offset radius (the Voronoi cells are clipped by a ball of this radius) and the
