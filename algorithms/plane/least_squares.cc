@@ -1,5 +1,6 @@
 #include "algorithms/plane/least_squares.h"
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -27,25 +28,27 @@ Result FitLeastSquaresPlane(const Points3& points, const std::vector<int>* indic
   // The SVD of the centred points, not the eigenvectors of their scatter matrix: the
   // singular values keep their relative accuracy (so a collinear cloud is recognised) and the
   // normal's error grows like 1/gap of singular values, not of their squares. The n x 3 matrix
-  // A is not formed: its QR factor R (3 x 3, upper triangular) is accumulated one row at a time
-  // by Givens rotations, which are orthogonal and so backward stable like a Householder QR,
-  // and A = QR has the singular values and right singular vectors of R.
+  // A is not formed (for a million points its allocation alone cost more than the fit): its
+  // QR factor R (3 x 3, upper triangular) is built block by block, each block's Householder QR
+  // taken of the previous R stacked on the next kBlock rows (a tall-skinny QR, backward stable
+  // like one QR of A), and A = QR has the singular values and right singular vectors of R.
+  constexpr int kBlock = 128;
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, kBlock + 3, 3>;
+  Block stack(kBlock + 3, 3);
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  Eigen::HouseholderQR<Block> qr(kBlock + 3, 3);
   double extent = 0;  // the largest coordinate magnitude: sets the rounding floor of the input
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 a = at(i) - c;
-    extent = std::max(extent, at(i).cwiseAbs().maxCoeff());
-    for (int j = 0; j < 3; ++j) {
-      if (a(j) == 0) continue;
-      const double rho = std::sqrt(R(j, j) * R(j, j) + a(j) * a(j));
-      const double cs = R(j, j) / rho, sn = a(j) / rho;
-      for (int k = j; k < 3; ++k) {
-        const double rk = R(j, k);
-        R(j, k) = cs * rk + sn * a(k);
-        a(k) = cs * a(k) - sn * rk;
-      }
-      a(j) = 0;
+  for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+    const auto m = static_cast<Eigen::Index>(std::min<std::size_t>(kBlock, n - i0));
+    stack.resize(m + 3, 3);
+    stack.topRows<3>() = R;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const Vec3& p = at(i0 + static_cast<std::size_t>(k));
+      stack.row(3 + k) = (p - c).transpose();
+      extent = std::max(extent, p.cwiseAbs().maxCoeff());
     }
+    qr.compute(stack);
+    R = qr.matrixQR().topRows<3>().triangularView<Eigen::Upper>();
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullV);
   const Vec3 s = svd.singularValues();  // descending
