@@ -10,6 +10,7 @@
 
 #include "algorithms/core/rng.h"
 #include "algorithms/normals/normals.h"
+#include "algorithms/spatial/grid.h"
 
 namespace castbench {
 namespace {
@@ -358,6 +359,33 @@ TEST(Normals, OldEntryPointsKeepTheirResults) {
   const Normals3 legacy = normals::CellNormals(s.points);
   for (std::size_t i = 0; i < s.points.size(); ++i)
     ASSERT_TRUE(free.normals[i] == legacy[i] || free.normals[i] == -legacy[i]) << i;
+}
+
+// pca_cells with the caller's grid (Options::cells_grid, as the hole pipeline passes its 3 h
+// grid): the same normals and curvature bit for bit, oriented or not; a grid of another cell,
+// or of other points, is not used (the same result again, from a grid of its own).
+TEST(Normals, PcaCellsTakesTheCallersGridOnlyWhenItFits) {
+  Sample s = CylinderPatch(35, 8, 0.25, 3);
+  Rng rng(5);
+  for (auto& p : s.points) p += 0.01 * Vec3(rng.Normal(), rng.Normal(), rng.Normal());
+  const auto& est = normals::Estimators().Get("pca_cells");
+  for (const bool oriented : {false, true}) {
+    normals::Options o;
+    o.cell = 0.75;
+    if (oriented) o.viewpoint = Vec3(0, 0, 2000);
+    const auto own = est.Estimate(s.points, o);
+    ASSERT_TRUE(IsUsable(own.summary.termination));
+    const spatial::Grid fits(s.points, o.cell), other_cell(s.points, 2 * o.cell);
+    const Points3 copy = s.points;
+    const spatial::Grid other_points(copy, o.cell);
+    for (const spatial::Grid* g : {&fits, &other_cell, &other_points}) {
+      normals::Options with = o;
+      with.cells_grid = g;
+      const auto r = est.Estimate(s.points, with);
+      EXPECT_EQ(r.normals, own.normals) << oriented;
+      EXPECT_EQ(r.curvature, own.curvature) << oriented;
+    }
+  }
 }
 
 // A 90-degree edge: a face (z = 0, x >= 0) and a wall (x = 0, z <= 0) on a jittered lattice.
