@@ -40,6 +40,7 @@ inline Json HoleJson(const holes::Hole& h) {
   o["wall_points"] = h.wall_points;
   o["rim_points"] = h.rim.size();
   o["rms"] = h.rms;
+  o["alpha"] = h.alpha;
   if (h.axis_sd_deg >= 0) {
     Json c = Json::array();
     for (int i = 0; i < 9; ++i) c.push_back(h.center_covariance(i / 3, i % 3));

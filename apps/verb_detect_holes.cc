@@ -61,6 +61,8 @@ void RunDetectHoles(const DetectHolesArgs& a) {
     j["kept_points"] = r.summary.kept_points;
     j["spacing"] = r.summary.spacing;
     j["noise"] = r.summary.noise;
+    j["coarse_points"] = r.summary.coarse_points;
+    j["coarse_passes"] = r.summary.coarse_passes;
     if (r.holes.empty()) j["reason"] = r.summary.message;
     j["rims"] = r.summary.rims;
     j["rejected"] = {{"small", r.summary.rejected_small},

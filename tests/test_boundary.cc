@@ -173,6 +173,32 @@ TEST(SweepRollingBand, ContainsTheRollingCircle) {
 // it is the global band_spacings x h; on a lattice whose rows lie three times farther apart
 // than its columns (a steep view, a line scanner) it is band_spacings x the row gap, which
 // reaches the set-back rim samples the column spacing's band leaves out (marked 2).
+// Options::decide: the points decided get the marks of the full run (their neighbours all
+// still block), the rest 0; a mask of the wrong size is invalid input.
+TEST(SweepRollingBand, DecidesOnlyThePointsAskedFor) {
+  const auto s = SamplePlate(5, 0.12, 1.8, 0.02, 0.8, 0, 5, 3 * 0.12);
+  const Normals3 N = UpNormals(s.points.size());
+  for (const char* method : {"sweep_rolling_circle", "sweep_rolling_band"}) {
+    const auto& d = boundary::Detectors().Get(method);
+    boundary::Options o;
+    const auto full = d.Detect(s.points, N, o);
+    ASSERT_TRUE(IsUsable(full.summary.termination));
+    std::vector<std::uint8_t> decide(s.points.size(), 0);
+    for (std::size_t i = 0; i < decide.size(); ++i) decide[i] = s.points[i].x() > 0.3;
+    o.decide = &decide;
+    const auto part = d.Detect(s.points, N, o);
+    ASSERT_TRUE(IsUsable(part.summary.termination));
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < decide.size(); ++i) {
+      EXPECT_EQ(part.boundary[i], decide[i] ? full.boundary[i] : 0) << method << " point " << i;
+      marked += part.boundary[i] != 0;
+    }
+    EXPECT_GT(marked, 20u) << method;
+    decide.pop_back();
+    EXPECT_EQ(d.Detect(s.points, N, o).summary.termination, Termination::kInvalidInput);
+  }
+}
+
 TEST(SweepRollingBand, BandFollowsTheLocalGap) {
   const auto& band = boundary::Detectors().Get("sweep_rolling_band");
   auto fixed = [&](const Points3& P, double b) {

@@ -42,6 +42,11 @@ bool CheckInput(const Points3& points, const Normals3& normals, const Options& o
     failed->summary.message = "one normal per point expected";
     return false;
   }
+  if (options.decide && options.decide->size() != points.size()) {
+    failed->summary.termination = Termination::kInvalidInput;
+    failed->summary.message = "one decide flag per point expected";
+    return false;
+  }
   if (!AllFinite(points) || !AllFinite(normals)) {
     failed->summary.termination = Termination::kInvalidInput;
     failed->summary.message = "non-finite point or normal (filter with `invalid` first)";

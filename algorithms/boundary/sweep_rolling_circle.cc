@@ -182,6 +182,12 @@ std::vector<double> LocalBands(const Points3& P, const Normals3& N, const spatia
     std::vector<std::pair<double, Vec2>> scratch;
     for (std::size_t k = lo; k < hi; ++k) {
       const auto& run = runs[k];
+      if (options.decide) {  // a band only where a point is tested
+        bool any = false;
+        for (std::uint32_t t = run.begin; t < run.end && !any; ++t)
+          any = (*options.decide)[order[t]] != 0;
+        if (!any) continue;
+      }
       double g[3];
       int n = 0;
       const double cut = 1.25 * h;
@@ -238,7 +244,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
     ArcReach near;
     std::size_t local_tested = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      if (N[i].squaredNorm() == 0) continue;
+      if (N[i].squaredNorm() == 0 || (options.decide && !(*options.decide)[i])) continue;
       const double local = bands.empty() ? 0.0 : bands[i];
       const double rhos[3] = {a, a + global_band, a + local};
       const std::size_t m = !with_band ? 1 : local > global_band ? 3 : 2;

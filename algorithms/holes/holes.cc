@@ -123,6 +123,9 @@ bool Options::IsValid(std::string* why) const {
     return fail("min_wall_arc_deg in (0, 360]");
   if (!(max_wall_tilt_deg > 0 && max_wall_tilt_deg < 90))
     return fail("max_wall_tilt_deg in (0, 90)");
+  if (!(min_disc_samples >= 1 && std::isfinite(min_disc_samples)))
+    return fail("min_disc_samples must be finite and >= 1");
+  if (coarse_levels < 0 || coarse_levels > 8) return fail("coarse_levels in [0, 8]");
   if (!filter_options.IsValid(why)) return false;
   if (!boundary_options.IsValid(why)) return false;
   return true;
@@ -465,9 +468,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       circle::PlaneBasis(cn, &u, &v);
       double open = 0;
       for (const auto& [from, to] : gaps_open) {
-        // Bridged: at most one missing step (a chord within 2 links) with the face around it.
+        // Bridged: at most one missing step (a chord within 2 links, and at most a quarter
+        // of the turn: on a circle hardly wider than the link, two links span any gap) with
+        // the face around it.
         const double chord = 2 * cr * std::sin(std::min(to - from, kPi) / 2);
-        if (chord > 2 * link) {
+        if (chord > 2 * link || to - from > kPi / 2) {
           open += to - from;
           continue;
         }
@@ -788,6 +793,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.face_radius = face.type == internal::FaceType::kPlane ? 0 : face.body.radius;
     hole.face_rms = face.rms;
     hole.spacing = std::sqrt(area_out / static_cast<double>(annulus.size()));
+    hole.alpha = options.boundary_options.alpha;
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
     const double r_rim = cut.radius - (options.correct_bias ? f * hole.spacing : 0);
@@ -1111,6 +1117,132 @@ double EstimateNoise(const spatial::Grid& grid, double h, int samples) {
   return internal::Median(rms);
 }
 
+namespace {
+
+// The passes at a larger alpha over coarse sampling (Options::coarse_levels), adding their
+// holes to r->holes. F: the filtered points (`index` into the input), N their normals, h
+// their spacing, grid3h a grid of F with cell 3 h.
+void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::size_t>& index,
+                    double h, const spatial::Grid& grid3h, const boundary::Detector& det,
+                    const boundary::Options& bo0, const Options& options, Result* r) {
+  const int K = options.coarse_levels;
+  const double a0 = bo0.alpha, M = options.min_disc_samples;
+  if (K <= 0 || F.empty()) return;
+  // Samples within 2 alpha of the first point of each marked 3 h cell (counted up to 4 M: m / 4 per
+  // disc of radius alpha, four times the samples of that disc alone, so that the level does
+  // not scatter from cell to cell), for all the cell's points. A cell of fewer than 3 per
+  // disc is an outlier or a stray, not a surface.
+  const auto& runs = grid3h.runs();
+  const auto& order = grid3h.order();
+  std::vector<std::int8_t> level(runs.size(), 0);
+  const double reach = 2 * a0, reach2 = reach * reach, cap = 4 * M;
+  bool any = false;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    // Only where the first pass marked a boundary point: elsewhere its disc did not fall
+    // through, and no rim is there to find.
+    bool marked = false;
+    for (std::uint32_t t = runs[k].begin; t < runs[k].end && !marked; ++t)
+      marked = r->boundary[index[order[t]]] != 0;
+    if (!marked) continue;
+    const Vec3& p = F[order[runs[k].begin]];
+    double m = 0;
+    grid3h.ForEachInBox(p, reach, [&](int j) {
+      if ((F[j] - p).squaredNorm() <= reach2) m += 1;
+      return m < cap;
+    });
+    m /= 4;
+    if (m >= M || m < 3) continue;
+    level[k] = static_cast<std::int8_t>(std::min<double>(K, std::ceil(std::log2(M / m))));
+    any = true;
+  }
+  if (!any) return;
+  std::vector<int> run_of(F.size(), -1);
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t)
+      run_of[order[t]] = static_cast<int>(k);
+  for (std::size_t i = 0; i < F.size(); ++i)
+    if (run_of[i] >= 0 && level[run_of[i]] > 0) ++r->summary.coarse_points;
+  const double cell_diag = 3 * h * std::sqrt(3.0);
+  for (int k = 1; k <= K; ++k) {
+    // Core: the coarse cells of level k - 1 or more (a cell of level j is tried at alpha_1 ..
+    // alpha_(j+1): which alpha closes a rim first depends on more than the count, on the rows
+    // at its near edge too, and a rim need not be of one level); exact: the cells within
+    // alpha_k / 2 of the core; the subset: the cells within 2 alpha_k of those, every sample
+    // the test of an exact point looks at (the rest only serve as the face around a rim).
+    const double ak = a0 * std::pow(2.0, 0.5 * k);
+    std::vector<std::uint8_t> in(runs.size(), 0);  // 1 subset, 2 exact marks
+    std::size_t core = 0;
+    for (std::size_t c = 0; c < runs.size(); ++c) {
+      if (level[c] == 0 || level[c] < k - 1) continue;
+      core += runs[c].end - runs[c].begin;
+      const Vec3& p = F[order[runs[c].begin]];
+      grid3h.ForEachRunInBox(p, 2.5 * ak + 2 * cell_diag, [&](const spatial::Grid::Run& run) {
+        const std::size_t q = static_cast<std::size_t>(&run - runs.data());
+        if (!in[q]) in[q] = 1;
+        return true;
+      });
+      grid3h.ForEachRunInBox(p, 0.5 * ak + cell_diag, [&](const spatial::Grid::Run& run) {
+        in[static_cast<std::size_t>(&run - runs.data())] = 2;
+        return true;
+      });
+    }
+    if (core < static_cast<std::size_t>(2 * options.min_rim_points)) continue;
+    std::vector<std::size_t> sub;  // into F, ascending
+    for (std::size_t i = 0; i < F.size(); ++i)
+      if (run_of[i] >= 0 && in[run_of[i]]) sub.push_back(i);
+    Points3 S;
+    Normals3 NS;
+    S.reserve(sub.size());
+    NS.reserve(sub.size());
+    for (std::size_t i : sub) {
+      S.push_back(F[i]);
+      NS.push_back(N[i]);
+    }
+    const double hs = spatial::EstimateSpacing(S);
+    if (!(hs > 0)) continue;
+    std::vector<std::uint8_t> decide(S.size(), 0);
+    for (std::size_t t = 0; t < S.size(); ++t) decide[t] = in[run_of[sub[t]]] == 2;
+    boundary::Options bo = bo0;
+    bo.alpha = ak;
+    bo.spacing = hs;
+    bo.decide = &decide;
+    const Stopwatch w;
+    const boundary::Result br = det.Detect(S, NS, bo);
+    r->summary.seconds_boundary += w.Seconds();
+    if (!IsUsable(br.summary.termination)) continue;
+    ++r->summary.coarse_passes;
+    std::vector<std::uint8_t> marks(S.size(), 0);
+    for (std::size_t s = 0; s < S.size(); ++s) {
+      const int c = run_of[sub[s]];
+      if (in[c] != 2) continue;
+      marks[s] = br.boundary[s];
+      // A point's own mark is the one at its level's alpha.
+      if (level[c] == k) r->boundary[index[sub[s]]] = br.boundary[s];
+    }
+    Options ok = options;
+    ok.boundary_options.alpha = ak;
+    Summary sk;
+    sk.noise = r->summary.noise;
+    std::vector<Hole> found = ExtractHoles(S, NS, marks, hs, ok, &sk);
+    for (auto& hole : found) {
+      // A rim the circle rolled round at only a few samples, about 2 alpha apart (consecutive
+      // ones share an empty disc), is a gap in a sparse sampling, not a sampled edge: a face
+      // rim at this alpha has a sample at least every alpha of its turn.
+      if (static_cast<double>(hole.rim.size()) < kPi * hole.diameter / ak) continue;
+      // Found already, or crossing a hole found (two mouths on a face do not overlap: a circle
+      // that does spans several holes' rims at this alpha).
+      bool known = false;
+      for (const auto& old : r->holes)
+        if ((old.center - hole.center).norm() < 0.5 * (old.diameter + hole.diameter)) known = true;
+      if (known) continue;
+      for (auto& i : hole.rim) i = index[sub[i]];
+      r->holes.push_back(std::move(hole));
+    }
+  }
+}
+
+}  // namespace
+
 Result DetectHoles(const Points3& points, const Options& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("detect-holes: " + why);
@@ -1188,7 +1320,12 @@ Result DetectHoles(const Points3& points, const Options& options) {
   r.holes = ExtractHoles(F, N, br.boundary, h, options, &r.summary, &grid3h);
   for (auto& hole : r.holes)
     for (auto& i : hole.rim) i = index[i];
-  r.summary.seconds_holes = w.Seconds();
+  const double boundary_before = r.summary.seconds_boundary;
+  AddCoarseHoles(F, N, index, h, grid3h, det, bo, options, &r);
+  if (r.summary.coarse_passes > 0)
+    r.summary.boundary_points = static_cast<std::size_t>(
+        std::count_if(r.boundary.begin(), r.boundary.end(), [](std::uint8_t b) { return b != 0; }));
+  r.summary.seconds_holes = w.Seconds() - (r.summary.seconds_boundary - boundary_before);
   r.summary.termination = Termination::kFeasible;
   if (r.holes.empty()) {
     if (r.summary.boundary_points == 0)

@@ -37,6 +37,13 @@
 // 0.52 h / alpha for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for
 // pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the plain fit.
 //
+// Coarse sampling (Options::coarse_levels): alpha is the user's, but where the sampling is too
+// sparse for it (a disc of radius alpha holds fewer than min_disc_samples samples, as at a
+// steep view, through dropouts or from a sparse scanner) the rolling circle falls through the
+// sampling's own gaps and the face breaks up into boundary points. Where the first pass marked
+// boundary there, the boundary test and the rims run again at alpha sqrt(2)^k, on those cells
+// and a margin; each hole keeps the alpha it was found at (Hole::alpha).
+//
 // The default boundary method is sweep_rolling_band, not the rolling circle: on holes of 4 mm
 // at spacing >= 0.15 mm the rolling circle touches too few rim samples (about one in three of
 // the outermost row) for a rim of min_rim_points, and finds none of them.
@@ -95,6 +102,18 @@ struct Options {
   int min_wall_points = 60;       // bore wall used for axis and diameter if seen over
   double min_wall_arc_deg = 90;   // this arc,
   double max_wall_tilt_deg = 15;  // and its axis within this of the face normal
+  // Coarse sampling (a steep view, dropouts, a sparse scanner). A disc of radius alpha that
+  // holds m samples on average is empty by chance with probability about e^-m (Poisson
+  // sampling; a lattice needs fewer), so where m < min_disc_samples the sampling's own gaps
+  // let the rolling circle through and a face breaks up into boundary points. There, after
+  // the pass at alpha, the boundary test and the rims run again at alpha_k = alpha 2^(k/2),
+  // k = 1 .. coarse_levels, on the points where the first pass marked boundary and whose
+  // level (the smallest k with m 2^k >= min_disc_samples, m counted in the disc of 2 alpha)
+  // is at least k - 1, plus a margin; a hole found there is added if its rim has a sample
+  // every alpha_k of its turn and its mouth overlaps no hole already found. coarse_levels 0:
+  // off.
+  double min_disc_samples = 16;
+  int coarse_levels = 4;
   bool IsValid(std::string* why) const;
 };
 
@@ -127,6 +146,7 @@ struct Hole {
   double wall_rms = 0, wall_arc_deg = 0;
   double rms = 0;                // rim points' radial RMS about the fitted circle (mm)
   double spacing = 0;            // local spacing h_local (mm)
+  double alpha = 0;              // the rolling-circle radius its rim was found at (mm)
   double coverage = 0;           // fraction of angular bins occupied
   std::vector<std::size_t> rim;  // indices (into the input cloud) of the rim points
   // The recognition's own bound, in the input frame (see ExtractHoles): the covariance of the
@@ -144,7 +164,11 @@ struct Summary {
   std::size_t input_points = 0, kept_points = 0, boundary_points = 0, rims = 0;
   std::size_t rejected_small = 0, rejected_fit = 0, rejected_open = 0, rejected_material = 0;
   double spacing = 0;  // estimated global spacing (mm)
-  double noise = 0;    // estimated noise sigma normal to the surface (mm)
+  // Coarse sampling: points whose disc of radius alpha holds too few samples, and the passes
+  // at a larger alpha run over them (see Options::coarse_levels).
+  std::size_t coarse_points = 0;
+  int coarse_passes = 0;
+  double noise = 0;  // estimated noise sigma normal to the surface (mm)
 };
 
 struct Result {
