@@ -1137,12 +1137,18 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
   std::vector<std::int8_t> level(runs.size(), 0);
   const double reach = 2 * a0, reach2 = reach * reach, cap = 4 * M;
   bool any = false;
+  // The rims of the holes found (input indices).
+  std::vector<std::uint8_t> on_rim(r->boundary.size(), 0);
+  for (const auto& hole : r->holes)
+    for (std::size_t i : hole.rim) on_rim[i] = 1;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    // Only where the first pass marked a boundary point: elsewhere its disc did not fall
-    // through, and no rim is there to find.
+    // Only where the first pass marked a boundary point that is on no hole's rim: elsewhere
+    // its disc did not fall through, or the rim there is found, and no rim is left to find.
     bool marked = false;
-    for (std::uint32_t t = runs[k].begin; t < runs[k].end && !marked; ++t)
-      marked = r->boundary[index[order[t]]] != 0;
+    for (std::uint32_t t = runs[k].begin; t < runs[k].end && !marked; ++t) {
+      const std::size_t i = index[order[t]];
+      marked = r->boundary[i] != 0 && !on_rim[i];
+    }
     if (!marked) continue;
     const Vec3& p = F[order[runs[k].begin]];
     double m = 0;
@@ -1156,12 +1162,9 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     any = true;
   }
   if (!any) return;
-  std::vector<int> run_of(F.size(), -1);
-  for (std::size_t k = 0; k < runs.size(); ++k)
-    for (std::uint32_t t = runs[k].begin; t < runs[k].end; ++t)
-      run_of[order[t]] = static_cast<int>(k);
-  for (std::size_t i = 0; i < F.size(); ++i)
-    if (run_of[i] >= 0 && level[run_of[i]] > 0) ++r->summary.coarse_points;
+  for (std::size_t c = 0; c < runs.size(); ++c)
+    if (level[c] > 0) r->summary.coarse_points += runs[c].end - runs[c].begin;
+  std::vector<std::uint8_t> flag(F.size(), 0);  // per pass: 1 subset, 2 exact, | 4 of level k
   const double cell_diag = 3 * h * std::sqrt(3.0);
   for (int k = 1; k <= K; ++k) {
     // Core: the coarse cells of level k - 1 or more (a cell of level j is tried at alpha_1 ..
@@ -1187,9 +1190,20 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
       });
     }
     if (core < static_cast<std::size_t>(2 * options.min_rim_points)) continue;
+    // The subset in ascending order: each point's flag from its cell, then one scan.
+    std::fill(flag.begin(), flag.end(), 0);
+    for (std::size_t c = 0; c < runs.size(); ++c)
+      if (in[c])
+        for (std::uint32_t t = runs[c].begin; t < runs[c].end; ++t)
+          flag[static_cast<std::size_t>(order[t])] =
+              static_cast<std::uint8_t>(in[c] | (level[c] == k ? 4 : 0));
     std::vector<std::size_t> sub;  // into F, ascending
+    std::vector<std::uint8_t> cell_flag;
     for (std::size_t i = 0; i < F.size(); ++i)
-      if (run_of[i] >= 0 && in[run_of[i]]) sub.push_back(i);
+      if (flag[i]) {
+        sub.push_back(i);
+        cell_flag.push_back(flag[i]);
+      }
     Points3 S;
     Normals3 NS;
     S.reserve(sub.size());
@@ -1198,10 +1212,10 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
       S.push_back(F[i]);
       NS.push_back(N[i]);
     }
-    const double hs = spatial::EstimateSpacing(S);
+    const double hs = spatial::EstimateSpacing(S, 1024);
     if (!(hs > 0)) continue;
     std::vector<std::uint8_t> decide(S.size(), 0);
-    for (std::size_t t = 0; t < S.size(); ++t) decide[t] = in[run_of[sub[t]]] == 2;
+    for (std::size_t t = 0; t < S.size(); ++t) decide[t] = (cell_flag[t] & 3) == 2;
     boundary::Options bo = bo0;
     bo.alpha = ak;
     bo.spacing = hs;
@@ -1213,11 +1227,10 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     ++r->summary.coarse_passes;
     std::vector<std::uint8_t> marks(S.size(), 0);
     for (std::size_t s = 0; s < S.size(); ++s) {
-      const int c = run_of[sub[s]];
-      if (in[c] != 2) continue;
+      if ((cell_flag[s] & 3) != 2) continue;
       marks[s] = br.boundary[s];
       // A point's own mark is the one at its level's alpha.
-      if (level[c] == k) r->boundary[index[sub[s]]] = br.boundary[s];
+      if (cell_flag[s] & 4) r->boundary[index[sub[s]]] = br.boundary[s];
     }
     Options ok = options;
     ok.boundary_options.alpha = ak;
