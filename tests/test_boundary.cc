@@ -178,7 +178,8 @@ TEST(SweepRollingBand, ContainsTheRollingCircle) {
 TEST(SweepRollingBand, DecidesOnlyThePointsAskedFor) {
   const auto s = SamplePlate(5, 0.12, 1.8, 0.02, 0.8, 0, 5, 3 * 0.12);
   const Normals3 N = UpNormals(s.points.size());
-  for (const char* method : {"sweep_rolling_circle", "sweep_rolling_band"}) {
+  for (const char* method :
+       {"paper_rolling_circle", "sweep_rolling_circle", "sweep_rolling_band"}) {
     const auto& d = boundary::Detectors().Get(method);
     boundary::Options o;
     const auto full = d.Detect(s.points, N, o);

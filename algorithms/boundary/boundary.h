@@ -54,9 +54,10 @@ struct Options {
   double same_surface_tolerance = 0;  // mm
   // The normals method (algorithms/normals) for TangentNormals(); the detectors take normals.
   std::string normals = "pca_cells";
-  // sweep_rolling_circle, sweep_rolling_band: only the points with (*decide)[i] != 0 are
-  // tested (the rest are marked 0, but still block discs); nullptr: every point. The other
-  // methods test every point. One entry per point.
+  // The rolling-circle methods (paper_rolling_circle, sweep_rolling_circle,
+  // sweep_rolling_band): only the points with (*decide)[i] != 0 are tested (the rest are marked
+  // 0, but still block discs); nullptr: every point. pcl_angle and cgal_alpha_shape test every
+  // point. One entry per point.
   const std::vector<std::uint8_t>* decide = nullptr;
   bool IsValid(std::string* why) const;
 };

@@ -17,7 +17,7 @@ Result PaperRollingCircle::Detect(const Points3& P, const Normals3& N,
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<Vec2> Q;
     for (std::size_t i = lo; i < hi; ++i) {
-      if (N[i].squaredNorm() == 0) continue;
+      if (N[i].squaredNorm() == 0 || (options.decide && !(*options.decide)[i])) continue;
       Vec3 u, v;
       internal::Basis(N[i], &u, &v);
       internal::ProjectedNeighbourhood(grid, P, static_cast<int>(i), u, v, 2 * a, &Q, same);

@@ -1164,7 +1164,7 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
   if (!any) return;
   for (std::size_t c = 0; c < runs.size(); ++c)
     if (level[c] > 0) r->summary.coarse_points += runs[c].end - runs[c].begin;
-  std::vector<std::uint8_t> flag(F.size(), 0);  // per pass: 1 subset, 2 exact, | 4 of level k
+  std::vector<std::uint8_t> flag(F.size(), 0);  // per pass: 1 subset, 2 exact marks
   const double cell_diag = 3 * h * std::sqrt(3.0);
   for (int k = 1; k <= K; ++k) {
     // Core: the coarse cells of level k - 1 or more (a cell of level j is tried at alpha_1 ..
@@ -1195,8 +1195,7 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     for (std::size_t c = 0; c < runs.size(); ++c)
       if (in[c])
         for (std::uint32_t t = runs[c].begin; t < runs[c].end; ++t)
-          flag[static_cast<std::size_t>(order[t])] =
-              static_cast<std::uint8_t>(in[c] | (level[c] == k ? 4 : 0));
+          flag[static_cast<std::size_t>(order[t])] = in[c];
     std::vector<std::size_t> sub;  // into F, ascending
     std::vector<std::uint8_t> cell_flag;
     for (std::size_t i = 0; i < F.size(); ++i)
@@ -1215,7 +1214,7 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     const double hs = spatial::EstimateSpacing(S, 1024);
     if (!(hs > 0)) continue;
     std::vector<std::uint8_t> decide(S.size(), 0);
-    for (std::size_t t = 0; t < S.size(); ++t) decide[t] = (cell_flag[t] & 3) == 2;
+    for (std::size_t t = 0; t < S.size(); ++t) decide[t] = cell_flag[t] == 2;
     boundary::Options bo = bo0;
     bo.alpha = ak;
     bo.spacing = hs;
@@ -1226,12 +1225,8 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     if (!IsUsable(br.summary.termination)) continue;
     ++r->summary.coarse_passes;
     std::vector<std::uint8_t> marks(S.size(), 0);
-    for (std::size_t s = 0; s < S.size(); ++s) {
-      if ((cell_flag[s] & 3) != 2) continue;
-      marks[s] = br.boundary[s];
-      // A point's own mark is the one at its level's alpha.
-      if (cell_flag[s] & 4) r->boundary[index[sub[s]]] = br.boundary[s];
-    }
+    for (std::size_t s = 0; s < S.size(); ++s)
+      if (cell_flag[s] == 2) marks[s] = br.boundary[s];
     Options ok = options;
     ok.boundary_options.alpha = ak;
     Summary sk;
@@ -1333,11 +1328,9 @@ Result DetectHoles(const Points3& points, const Options& options) {
   r.holes = ExtractHoles(F, N, br.boundary, h, options, &r.summary, &grid3h);
   for (auto& hole : r.holes)
     for (auto& i : hole.rim) i = index[i];
+  // r.boundary stays the first pass's: the boundary method at the caller's alpha.
   const double boundary_before = r.summary.seconds_boundary;
   AddCoarseHoles(F, N, index, h, grid3h, det, bo, options, &r);
-  if (r.summary.coarse_passes > 0)
-    r.summary.boundary_points = static_cast<std::size_t>(
-        std::count_if(r.boundary.begin(), r.boundary.end(), [](std::uint8_t b) { return b != 0; }));
   r.summary.seconds_holes = w.Seconds() - (r.summary.seconds_boundary - boundary_before);
   r.summary.termination = Termination::kFeasible;
   if (r.holes.empty()) {

@@ -174,7 +174,7 @@ struct Summary {
 struct Result {
   std::vector<Hole> holes;             // valid iff IsUsable(summary.termination)
   std::vector<std::uint8_t> keep;      // filter mask over the input
-  std::vector<std::uint8_t> boundary;  // boundary flags over the input
+  std::vector<std::uint8_t> boundary;  // boundary flags over the input (the pass at alpha)
   Summary summary;
 };
 
