@@ -1128,10 +1128,10 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
   const int K = options.coarse_levels;
   const double a0 = bo0.alpha, M = options.min_disc_samples;
   if (K <= 0 || F.empty()) return;
-  // Samples within 2 alpha of the first point of each marked 3 h cell (counted up to 4 M: m / 4 per
-  // disc of radius alpha, four times the samples of that disc alone, so that the level does
-  // not scatter from cell to cell), for all the cell's points. A cell of fewer than 3 per
-  // disc is an outlier or a stray, not a surface.
+  // Samples within 2 alpha of the first point of each marked 3 h cell (counted up to 4 M:
+  // m / 4 per disc of radius alpha, four times the samples of that disc alone, so that the
+  // level does not scatter from cell to cell), for all the cell's points. A cell of fewer than
+  // 3 per disc is an outlier or a stray, not a surface.
   const auto& runs = grid3h.runs();
   const auto& order = grid3h.order();
   std::vector<std::int8_t> level(runs.size(), 0);

@@ -161,6 +161,7 @@ struct Summary {
   Termination termination = Termination::kNotRun;
   std::string message;  // when no hole is found: why
   double seconds_filter = 0, seconds_normals = 0, seconds_boundary = 0, seconds_holes = 0;
+  // boundary_points, rims and the rejections: the pass at alpha (not the coarse passes)
   std::size_t input_points = 0, kept_points = 0, boundary_points = 0, rims = 0;
   std::size_t rejected_small = 0, rejected_fit = 0, rejected_open = 0, rejected_material = 0;
   double spacing = 0;  // estimated global spacing (mm)
