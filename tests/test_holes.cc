@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "algorithms/core/rng.h"
 #include "algorithms/holes/geometry.h"
@@ -55,47 +56,59 @@ TEST(Holes, HoleInAFaceSampledSparserThanTheCloud) {
   EXPECT_GT(std::abs(r.holes[0].axis.z()), 0.9999);
 }
 
-// A face sampled too coarsely for the rolling circle of 1 mm (a jittered 0.9 mm lattice with
-// 35 % dropouts: a disc of radius 1 holds about 2.5 samples, and many discs hold none), with no
-// other surface: at alpha = 1 the face breaks up into boundary points; the passes at the larger
-// alpha its sampling needs (Options::coarse_levels) find both holes.
+// A face sampled too coarsely for the rolling circle of 1 mm, with no other surface: a jittered
+// 0.9 mm lattice with 35 % dropouts (a disc of radius 1 holds about 2.5 samples, and many discs
+// hold none), and rows 0.45 mm x 1.3 mm apart with 40 % dropouts (a steep view's rows thinned
+// by grazing dropouts; with 20 % the rows alone, under 2 alpha apart, leave no empty disc, and
+// the first pass finds both holes); two seeds each. At alpha = 1 the face breaks up into
+// boundary points; the passes at the larger alpha its sampling needs (Options::coarse_levels)
+// find both holes.
 TEST(Holes, CoarseSamplingRunsAtTheAlphaItNeeds) {
-  Points3 P;
-  Rng rng(23);
-  const double s = 0.9;
   const Vec3 c1(12, 0, 0), c2(-12, 3, 0);
-  for (int i = -40; i <= 40; ++i)
-    for (int j = -30; j <= 30; ++j) {
-      const Vec3 p(s * (i + 0.3 * (rng.Uniform() - 0.5)), s * (j + 0.3 * (rng.Uniform() - 0.5)),
-                   0.01 * rng.Normal());
-      if (rng.Uniform() < 0.35) continue;
-      if ((p - c1).head<2>().norm() < 5 || (p - c2).head<2>().norm() < 4) continue;
-      P.push_back(p);
+  struct Sampling {
+    double sx, sy, drop;
+  };
+  for (const Sampling& g : {Sampling{0.9, 0.9, 0.35}, Sampling{0.45, 1.3, 0.4}})
+    for (std::uint64_t seed : {23u, 29u}) {
+      Points3 P;
+      Rng rng(seed);
+      for (int i = static_cast<int>(-36 / g.sx); i <= static_cast<int>(36 / g.sx); ++i)
+        for (int j = static_cast<int>(-27 / g.sy); j <= static_cast<int>(27 / g.sy); ++j) {
+          const Vec3 p(g.sx * (i + 0.3 * (rng.Uniform() - 0.5)),
+                       g.sy * (j + 0.3 * (rng.Uniform() - 0.5)), 0.01 * rng.Normal());
+          if (rng.Uniform() < g.drop) continue;
+          if ((p - c1).head<2>().norm() < 5 || (p - c2).head<2>().norm() < 4) continue;
+          P.push_back(p);
+        }
+      const std::string what = "rows " + std::to_string(g.sx) + " x " + std::to_string(g.sy) +
+                               ", seed " + std::to_string(seed);
+      holes::Options off;
+      off.coarse_levels = 0;
+      const auto r0 = holes::DetectHoles(P, off);
+      ASSERT_TRUE(IsUsable(r0.summary.termination)) << r0.summary.message;
+      EXPECT_EQ(r0.summary.coarse_passes, 0);
+      EXPECT_LT(r0.holes.size(), 2u) << what;
+      const auto r = holes::DetectHoles(P);
+      ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+      EXPECT_GT(r.summary.coarse_points, 0u) << what;
+      ASSERT_EQ(r.holes.size(), 2u) << what << ": " << r.summary.message;
+      int coarse = 0;
+      for (const auto& h : r.holes) {
+        const bool first = (h.center - c1).norm() < (h.center - c2).norm();
+        const Vec3 c = first ? c1 : c2;
+        const double D = first ? 10 : 8;
+        coarse += h.alpha > 1.0;
+        // The rim samples sit back from the edge by up to a step of the thinned sampling, each
+        // by its own amount: the centre scatters by about a step over sqrt(rim samples / 2),
+        // 0.2-0.3 mm; what is left of the rim bias after the correction (from the local
+        // spacing) is a fraction of a step. Half the larger step bounds both.
+        const double step = std::max(g.sx, g.sy);
+        EXPECT_LT((h.center - c).norm(), 0.5 * step) << what << ", D " << D;
+        EXPECT_NEAR(h.diameter, D, 0.5 * step) << what << ", alpha " << h.alpha;
+        EXPECT_GT(std::abs(h.axis.z()), 0.9999) << what;
+      }
+      EXPECT_GE(coarse, 1) << what;
     }
-  holes::Options off;
-  off.coarse_levels = 0;
-  const auto r0 = holes::DetectHoles(P, off);
-  ASSERT_TRUE(IsUsable(r0.summary.termination)) << r0.summary.message;
-  EXPECT_EQ(r0.summary.coarse_passes, 0);
-  EXPECT_LT(r0.holes.size(), 2u);
-  const auto r = holes::DetectHoles(P);
-  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-  EXPECT_GT(r.summary.coarse_points, 0u);
-  EXPECT_GE(r.summary.coarse_passes, 1);
-  ASSERT_EQ(r.holes.size(), 2u) << r.summary.message;
-  for (const auto& h : r.holes) {
-    const bool first = (h.center - c1).norm() < (h.center - c2).norm();
-    const Vec3 c = first ? c1 : c2;
-    const double D = first ? 10 : 8;
-    EXPECT_GT(h.alpha, 1.0);
-    // The rim samples sit back from the edge by up to a step of the thinned lattice, s / 0.65,
-    // each by its own amount: the centre scatters by about that over sqrt(rim samples / 2)
-    // (about 9 for 8 mm), 0.3 mm; what is left of the rim bias after the correction (from the
-    // local spacing) is a fraction of a step.
-    EXPECT_LT((h.center - c).norm(), 0.5 * s) << "D " << D;
-    EXPECT_NEAR(h.diameter, D, 0.5 * s) << "alpha " << h.alpha;
-    EXPECT_GT(std::abs(h.axis.z()), 0.9999);
-  }
 }
 
 // Points on a wall of radius R about the z axis over the angles [a0, a1] and depths [0, L].

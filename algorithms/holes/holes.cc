@@ -1196,12 +1196,12 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
       if (in[c])
         for (std::uint32_t t = runs[c].begin; t < runs[c].end; ++t)
           flag[static_cast<std::size_t>(order[t])] = in[c];
-    std::vector<std::size_t> sub;  // into F, ascending
-    std::vector<std::uint8_t> cell_flag;
+    std::vector<std::size_t> sub;      // into F, ascending
+    std::vector<std::uint8_t> decide;  // per subset point: its mark is exact
     for (std::size_t i = 0; i < F.size(); ++i)
       if (flag[i]) {
         sub.push_back(i);
-        cell_flag.push_back(flag[i]);
+        decide.push_back(flag[i] == 2);
       }
     Points3 S;
     Normals3 NS;
@@ -1213,8 +1213,6 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     }
     const double hs = spatial::EstimateSpacing(S, 1024);
     if (!(hs > 0)) continue;
-    std::vector<std::uint8_t> decide(S.size(), 0);
-    for (std::size_t t = 0; t < S.size(); ++t) decide[t] = cell_flag[t] == 2;
     boundary::Options bo = bo0;
     bo.alpha = ak;
     bo.spacing = hs;
@@ -1226,7 +1224,7 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     ++r->summary.coarse_passes;
     std::vector<std::uint8_t> marks(S.size(), 0);
     for (std::size_t s = 0; s < S.size(); ++s)
-      if (cell_flag[s] == 2) marks[s] = br.boundary[s];
+      if (decide[s]) marks[s] = br.boundary[s];
     Options ok = options;
     ok.boundary_options.alpha = ak;
     Summary sk;
