@@ -8,7 +8,7 @@ add_executable(castbench main.cc cli.cc verb_list.cc verb_plan.cc verb_evaluate.
   verb_detect_features.cc verb_inspect.cc)
 target_link_libraries(castbench PRIVATE castbench_tour castbench_circle castbench_plane
   castbench_cylinder castbench_datasets castbench_reports castbench_accuracy castbench_cloud_io
-  castbench_generators castbench_holes castbench_segment castbench_filter castbench_boundary
+  castbench_generators castbench_holes castbench_segment castbench_features castbench_filter castbench_boundary
   castbench_normals castbench_calibration castbench_handeye castbench_registration
   castbench_inspect castbench_large_pages CLI11::CLI11
   nlohmann_json::nlohmann_json castbench_warnings)

@@ -4,10 +4,10 @@
 // default methods) for the holes. Degenerate scans give empty lists and the termination.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "algorithms/core/timer.h"
-#include "algorithms/holes/holes.h"
-#include "algorithms/segment/segment.h"
+#include "algorithms/features/features.h"
 #include "apps/cli.h"
 #include "apps/holes_json.h"
 #include "datasets/point_cloud.h"
@@ -41,21 +41,17 @@ void RunDetectFeatures(const DetectFeaturesArgs& a) {
   const double read_seconds = watch.Seconds();
   if (cloud.points.empty()) throw UsageError(a.input + ": no finite points");
   if (cloud.dims != 3) throw UsageError(a.input + ": 3D points expected, found 2 columns");
-  const Stopwatch seg_watch;
-  const segment::Result seg = method.Segment(cloud.points, nullptr, opt);
-  const double seg_seconds = seg_watch.Seconds();
+  std::optional<holes::Options> ho;
+  if (!a.no_holes) {
+    ho.emplace();
+    ho->threads = a.threads;
+    ho->viewpoint = opt.viewpoint;
+  }
+  features::Result fr = features::DetectFeatures(cloud.points, method, opt, ho);
+  const segment::Result& seg = fr.segmentation;
+  const holes::Result& hr = fr.holes;
   if (seg.summary.termination == Termination::kInvalidInput)
     throw UsageError(a.input + ": " + seg.summary.message);
-  holes::Result hr;
-  double hole_seconds = 0;
-  if (!a.no_holes) {
-    holes::Options ho;
-    ho.threads = a.threads;
-    ho.viewpoint = opt.viewpoint;
-    const Stopwatch hole_watch;
-    hr = holes::DetectHoles(cloud.points, ho);
-    hole_seconds = hole_watch.Seconds();
-  }
   const double seconds = watch.Seconds();
   const bool seg_ok = IsUsable(seg.summary.termination);
   const bool holes_ok = IsUsable(hr.summary.termination);
@@ -101,7 +97,7 @@ void RunDetectFeatures(const DetectFeaturesArgs& a) {
     j["epsilon"] = seg.summary.epsilon;
     j["seconds"] = seconds;
     j["stage_seconds"] = {
-        {"read", read_seconds}, {"segment", seg_seconds}, {"holes", hole_seconds}};
+        {"read", read_seconds}, {"segment", fr.segment_seconds}, {"holes", fr.hole_seconds}};
     PrintJson(j);
     return;
   }

@@ -20,7 +20,7 @@ if(CASTBENCH_BUILD_BENCHMARKS)
   target_link_libraries(castbench_speed PRIVATE castbench_tour castbench_circle castbench_plane
     castbench_datasets castbench_generators castbench_cloud_io castbench_cylinder
     castbench_normals castbench_accuracy castbench_holes castbench_filter castbench_boundary
-    castbench_spatial castbench_calibration castbench_handeye castbench_segment
+    castbench_spatial castbench_calibration castbench_handeye castbench_segment castbench_features
     castbench_registration castbench_large_pages benchmark::benchmark castbench_warnings)
   add_executable(castbench_guard guard.cc)
   target_link_libraries(castbench_guard PRIVATE nlohmann_json::nlohmann_json castbench_warnings)

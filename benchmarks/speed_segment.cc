@@ -5,11 +5,16 @@
 // against the generator's labels (recovered / true surfaces >= 2000 points, spurious and its
 // largest size, ARI).
 // Target (issue 10): region_growing <= 3 s wall clock on 2 cores; CGAL and PCL timed beside.
+// features/casting_view0 and casting_view45 (view 2): what `castbench detect-features` runs
+// after reading the file (features::DetectFeatures: the segmentation and the hole pipeline
+// side by side), on the top view and on a view 45 degrees off (the casting's cylinders and
+// holes at a slant). Issue 10's target, <= 3 s, is for both.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <string>
 
+#include "algorithms/features/features.h"
 #include "algorithms/segment/segment.h"
 #include "benchmarks/segmentation_accuracy.h"
 
@@ -22,15 +27,23 @@ struct Scene {
   Vec3 camera = Vec3::Zero();
 };
 
-const Scene& GetScene() {
-  static const std::unique_ptr<Scene> s = [] {
-    auto sc = std::make_unique<Scene>();
-    auto clouds = CastingClouds({}, 1, true, false);
-    sc->cloud = std::move(clouds.at(0));
-    sc->cloud.normals.clear();  // estimated by the method, as detect-features does
-    return sc;
-  }();
-  return *s;
+// View `view` of the casting (seed 1, at full resolution): 0 looks down on it, 1-3 at the
+// scene's default 45 degrees from three azimuths.
+std::unique_ptr<Scene> MakeScene(std::size_t view) {
+  auto sc = std::make_unique<Scene>();
+  auto clouds = CastingClouds({}, 1, true, false);
+  sc->cloud = std::move(clouds.at(view));
+  sc->cloud.normals.clear();  // estimated by the method, as detect-features does
+  return sc;
+}
+
+const Scene& GetScene(std::size_t view = 0) {
+  if (view == 0) {
+    static const std::unique_ptr<Scene> top = MakeScene(0);
+    return *top;
+  }
+  static const std::unique_ptr<Scene> slant = MakeScene(view);
+  return *slant;
 }
 
 void BM_Segment(benchmark::State& state, const std::string& method) {
@@ -53,6 +66,22 @@ void BM_Segment(benchmark::State& state, const std::string& method) {
   state.counters["ari"] = sc.ari;
 }
 
+void BM_Features(benchmark::State& state, const std::string& method, std::size_t view) {
+  const Scene& s = GetScene(view);
+  const segment::Segmenter& m = segment::Segmenters().Get(method);
+  segment::Options o;  // as detect-features: seed 0, every core
+  features::Result r;
+  for (auto _ : state) {
+    r = features::DetectFeatures(s.cloud.points, m, o, holes::Options{});
+    benchmark::DoNotOptimize(r.segmentation.labels.data());
+  }
+  state.counters["points"] = static_cast<double>(s.cloud.points.size());
+  state.counters["regions"] = static_cast<double>(r.segmentation.regions.size());
+  state.counters["holes"] = static_cast<double>(r.holes.holes.size());
+  state.counters["segment_s"] = r.segment_seconds;
+  state.counters["holes_s"] = r.hole_seconds;
+}
+
 }  // namespace
 
 void RegisterSegmentBenchmarks() {
@@ -63,6 +92,14 @@ void RegisterSegmentBenchmarks() {
         ->MeasureProcessCPUTime()
         ->Iterations(name == segment::kDefaultMethod ? 3 : 1);
   }
+  for (const auto& [label, view] :
+       {std::pair<std::string, std::size_t>{"casting_view0", 0}, {"casting_view45", 2}})
+    benchmark::RegisterBenchmark(("features/" + label + "/" + segment::kDefaultMethod).c_str(),
+                                 BM_Features, std::string(segment::kDefaultMethod), view)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime()
+        ->Iterations(3);
 }
 
 }  // namespace castbench::bench

@@ -70,7 +70,14 @@ bool LmedsCircle(const std::vector<Vec2>& q, Vec2* center, double* radius) {
     Vec2 c;
     double r;
     if (!Circumcircle(q[t[0]], q[t[1]], q[t[2]], &c, &r)) continue;
-    for (int j = 0; j < m; ++j) res[j] = std::fabs((q[j] - c).norm() - r);
+    // The median (the (m/2)-th smallest) is below the best so far only if more than m/2
+    // residuals are: a count, where the selection would cost several passes.
+    int below = 0;
+    for (int j = 0; j < m; ++j) {
+      res[j] = std::fabs((q[j] - c).norm() - r);
+      below += res[j] < best;
+    }
+    if (below <= m / 2) continue;
     const double med = Median(res);
     if (med < best) {
       best = med;
@@ -357,7 +364,10 @@ RefineReport RefineLeastSquares(const Points3& P, const std::vector<int>* idx,
       }
       Vec5 J;
       J << -n1, -n2, -t * n1, -t * n2, -1.0;
-      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J);
+      // The lower triangle of J J^T, as Eigen's rankUpdate forms it (the same products and
+      // sums), written out: the generic call is not inlined and cost half of this loop.
+      for (int a = 0; a < 5; ++a)
+        for (int b = a; b < 5; ++b) JtJ(b, a) += J(a) * J(b);
       Jtr += J * res;
       cost += res * res;
     }

@@ -1,0 +1,3 @@
+add_library(castbench_features features.cc)
+target_link_libraries(castbench_features PUBLIC castbench_core castbench_segment castbench_holes
+  PRIVATE castbench_warnings)
