@@ -28,8 +28,8 @@ struct EvalArgs {
   double time_limit = 2.0;
   int instances = 2;
   int points = 5000;
-  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters, tilts, radii, view_angles,
-      placements;
+  std::vector<double> arcs, sigmas, outliers, spacings, hole_diameters, tilts, hole_tilts, radii,
+      view_angles, placements;
   bool no_specimen = false, instances_set = false, peer = false;
   std::vector<int> sizes, samplings, views, levels;
   std::vector<double> pixel_sigmas, robot_sigmas;
@@ -115,12 +115,15 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.sigmas.empty()) o.noises = a.sigmas;
     if (!a.tilts.empty()) o.tilts = a.tilts;
     if (!a.samplings.empty()) o.samplings = a.samplings;
+    if (!a.hole_tilts.empty()) o.hole_tilts = a.hole_tilts;
     for (double v : o.spacings)
       if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
     for (double v : o.noises)
       if (!(v >= 0 && v <= 0.5)) throw UsageError("--sigmas must be in [0, 0.5] mm");
     for (double v : o.tilts)
       if (!(v >= 0 && v <= 80)) throw UsageError("--tilts must be in [0, 80] degrees");
+    for (double v : o.hole_tilts)
+      if (!(v >= 0 && v <= 40)) throw UsageError("--hole-tilts must be in [0, 40] degrees");
     for (int v : o.samplings)
       if (v < 0 || v > 2)
         throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
@@ -300,6 +303,9 @@ void AddEvaluateVerb(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--hole-diameters", a->hole_diameters, "Hole diameters in mm (holes)")
       ->delimiter(',');
+  cmd->add_option("--hole-tilts", a->hole_tilts,
+                  "Oblique holes: bore lean from the face normal, degrees (holes_anywhere, "
+                  "tilted plates)");
   cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals, holes_anywhere)")
       ->delimiter(',');
   cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');

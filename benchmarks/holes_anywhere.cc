@@ -28,6 +28,7 @@ struct Case {
   double tilt = 0, spacing = 0.2, noise = 0.03;
   int sampling = 0;
   long long instance = 0;
+  double lean = 0;  // tilted-plate hole_tilt
 };
 
 Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
@@ -43,7 +44,7 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
     n_expected += expected[t];
   }
   std::vector<char> used(truth.size(), 0);
-  int matched = 0, false_holes = 0, from_wall = 0, kind_ok = 0, kind_unknown = 0;
+  int matched = 0, false_holes = 0, from_wall = 0, from_rim = 0, kind_ok = 0, kind_unknown = 0;
   double c_sum = 0, c_max = 0, d_sum = 0, d_max = 0, a_max = 0, da_sum = 0, dr_sum = 0;
   double dc_sum = 0;
   int rim_n = 0;
@@ -72,7 +73,8 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
     c_max = std::max(c_max, bd);
     d_max = std::max(d_max, de);
     a_max = std::max(a_max, ae);
-    from_wall += h.axis_source != "face";  // "wall", or "wall+face" (fused)
+    from_wall += h.axis_source == "wall" || h.axis_source == "wall+face";  // or fused
+    from_rim += h.axis_source == "rim";
     da_sum += std::abs(h.diameter_area - t.diameter);
     if (h.axis_source == "face") {
       ++rim_n;
@@ -87,7 +89,7 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
   r.family = "holes_anywhere";
   r.method = method;
   r.dataset = c.scene + "/tilt" + Fmt(c.tilt) + "/s" + std::to_string(c.sampling) + "/h" +
-              Fmt(c.spacing) + "/n" + Fmt(c.noise);
+              Fmt(c.spacing) + "/n" + Fmt(c.noise) + (c.lean > 0 ? "/lean" + Fmt(c.lean) : "");
   r.seed = seed;
   r.instance = c.instance;
   r.termination = std::string(ToString(res.summary.termination));
@@ -113,6 +115,10 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
   m["diam_err_max"] = d_max;
   m["axis_deg_max"] = a_max;
   m["axis_from_wall"] = from_wall;
+  if (c.lean > 0) {
+    m["hole_tilt"] = c.lean;
+    m["axis_from_rim"] = from_rim;
+  }
   m["diam_area_err_mean"] = matched ? da_sum / matched : 0;  // |sample-count diameter - true|
   m["diam_rim_raw_bias"] = rim_n ? dr_sum / rim_n : 0;       // signed, plain rim fit
   m["diam_rim_err_mean"] = rim_n ? dc_sum / rim_n : 0;       // calibrated rim correction
@@ -131,9 +137,12 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
       for (double n : o.noises)
         for (int s : o.samplings) {
           if (o.tilted)
-            for (double t : o.tilts) cases.push_back({"tilted-plate", t, h, n, s, inst});
+            for (double t : o.tilts)
+              for (double lean : o.hole_tilts)
+                cases.push_back({"tilted-plate", t, h, n, s, inst, lean});
           if (o.curved)
-            for (double t : o.curved_tilts) cases.push_back({"curved-holes", t, h, n, s, inst});
+            for (double t : o.curved_tilts)
+              cases.push_back({"curved-holes", t, h, n, s, inst, 0.0});
         }
   std::vector<std::string> methods = o.methods;
   if (methods.empty()) methods = {"sweep_rolling_band"};
@@ -142,12 +151,14 @@ std::vector<Record> RunHolesAnywhere(const HolesAnywhereOptions& o, std::ostream
     if (!o.shard.Take(static_cast<long long>(k))) continue;
     const Case& c = cases[k];
     const generators::SceneInfo* info = generators::FindScene(c.scene);
-    const auto params =
-        generators::ResolveParams(*info, {{"spacing", Fmt(c.spacing)},
-                                          {"noise", Fmt(c.noise)},
-                                          {"outliers", "0.003"},
-                                          {"view_angle", Fmt(c.tilt)},
-                                          {"sampling", std::to_string(c.sampling)}});
+    std::vector<std::pair<std::string, std::string>> given = {
+        {"spacing", Fmt(c.spacing)},
+        {"noise", Fmt(c.noise)},
+        {"outliers", "0.003"},
+        {"view_angle", Fmt(c.tilt)},
+        {"sampling", std::to_string(c.sampling)}};
+    if (c.lean > 0) given.push_back({"hole_tilt", Fmt(c.lean)});
+    const auto params = generators::ResolveParams(*info, given);
     const std::uint64_t seed =
         DeriveSeed(o.seed, "holes_anywhere/" + c.scene, static_cast<std::uint64_t>(c.instance));
     const auto scans =

@@ -10,7 +10,8 @@
 // nor false; the rest are false. Metrics (mm, degrees):
 //   expected, found, matched, missed, false_holes, recall, precision
 //   center_err_mean/max, diam_err_mean/max, axis_deg_max (signed: axes must agree)
-//   axis_from_wall (matched holes whose axis came from the wall), kind_correct (through /
+//   axis_from_wall (matched holes whose axis came from the wall), axis_from_rim (from an
+//   oblique hole's elliptic mouth), hole_tilt (the bores' lean), kind_correct (through /
 //   blind as the truth; unknown counts as wrong), kind_unknown
 //   seconds (the whole detection), points
 #pragma once
@@ -27,7 +28,8 @@ namespace castbench::bench {
 struct HolesAnywhereOptions {
   std::vector<double> tilts = {0, 15, 30, 45, 60, 70};  // tilted-plate view tilt, degrees
   std::vector<double> curved_tilts = {0, 15, 30};       // curved-holes view angle
-  std::vector<int> samplings = {0, 1, 2};               // lattice, jittered, line scanner
+  std::vector<double> hole_tilts = {0};    // tilted-plate bore lean (oblique holes), degrees
+  std::vector<int> samplings = {0, 1, 2};  // lattice, jittered, line scanner
   std::vector<double> spacings = {0.2};
   std::vector<double> noises = {0.03};
   std::vector<std::string> methods;  // boundary methods; empty: sweep_rolling_band

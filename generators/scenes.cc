@@ -114,6 +114,10 @@ std::vector<SceneInfo> MakeScenes() {
                         "probability that a blind hole ends in a drill point (else flat; flat "
                         "too where the tip would leave < 0.5 mm of material)"});
     i.params.push_back({"point_angle", 118, 60, 170, false, "drill point angle, degrees"});
+    i.params.push_back({"hole_tilt", 0, 0, 40, false,
+                        "oblique holes: every hole's axis leans this far from the face normal, "
+                        "degrees, all toward one seeded azimuth (drilled in one fixture); the "
+                        "mouth is an ellipse"});
     i.params.push_back({"placement", 1, 0, 1, true,
                         "1: seeded rigid placement (the rig anywhere in base coordinates, the "
                         "plate turned under the camera, the view's azimuth and aim point random); "
@@ -402,7 +406,18 @@ void BuildTiltedPlate(SceneSetup& s, std::uint64_t seed) {
                                 " mm leaves less than 0.5 mm under the bottom of a " + Fmt(th) +
                                 " mm plate");
   }
-  if (n > 0 && (hx - dmax / 2 - 4 <= 0 || hy - dmax / 2 - 4 <= 0)) {
+  // Oblique holes lean toward one azimuth in the plate's frame (parallel bores: their walls
+  // never meet under the face), drawn from a stream of its own so that the scenes without a
+  // tilt are unchanged. cos(t) = 1 there, so the placement below draws as before.
+  const double tilt = Get(p, "hole_tilt") * kDeg;
+  Vec3 hole_axis = Vec3::UnitZ();
+  if (tilt > 0) {
+    Rng trng(DeriveSeed(seed, "tilted-plate/hole-tilt"));
+    const double az = trng.Uniform(0, 2 * kPi);
+    hole_axis = Vec3(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
+  }
+  const double cos_t = std::cos(tilt), sin_t = std::sin(tilt);
+  if (n > 0 && (hx - dmax / 2 / cos_t - 4 <= 0 || hy - dmax / 2 / cos_t - 4 <= 0)) {
     throw std::invalid_argument("holes of " + Fmt(dmax) + " mm do not fit on a " + Fmt(2 * hx) +
                                 " x " + Fmt(2 * hy) + " mm plate");
   }
@@ -422,11 +437,13 @@ void BuildTiltedPlate(SceneSetup& s, std::uint64_t seed) {
     Drawn h{};
     h.d = rng.Uniform(dmin, dmax);  // drawn once: crowding must not bias the diameters
     for (int attempt = 0; attempt < 5000 && !found; ++attempt) {
-      h.c = Eigen::Vector2d(rng.Uniform(-1, 1) * (hx - h.d / 2 - 4),
-                            rng.Uniform(-1, 1) * (hy - h.d / 2 - 4));
+      // A mouth spans d / cos(t) along the tilt: the spacing and the margins hold for that.
+      const double mouth = h.d / cos_t;
+      h.c = Eigen::Vector2d(rng.Uniform(-1, 1) * (hx - mouth / 2 - 4),
+                            rng.Uniform(-1, 1) * (hy - mouth / 2 - 4));
       found = true;
       for (const Drawn& q : placed) {
-        if ((q.c - h.c).norm() < (q.d + h.d) / 2 + 3) found = false;
+        if ((q.c - h.c).norm() < (q.d + h.d) / 2 / cos_t + 3) found = false;
       }
     }
     if (!found) {
@@ -449,8 +466,39 @@ void BuildTiltedPlate(SceneSetup& s, std::uint64_t seed) {
         pointed = false;
       }
     }
+    if (tilt > 0) {
+      // Depths are along the axis. A through cutter spans the plate across its whole width
+      // (its margin beyond the exit face is 5 mm along the axis). A blind hole's lowest point
+      // lies (depth + tip) cos t + (d / 2) sin t under the mouth's centre; where that leaves
+      // under 0.5 mm of material a random depth is shortened (the drill point kept down to
+      // 0.2 x thickness, as without a tilt), a given one is an error.
+      if (through) {
+        depth = th / cos_t + h.d / 2 * sin_t / cos_t;
+      } else {
+        const double room = th - 0.5 - h.d / 2 * sin_t;  // for (depth + tip) cos t
+        if (pointed && (depth + tip) * cos_t > room) {
+          if (blind_depth == 0 && room / cos_t - tip >= 0.2 * th) {
+            depth = room / cos_t - tip;
+          } else {
+            pointed = false;
+          }
+        }
+        if (!pointed && depth * cos_t > room) {
+          if (blind_depth > 0) {
+            throw std::invalid_argument("blind_depth=" + Fmt(blind_depth) + " mm at hole_tilt=" +
+                                        Fmt(tilt / kDeg) + " leaves less than 0.5 mm under a " +
+                                        Fmt(h.d) + " mm hole in a " + Fmt(th) + " mm plate");
+          }
+          depth = room / cos_t;
+        }
+        if (!(depth > 0.5)) {
+          throw std::invalid_argument("hole_tilt=" + Fmt(tilt / kDeg) + " leaves no room for a " +
+                                      Fmt(h.d) + " mm blind hole in a " + Fmt(th) + " mm plate");
+        }
+      }
+    }
     const Vec3 c = rig.P(Rp * Vec3(h.c.x(), h.c.y(), 0));
-    s.part.AddHole("hole" + std::to_string(k + 1), c, rig.D(Vec3::UnitZ()), h.d, depth, through,
+    s.part.AddHole("hole" + std::to_string(k + 1), c, rig.D(Rp * hole_axis), h.d, depth, through,
                    top, 5.0, pointed ? point_angle : 0.0);
   }
   s.table.present = true;

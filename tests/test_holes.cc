@@ -268,6 +268,27 @@ TEST(Holes, ThroughOrBlindOnTheTiltedPlate) {
   EXPECT_GE(4 * known, 3 * total) << known << " of " << total;
 }
 
+// A tilted plate's first scan in base coordinates, detected with its camera as the viewpoint.
+struct PlateScan {
+  generators::SceneScans scans;
+  holes::Result result;
+};
+PlateScan DetectOnTiltedPlate(const std::vector<std::pair<std::string, std::string>>& given,
+                              std::uint64_t seed) {
+  const auto* info = generators::FindScene("tilted-plate");
+  const auto params = generators::ResolveParams(*info, given);
+  PlateScan out{
+      generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed), {}};
+  const Isometry3 T = out.scans.setup.views[0].T_base_camera;
+  Points3 P;
+  for (const auto& p : out.scans.scans[0].xyz)
+    if (p.allFinite()) P.push_back(T * p.cast<double>());
+  holes::Options o;
+  o.viewpoint = T.translation();
+  out.result = holes::DetectHoles(P, o);
+  return out;
+}
+
 // Seen at 70 degrees, a rim splits when linked: the far edge's samples carry the wall's
 // normals (or ones blended with them), the near edge's the face's, and the near edge is ragged
 // (rows h / cos(70) apart, samples lost at the jump). The extraction gathers the arcs on one
@@ -278,19 +299,11 @@ TEST(Holes, SteepViewRimsCloseAcrossTheirSplit) {
   double centre_sum = 0;
   for (std::uint64_t seed : {31u, 32u})
     for (const char* sampling : {"0", "1"}) {
-      const auto* info = generators::FindScene("tilted-plate");
-      const auto params = generators::ResolveParams(
-          *info,
-          {{"view_angle", "70"}, {"spacing", "0.2"}, {"noise", "0.03"}, {"sampling", sampling}});
-      const auto scans =
-          generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
-      const Isometry3 T = scans.setup.views[0].T_base_camera;
-      Points3 P;
-      for (const auto& p : scans.scans[0].xyz)
-        if (p.allFinite()) P.push_back(T * p.cast<double>());
-      holes::Options o;
-      o.viewpoint = T.translation();
-      const auto r = holes::DetectHoles(P, o);
+      const PlateScan ps = DetectOnTiltedPlate(
+          {{"view_angle", "70"}, {"spacing", "0.2"}, {"noise", "0.03"}, {"sampling", sampling}},
+          seed);
+      const auto& scans = ps.scans;
+      const auto& r = ps.result;
       ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
       expected += static_cast<int>(scans.setup.part.holes().size());
       for (const auto& h : r.holes) {
@@ -315,6 +328,93 @@ TEST(Holes, SteepViewRimsCloseAcrossTheirSplit) {
   EXPECT_EQ(false_holes, 0);
   EXPECT_GE(found, 27) << "of " << expected;
   EXPECT_LT(centre_sum / std::max(found, 1), 0.05);
+}
+
+TEST(HolesGeometry, EllipseFitRecoversAnObliqueMouth) {
+  // The mouth of a cutter of radius 5 leaning 20 degrees: semi-axes 5 / cos 20 and 5, the
+  // major one at 30 degrees, centred at (1, -2); 240 samples over the whole turn.
+  constexpr double kPi = 3.14159265358979323846;
+  const double a = 5 / std::cos(20 * kPi / 180), b = 5, phi = 30 * kPi / 180;
+  const Vec2 c(1, -2), u(std::cos(phi), std::sin(phi)), v(-std::sin(phi), std::cos(phi));
+  Points2 q;
+  for (int k = 0; k < 240; ++k) {
+    const double t = 2 * kPi * k / 240;
+    q.push_back(c + a * std::cos(t) * u + b * std::sin(t) * v);
+  }
+  auto e = holes::internal::FitEllipse(q);
+  ASSERT_TRUE(e.ok);
+  EXPECT_NEAR(e.major, a, 1e-9);
+  EXPECT_NEAR(e.minor, b, 1e-9);
+  EXPECT_NEAR((e.center - c).norm(), 0, 1e-9);
+  EXPECT_NEAR(std::abs(e.direction.dot(u)), 1, 1e-12);
+  // Radial noise of 0.02 mm: the lean from acos(minor / major) within half a degree.
+  Rng rng(5);
+  Points2 noisy;
+  for (const auto& p : q) noisy.push_back(p + 0.02 * rng.Normal() * (p - c).normalized());
+  e = holes::internal::FitEllipse(noisy);
+  ASSERT_TRUE(e.ok);
+  EXPECT_NEAR(std::acos(e.minor / e.major) * 180 / kPi, 20, 0.5);
+  EXPECT_NEAR(e.minor, b, 0.01);
+  // A circle is an ellipse of equal axes; too few points, or points on a line, are none.
+  Points2 circle;
+  for (int k = 0; k < 60; ++k) circle.emplace_back(3 * std::cos(k * 0.1), 3 * std::sin(k * 0.1));
+  e = holes::internal::FitEllipse(circle);
+  ASSERT_TRUE(e.ok);
+  EXPECT_NEAR(e.major - e.minor, 0, 1e-9);
+  EXPECT_FALSE(holes::internal::FitEllipse(Points2(q.begin(), q.begin() + 5)).ok);
+  Points2 line;
+  for (int k = 0; k < 20; ++k) line.emplace_back(k, 2 * k);
+  EXPECT_FALSE(holes::internal::FitEllipse(line).ok);
+}
+
+// Oblique holes (tilted-plate hole_tilt = 20: every bore leans 20 degrees from the face
+// normal, all one way), seen head-on and at 30 degrees: the mouth is an ellipse, sized by its
+// minor semi-axis; the lean's side comes from the wall, a flat bottom or the bore's contents.
+// The build before oblique holes sized these mouths as circles (diameters 0.25-0.32 mm too
+// large on these scans) and gave every axis along the face normal (20 degrees off).
+TEST(Holes, ObliqueHolesTakeTheirAxisAndDiameterFromTheMouth) {
+  constexpr double kPi = 3.14159265358979323846;
+  int found = 0, expected = 0, leaning = 0, false_holes = 0;
+  double diam_sum = 0;
+  for (const char* tilt : {"0", "20"})
+    for (std::uint64_t seed : {41u, 42u})
+      for (const char* view : {"0", "30"}) {
+        const PlateScan ps = DetectOnTiltedPlate(
+            {{"view_angle", view}, {"hole_tilt", tilt}, {"spacing", "0.2"}, {"noise", "0.03"}},
+            seed);
+        const auto& scans = ps.scans;
+        const auto& r = ps.result;
+        ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+        const bool oblique = std::string(tilt) != "0";
+        for (const auto& h : r.holes) {
+          const generators::Hole* t = nullptr;
+          for (const auto& th : scans.setup.part.holes())
+            if ((th.center - h.center).norm() < 0.25 * th.diameter) t = &th;
+          if (!t) {
+            ++false_holes;
+            continue;
+          }
+          // Square holes never take a lean.
+          if (!oblique) {
+            EXPECT_NE(h.axis_source, "rim") << "seed " << seed << " view " << view;
+            continue;
+          }
+          ++found;
+          diam_sum += std::abs(h.diameter - t->diameter);
+          EXPECT_LT((h.center - t->center).norm(), 0.1) << "seed " << seed << " D " << t->diameter;
+          const double ang = std::acos(std::min(1.0, std::abs(h.axis.dot(t->axis)))) * 180 / kPi;
+          if (h.axis_source != "face") {
+            ++leaning;
+            EXPECT_LT(ang, 3.5) << "seed " << seed << " view " << view << " D " << t->diameter
+                                << " axis from " << h.axis_source;
+          }
+        }
+        if (oblique) expected += static_cast<int>(scans.setup.part.holes().size());
+      }
+  EXPECT_EQ(false_holes, 0);
+  EXPECT_GE(found, expected - 2);  // a 16.5 mm mouth at 20 degrees is too elliptic for the rim
+  EXPECT_LT(diam_sum / std::max(found, 1), 0.05);
+  EXPECT_GE(leaning, found * 2 / 3) << "of " << found;
 }
 
 // The turn the open gaps leave, in degrees.

@@ -272,6 +272,72 @@ Wall FitWall(const Points3& all, const Vec3& p0, const Vec3& a0, double r0, doub
   return w;
 }
 
+Ellipse FitEllipse(const Points2& q) {
+  Ellipse e;
+  const std::size_t n = q.size();
+  if (n < 6) return e;
+  Vec2 c = Vec2::Zero();
+  for (const auto& p : q) c += p;
+  c /= static_cast<double>(n);
+  double scale = 0;
+  for (const auto& p : q) scale += (p - c).norm();
+  scale /= static_cast<double>(n);
+  if (!(scale > 0) || !std::isfinite(scale)) return e;
+  // Scatter blocks of the quadratic [x^2, xy, y^2] and linear [x, y, 1] parts.
+  Eigen::Matrix3d S1 = Eigen::Matrix3d::Zero(), S2 = Eigen::Matrix3d::Zero(),
+                  S3 = Eigen::Matrix3d::Zero();
+  for (const auto& p : q) {
+    const Vec2 u = (p - c) / scale;
+    const Eigen::Vector3d d1(u.x() * u.x(), u.x() * u.y(), u.y() * u.y()), d2(u.x(), u.y(), 1);
+    S1 += d1 * d1.transpose();
+    S2 += d1 * d2.transpose();
+    S3 += d2 * d2.transpose();
+  }
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(S3);
+  if (!lu.isInvertible()) return e;
+  const Eigen::Matrix3d T = -lu.solve(S2.transpose());
+  const Eigen::Matrix3d M = S1 + S2 * T;
+  // C1^-1 M, with C1 the constraint 4ac - b^2 = 1.
+  Eigen::Matrix3d R;
+  R.row(0) = M.row(2) / 2;
+  R.row(1) = -M.row(1);
+  R.row(2) = M.row(0) / 2;
+  const Eigen::EigenSolver<Eigen::Matrix3d> es(R);
+  if (es.info() != Eigen::Success) return e;
+  Eigen::Vector3d a1 = Eigen::Vector3d::Zero();
+  bool found = false;
+  double best = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d v = es.eigenvectors().col(k).real();
+    const double cond = 4 * v(0) * v(2) - v(1) * v(1);
+    if (cond > best) {
+      best = cond;
+      a1 = v;
+      found = true;
+    }
+  }
+  if (!found) return e;
+  const Eigen::Vector3d a2 = T * a1;
+  const double A = a1(0), B = a1(1), C = a1(2), D = a2(0), E = a2(1), F = a2(2);
+  Eigen::Matrix2d Q;
+  Q << A, B / 2, B / 2, C;
+  const Eigen::Vector2d o = Q.ldlt().solve(Eigen::Vector2d(-D / 2, -E / 2));
+  if (!o.allFinite()) return e;
+  const double k =
+      -(A * o.x() * o.x() + B * o.x() * o.y() + C * o.y() * o.y() + D * o.x() + E * o.y() + F);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> qs(Q);  // ascending
+  const double l0 = qs.eigenvalues()(0), l1 = qs.eigenvalues()(1);
+  if (!(l0 * k > 0 && l1 * k > 0)) return e;
+  // The semi-axis along eigenvector i is sqrt(k / l_i): the major one has the smaller |l|.
+  const int mj = std::abs(l0) <= std::abs(l1) ? 0 : 1;
+  e.center = c + scale * o;
+  e.major = scale * std::sqrt(k / qs.eigenvalues()(mj));
+  e.minor = scale * std::sqrt(k / qs.eigenvalues()(1 - mj));
+  e.direction = qs.eigenvectors().col(mj).normalized();
+  e.ok = std::isfinite(e.major) && std::isfinite(e.minor) && e.minor > 0;
+  return e;
+}
+
 bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, const Vec3& point,
                         const Vec3& normal, double tol, double away, double link, double min_points,
                         double min_extent, const std::function<bool(const Vec3&)>& skip) {

@@ -88,6 +88,19 @@ struct Wall {
 };
 Wall FitWall(const Points3& pts, const Vec3& p0, const Vec3& a0, double r0, double cutoff = 3.5);
 
+// The ellipse of a planar section of an oblique cutter: a cylinder of radius r whose axis
+// leans t from the face normal cuts the face in an ellipse of semi-axes r and r / cos t, the
+// major one along the lean. Direct least-squares ellipse fit (Fitzgibbon, Pilu and Fisher
+// 1999, in Halir and Flusser's numerically stable form, 1998) of 2-D points, on coordinates
+// centred and scaled first. major >= minor > 0; `direction` is the unit major axis. ok false
+// for fewer than 6 points or a conic that is not an ellipse.
+struct Ellipse {
+  Vec2 center = Vec2::Zero(), direction = Vec2::UnitX();
+  double major = 0, minor = 0;
+  bool ok = false;
+};
+Ellipse FitEllipse(const Points2& q);
+
 // Whether the plane through `point` with unit normal `normal` holds, farther than `away` from
 // the line through `point` along `normal`, a connected patch of more than `min_points` points
 // of `grid` within `tol` of it whose normals N lie within 25.8 degrees of `normal`

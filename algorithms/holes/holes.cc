@@ -123,6 +123,8 @@ bool Options::IsValid(std::string* why) const {
     return fail("min_wall_arc_deg in (0, 360]");
   if (!(max_wall_tilt_deg > 0 && max_wall_tilt_deg < 90))
     return fail("max_wall_tilt_deg in (0, 90)");
+  if (!(max_oblique_deg >= max_wall_tilt_deg && max_oblique_deg < 90))
+    return fail("max_oblique_deg in [max_wall_tilt_deg, 90)");
   if (!(min_disc_samples >= 1 && std::isfinite(min_disc_samples)))
     return fail("min_disc_samples must be finite and >= 1");
   if (coarse_levels < 0 || coarse_levels > 8) return fail("coarse_levels in [0, 8]");
@@ -834,31 +836,35 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       double t, rho;
       int kind;  // 0 wall, 1 along the axis (bottom / background), 2 other
     };
-    std::vector<Behind> behind;
     const double reach = 2 * cut.radius + margin;  // the background beyond the cutter too
     const double depth_reach = std::max(options.max_depth, 0.0);
-    // Along the axis in slices of length `reach`, each from a box that holds its cylinder
-    // slice; a point is taken by the slice its axial coordinate falls in.
-    const int slices = static_cast<int>(std::ceil(depth_reach / reach));
-    for (int k = -slices; k <= slices; ++k) {
-      const double t0 = (k - 0.5) * reach, t1 = (k + 0.5) * reach;
-      grid.ForEachInBox(center + axis * (k * reach), reach * 1.12, [&](int j) {
-        const Vec3 d = P[j] - center;
-        const double t = axis.dot(d);
-        if (t < t0 || t >= t1) return true;
-        if (std::abs(t) < min_depth || std::abs(t) > depth_reach) return true;
-        const double rho = (d - t * axis).norm();
-        if (rho > reach) return true;
-        const double na = N[j].squaredNorm() > 0 ? std::abs(N[j].dot(axis)) : 0.5;
-        int kind = 2;
-        if (na <= std::cos(70 * kDegToRad) && rho >= 0.8 * cut.radius)
-          kind = 0;
-        else if (na >= 0.9)
-          kind = 1;
-        behind.push_back({P[j], t, rho, kind});
-        return true;
-      });
-    }
+    // Along the axis ga through gc in slices of length `reach`, each from a box that holds its
+    // cylinder slice; a point is taken by the slice its axial coordinate falls in.
+    auto gather_behind = [&](const Vec3& gc, const Vec3& ga) {
+      std::vector<Behind> out;
+      const int slices = static_cast<int>(std::ceil(depth_reach / reach));
+      for (int k = -slices; k <= slices; ++k) {
+        const double t0 = (k - 0.5) * reach, t1 = (k + 0.5) * reach;
+        grid.ForEachInBox(gc + ga * (k * reach), reach * 1.12, [&](int j) {
+          const Vec3 d = P[j] - gc;
+          const double t = ga.dot(d);
+          if (t < t0 || t >= t1) return true;
+          if (std::abs(t) < min_depth || std::abs(t) > depth_reach) return true;
+          const double rho = (d - t * ga).norm();
+          if (rho > reach) return true;
+          const double na = N[j].squaredNorm() > 0 ? std::abs(N[j].dot(ga)) : 0.5;
+          int kind = 2;
+          if (na <= std::cos(70 * kDegToRad) && rho >= 0.8 * cut.radius)
+            kind = 0;
+          else if (na >= 0.9)
+            kind = 1;
+          out.push_back({P[j], t, rho, kind});
+          return true;
+        });
+      }
+      return out;
+    };
+    const std::vector<Behind> behind = gather_behind(center, axis);
     // Out of the material: away from the wall; else away from what is seen through; else
     // toward the viewpoint; else, on a cylinder, away from its axis (an outer face).
     std::size_t wall_pos = 0, wall_neg = 0, any_pos = 0, any_neg = 0;
@@ -882,72 +888,358 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // within the cutter. What lies behind the material around the hole (another hole's
     // bottom, the table beyond the part) is not. Without a viewpoint the hole is taken as seen
     // along its axis: only what lies within the cutter counts.
-    auto through_opening = [&](const Vec3& q) {
+    auto through_opening = [&](const Vec3& q, const Vec3& gc, const Vec3& ga) {
       if (!options.viewpoint) {
-        const Vec3 d = q - center;
-        return (d - axis.dot(d) * axis).norm() <= cut.radius + margin;
+        const Vec3 d = q - gc;
+        return (d - ga.dot(d) * ga).norm() <= cut.radius + margin;
       }
       const Vec3 o = *options.viewpoint;
-      const double den = axis.dot(q - o);
+      const double den = ga.dot(q - o);
       if (std::abs(den) < 1e-12) return false;
-      const double lam = axis.dot(center - o) / den;
+      const double lam = ga.dot(gc - o) / den;
       if (!(lam > 0 && lam < 1)) return false;
-      const Vec3 x = o + lam * (q - o) - center;
-      return (x - axis.dot(x) * axis).norm() <= cut.radius + margin;
+      const Vec3 x = o + lam * (q - o) - gc;
+      return (x - ga.dot(x) * ga).norm() <= cut.radius + margin;
     };
-    // Depth into the material, positive.
-    Points3 wall;
-    std::vector<double> wall_depth;
-    std::vector<SeenInside> seen;  // not wall, seen through the opening
-    for (const auto& b : behind) {
-      const double depth = -s * b.t;
-      if (depth <= 0) continue;
-      if (b.kind == 0 && b.rho <= cut.radius + margin) {
-        wall.push_back(b.p);
-        wall_depth.push_back(depth);
-      } else if (b.kind != 0 && through_opening(b.p)) {
-        seen.push_back({depth, b.rho, b.kind == 1});
+    // The wall samples (with their depth into the material, positive) and what is seen
+    // through the opening, of points gathered about ga through gc (sign: +1 if ga points out).
+    struct Split {
+      Points3 wall;
+      std::vector<double> wall_depth;
+      std::vector<SeenInside> seen;  // not wall, seen through the opening
+    };
+    auto split = [&](const std::vector<Behind>& from, double sign, const Vec3& gc, const Vec3& ga) {
+      Split out;
+      const Vec3 out_axis = sign * ga;
+      for (const auto& b : from) {
+        const double depth = -sign * b.t;
+        if (depth <= 0) continue;
+        if (b.kind == 0 && b.rho <= cut.radius + margin) {
+          out.wall.push_back(b.p);
+          out.wall_depth.push_back(depth);
+        } else if (b.kind != 0 && through_opening(b.p, gc, out_axis)) {
+          out.seen.push_back({depth, b.rho, b.kind == 1});
+        }
       }
-    }
+      return out;
+    };
+    Split sp = split(behind, s, center, s < 0 ? Vec3(-axis) : axis);
+    Points3& wall = sp.wall;
+    std::vector<double>& wall_depth = sp.wall_depth;
+    std::vector<SeenInside>& seen = sp.seen;
     hole.wall_points = wall.size();
     double wall_depth_mean = 0, wall_depth_sd = 0;
     Points3 wall_used;             // the wall fit's inliers, when the axis comes from the wall
     Vec3 wall_mid = Vec3::Zero();  // the wall axis's point level with the inliers' centroid
     hole.axis_source = "face";
     hole.diameter = 2 * r_rim;
-    if (wall.size() >= static_cast<std::size_t>(options.min_wall_points)) {
-      const double arc = ArcDegrees(wall, center, axis);
-      std::vector<double> wd = wall_depth;
+    // Whether a wall is seen well enough to fit (count, arc about (c, a), depth extent).
+    auto wall_seen = [&](const Split& w, const Vec3& wc, const Vec3& wa, double* arc,
+                         std::size_t min_points) {
+      if (w.wall.size() < min_points) return false;
+      *arc = ArcDegrees(w.wall, wc, wa);
+      std::vector<double> wd = w.wall_depth;
       std::sort(wd.begin(), wd.end());
       const double extent = wd[wd.size() * 95 / 100] - wd[wd.size() * 5 / 100];
-      if (arc >= options.min_wall_arc_deg && extent >= std::max(0.5, 0.1 * cut.radius)) {
+      return *arc >= options.min_wall_arc_deg && extent >= std::max(0.5, 0.1 * cut.radius);
+    };
+    // The axis, centre and diameter from the wall fit w (pierced into the face at `pierce`).
+    auto take_wall = [&](const internal::Wall& w, const Vec3& pierce, double arc) {
+      axis = w.axis.dot(axis) < 0 ? -w.axis : w.axis;
+      center = pierce;
+      Vec3 mid = Vec3::Zero();
+      for (const auto& p : w.inliers) mid += p;
+      mid /= static_cast<double>(std::max<std::size_t>(w.inliers.size(), 1));
+      wall_mid = w.point + w.axis * w.axis.dot(mid - w.point);
+      hole.diameter = 2 * w.radius;
+      hole.axis_source = "wall";
+      hole.wall_rms = w.rms;
+      hole.wall_points = w.used;
+      hole.wall_arc_deg = arc;
+      wall_used = w.inliers;
+      double m = 0, m2 = 0;
+      for (double z : wall_depth) {
+        m += z;
+        m2 += z * z;
+      }
+      m /= static_cast<double>(wall_depth.size());
+      wall_depth_mean = m;
+      wall_depth_sd =
+          std::sqrt(std::max(m2 / static_cast<double>(wall_depth.size()) - m * m, 1e-12));
+    };
+    double wall_tilt = -1;  // degrees from the face normal, of the wall fit (or the lean) taken
+    double rim_rms = 0, rim_axis_sd = 0;  // axis_source "rim": the oblique cutter's fit
+    {
+      double arc = 0;
+      if (wall_seen(sp, center, axis, &arc, static_cast<std::size_t>(options.min_wall_points))) {
         const internal::Wall w = internal::FitWall(wall, center, axis, r_rim);
         const double ang = std::acos(std::clamp(std::abs(w.axis.dot(axis)), 0.0, 1.0)) / kDegToRad;
         Vec3 pierce;
         if (w.ok && ang <= options.max_wall_tilt_deg &&
             std::abs(w.radius - r_rim) <= std::max(0.1 * r_rim, 5 * h) &&
             face.Pierce(w.point, w.axis, &pierce) && (pierce - center).norm() <= 0.25 * r_rim) {
-          axis = w.axis.dot(axis) < 0 ? -w.axis : w.axis;
-          center = pierce;
-          Vec3 mid = Vec3::Zero();
-          for (const auto& p : w.inliers) mid += p;
-          mid /= static_cast<double>(std::max<std::size_t>(w.inliers.size(), 1));
-          wall_mid = w.point + w.axis * w.axis.dot(mid - w.point);
-          hole.diameter = 2 * w.radius;
-          hole.axis_source = "wall";
-          hole.wall_rms = w.rms;
-          hole.wall_points = w.used;
-          hole.wall_arc_deg = arc;
-          wall_used = w.inliers;
-          double m = 0, m2 = 0;
-          for (double z : wall_depth) {
-            m += z;
-            m2 += z * z;
+          take_wall(w, pierce, arc);
+          wall_tilt = ang;
+        }
+      }
+    }
+    // An oblique hole, drilled at a lean t to a plane face: its mouth is an ellipse of
+    // semi-axes r and r / cos t, the major one along the lean, and its wall leaves the
+    // cylinder about the face normal within a depth of margin / tan t, so the gathering above
+    // holds its top at most. The ellipse of the rim samples gives t and the lean's line; the
+    // two leans along it cut the face in the same ellipse, and the wall decides between them:
+    // gathered about each, the wall fit must find that axis again. Tried where no wall fit
+    // within kSquareDeg of the face normal was taken (a hole drilled square keeps its path).
+    constexpr double kSquareDeg = 5;
+    if (face.type == internal::FaceType::kPlane && !(wall_tilt >= 0 && wall_tilt <= kSquareDeg)) {
+      Vec3 fu, fv;
+      circle::PlaneBasis(face.normal, &fu, &fv);
+      Points2 q2;
+      for (const auto& p : sized) q2.emplace_back(fu.dot(p - face.point), fv.dot(p - face.point));
+      const internal::Ellipse el = internal::FitEllipse(q2);
+      const double lean = el.ok ? std::acos(std::clamp(el.minor / el.major, 0.0, 1.0)) : 0.0;
+      // An ellipse only where its semi-axes differ by more than the sampling and the noise
+      // make a circle's rim differ: a quarter spacing (the edge is sampled a lattice step
+      // apart, and the rim bias follows the local spacing, which a tilted view makes
+      // anisotropic) plus three standard errors of the difference (each semi-axis from about
+      // half the n samples: sd 2 sigma / sqrt(n)).
+      // Where the sampling itself is anisotropic (a steep view's rows, a line scanner's
+      // profiles) the rim's offset from the edge follows the local step outward, so the
+      // spread of the rim samples' outward gaps (10th to 90th percentile), by half, is added:
+      // a circle's rim is stretched across the coarse direction by about that much.
+      double ab_floor = 0.25 * h + 6 * sigma / std::sqrt(static_cast<double>(q2.size()));
+      bool elliptic = el.ok && el.major - el.minor >= ab_floor && lean >= kSquareDeg * kDegToRad &&
+                      lean <= options.max_oblique_deg * kDegToRad;
+      // And the ellipse must explain the rim: from enough samples (a rim of a few dozen gives
+      // an ellipse of any lean), with a residual RMS well under the circle's (an oblique
+      // mouth's departure from its circle is systematic, twice the axes' difference over
+      // 2 sqrt 2 where a circle's rim departs by its noise).
+      if (elliptic && q2.size() < 60) elliptic = false;
+      if (elliptic) {
+        const Vec3 ec0 = face.point + fu * el.center.x() + fv * el.center.y();
+        const Vec3 major0 = fu * el.direction.x() + fv * el.direction.y();
+        const Vec3 a0 = std::cos(lean) * face.normal + std::sin(lean) * major0;
+        double sse = 0;
+        for (const auto& p : sized) {
+          const Vec3 d = p - ec0;
+          const double e = (d - d.dot(a0) * a0).norm() - el.minor;
+          sse += e * e;
+        }
+        const double ellipse_rms = std::sqrt(sse / static_cast<double>(sized.size()));
+        if (!(ellipse_rms <= 0.8 * cut.rms)) elliptic = false;
+      }
+      if (elliptic) {
+        const Vec3 ec0 = face.point + fu * el.center.x() + fv * el.center.y();
+        std::vector<double> gaps;
+        for (const auto& p : sized) gaps.push_back(outward_gap(p, ec0, face.normal));
+        std::sort(gaps.begin(), gaps.end());
+        const double spread = gaps[gaps.size() * 9 / 10] - gaps[gaps.size() / 10];
+        ab_floor += 0.5 * spread;
+        elliptic = el.major - el.minor >= ab_floor;
+      }
+      if (elliptic) {
+        const Vec3 n_out = face.normal.dot(axis) < 0 ? Vec3(-face.normal) : face.normal;
+        const Vec3 major = fu * el.direction.x() + fv * el.direction.y();
+        const Vec3 ec = face.point + fu * el.center.x() + fv * el.center.y();
+        const double r_minor = el.minor - (options.correct_bias ? f * hole.spacing : 0);
+        struct Candidate {
+          internal::Wall w;
+          Split sp;
+          Vec3 a, pierce;
+          double arc = 0, tilt = 0;
+        };
+        std::optional<Candidate> best;
+        // At a lean the wall is seen at a graze from most views (head-on at 90 - t): its
+        // samples lie a row apart down the wall, so their normals are those of a row, or of
+        // the face, and the wall is taken by position: within `wall_band` of the cylinder,
+        // gathered twice (the second time about the first fit).
+        const double wall_band = std::max({4 * sigma, 2 * h, 0.1});
+        // Inward only the noise: what is seen through the mouth (a bottom, the table beyond
+        // a through hole) reaches the wall from inside, and seen head-on it is sampled far
+        // more densely than the wall seen at a graze.
+        const double wall_inside = std::max(3 * sigma, 0.05);
+        // The wall of a leaning hole seen head-on is a crescent at a graze, a few dozen
+        // samples; the fit must then find the lean it was gathered about again, at the
+        // mouth's own radius and centre, which a wrong lean's gathering does not.
+        constexpr std::size_t kObliqueWallPoints = 24;
+        auto oblique_split = [&](const Vec3& gc, const Vec3& ga, double radius) {
+          Split out;
+          for (const auto& b : gather_behind(gc, ga)) {
+            const double depth = -b.t;
+            // Under the face, not only along the axis: the face beside the mouth on the
+            // lean's side lies within r tan t "below" it along the axis, at rho about r.
+            if (depth <= 0 || -n_out.dot(b.p - face.point) < min_depth) continue;
+            if (b.rho - radius <= wall_band && b.rho - radius >= -wall_inside) {
+              out.wall.push_back(b.p);
+              out.wall_depth.push_back(depth);
+            } else if (b.rho < radius - wall_band && b.kind != 0 && through_opening(b.p, gc, ga)) {
+              out.seen.push_back({depth, b.rho, b.kind == 1});
+            }
           }
-          m /= static_cast<double>(wall_depth.size());
-          wall_depth_mean = m;
-          wall_depth_sd =
-              std::sqrt(std::max(m2 / static_cast<double>(wall_depth.size()) - m * m, 1e-12));
+          return out;
+        };
+        const Vec3 leans[2] = {std::cos(lean) * n_out + std::sin(lean) * major,
+                               std::cos(lean) * n_out - std::sin(lean) * major};
+        // What lies under the face within the mouth's reach (a bottom, the table seen through,
+        // the wall) lies in the bore: inside the cylinder of the true lean, while the other
+        // lean's bore is displaced by 2 depth tan t. The count inside each, over the points
+        // gathered about the face normal above. A hole drilled square holds all it shows in
+        // its own cylinder about the face normal (the sight shifts what is seen of a bottom,
+        // not where the bore is), so a lean is taken only where its cylinder holds clearly
+        // more than that one too.
+        std::size_t in_bore[3] = {0, 0, 0};  // the two leans, square
+        const Vec3 bores[3] = {leans[0], leans[1], n_out};
+        for (const auto& b : behind) {
+          if (-n_out.dot(b.p - face.point) < min_depth) continue;
+          for (int k = 0; k < 3; ++k) {
+            const Vec3 d = b.p - ec;
+            const double t = d.dot(bores[k]);
+            if (t < 0 && (d - t * bores[k]).norm() <= r_minor + wall_band) ++in_bore[k];
+          }
+        }
+        const int k_more = in_bore[0] >= in_bore[1] ? 0 : 1;
+        const std::size_t more = in_bore[k_more];
+        const std::size_t rival = std::max(in_bore[1 - k_more], in_bore[2]);
+        const int side_inside =
+            more >= 20 && more >= rival + std::max<std::size_t>(10, more / 10) ? k_more : -1;
+        // A flat bottom, drilled square to the bore, has the axis for its normal: the plane of
+        // the samples under the face within the mouth whose normals lie near the face
+        // normal's, if they are one plane leaning as the mouth does along its line (a table
+        // seen through a through hole lies parallel to the face, a drill point is no plane).
+        // It tells the lean's side.
+        bool has_bottom = false;
+        Vec3 bottom_axis = Vec3::Zero();
+        {
+          Points3 layer;
+          for (const auto& b : behind) {
+            if (b.kind != 1 || -n_out.dot(b.p - face.point) < min_depth) continue;
+            const Vec3 d = b.p - ec;
+            if ((d - d.dot(n_out) * n_out).norm() <= r_minor - wall_band) layer.push_back(b.p);
+          }
+          const plane::Result pr =
+              layer.size() >= 50 ? plane_ls.Fit(layer, plane::Options{}) : plane::Result{};
+          if (layer.size() >= 50 && IsUsable(pr.summary.termination) &&
+              pr.summary.rms <= std::max(3 * sigma, 0.05)) {
+            const Vec3 nb =
+                pr.plane.normal.dot(n_out) < 0 ? Vec3(-pr.plane.normal) : pr.plane.normal;
+            const double tb = std::acos(std::clamp(nb.dot(n_out), -1.0, 1.0));
+            const double on_line = std::abs(nb.dot(major)) / std::max(std::sin(tb), 1e-12);
+            if (std::abs(tb - lean) <= std::max(3 * kDegToRad, lean / 4) &&
+                on_line >= std::cos(10 * kDegToRad)) {
+              has_bottom = true;
+              bottom_axis = nb;
+            }
+          }
+        }
+        for (const double side : {1.0, -1.0}) {
+          const Vec3 a = std::cos(lean) * n_out + side * std::sin(lean) * major;
+          Candidate cand;
+          cand.a = a;
+          Vec3 gc = ec, ga = a;
+          double gr = r_minor;
+          bool fitted = false;
+          for (int round = 0; round < 2; ++round) {
+            cand.sp = oblique_split(gc, ga, gr);
+            if (!wall_seen(cand.sp, gc, ga, &cand.arc, kObliqueWallPoints)) break;
+            const internal::Wall w = internal::FitWall(cand.sp.wall, gc, ga, gr);
+            if (!w.ok || !face.Pierce(w.point, w.axis, &cand.pierce)) break;
+            cand.w = w;
+            fitted = true;
+            gc = cand.pierce;
+            ga = w.axis.dot(a) < 0 ? -w.axis : w.axis;
+            gr = w.radius;
+          }
+          if (!fitted) continue;
+          const double off =
+              std::acos(std::clamp(std::abs(cand.w.axis.dot(a)), 0.0, 1.0)) / kDegToRad;
+          cand.tilt = std::acos(std::clamp(std::abs(cand.w.axis.dot(n_out)), 0.0, 1.0)) / kDegToRad;
+          if (off > std::max(3.0, lean / kDegToRad / 3) || cand.tilt > options.max_oblique_deg ||
+              std::abs(cand.w.radius - r_minor) > std::max(0.1 * r_minor, 5 * h) ||
+              (cand.pierce - ec).norm() > 0.25 * r_minor)
+            continue;
+          if (!best || cand.w.used > best->w.used) best = std::move(cand);
+        }
+        // The side: a flat bottom's, else the bore's contents', else a wall fit's that found
+        // its lean again; none where the last two disagree.
+        bool has_side = has_bottom;
+        Vec3 side_axis = leans[has_bottom && bottom_axis.dot(leans[1]) > bottom_axis.dot(leans[0])];
+        if (!has_side && side_inside >= 0) {
+          has_side = true;
+          side_axis = leans[side_inside];
+        }
+        if (best && has_side && best->a.dot(side_axis) < std::cos(lean)) {
+          if (!has_bottom) has_side = false;
+        } else if (best && !has_side) {
+          has_side = true;
+          side_axis = best->a;
+        }
+        // A wall seen as well as a square hole's must be (min_wall_points over
+        // min_wall_arc_deg, and not at a graze: the line of sight more than 60 degrees from
+        // the wall at the median inlier; without a viewpoint, the sight taken along the face
+        // normal) gives the axis, centre and diameter, as there. A crescent seen at a graze
+        // (its samples a row apart down the wall) only tells the side: its fit's radius runs
+        // short by a few tenths of the noise band and its axis by a degree or two, where the
+        // mouth's ellipse, from the face's rim samples, holds the minor semi-axis to the
+        // rim's own accuracy.
+        if (best) {
+          std::vector<double> incidence;
+          for (const auto& p : best->w.inliers) {
+            const Vec3 d = p - best->w.point;
+            const Vec3 radial = (d - d.dot(best->w.axis) * best->w.axis).normalized();
+            const Vec3 sight =
+                options.viewpoint ? Vec3((p - *options.viewpoint).normalized()) : n_out;
+            incidence.push_back(std::abs(radial.dot(sight)));
+          }
+          const bool wall_fit = best->w.used >= static_cast<std::size_t>(options.min_wall_points) &&
+                                best->arc >= options.min_wall_arc_deg &&
+                                internal::Median(incidence) >= 0.5;
+          if (wall_fit && (wall_tilt < 0 || best->w.used > hole.wall_points)) {
+            has_side = false;
+            sp = std::move(best->sp);
+            axis = n_out;  // oriented out of the material, as take_wall expects
+            take_wall(best->w, best->pierce, best->arc);
+            wall_tilt = best->tilt;
+          }
+        }
+        if (has_side && wall_tilt < 0) {
+          // The bottom and through tests look along the lean.
+          sp = oblique_split(ec, side_axis, r_minor);
+          axis = side_axis;
+          center = ec;
+          hole.diameter = 2 * r_minor;
+          hole.axis_source = "rim";
+          // The lean's bound from the ellipse fit (first order): each semi-axis of n rim
+          // samples at residual sigma_r has variance about 2 sigma_r^2 / n, so
+          // t = acos(b / a) has var(b / a) / sin^2 t, and the lean's line, turned by
+          // d theta, moves the axis by sin t d theta, with var(theta) about
+          // 2 sigma_r^2 (a^2 + b^2) / (n (a^2 - b^2)^2); both inflated for the residuals'
+          // correlation along the rim.
+          Points2 qa;
+          Vec3 u, v;
+          circle::PlaneBasis(axis, &u, &v);
+          double sse = 0;
+          for (const auto& p : sized) {
+            const Vec3 d = p - center;
+            const Vec3 w = d - d.dot(axis) * axis;
+            qa.emplace_back(u.dot(w), v.dot(w));
+            const double e = w.norm() - el.minor;
+            sse += e * e;
+          }
+          const double n_rim = static_cast<double>(sized.size());
+          rim_rms = std::sqrt(sse / n_rim);
+          const double s2 = rim_rms * rim_rms * RimCorrelation(qa, el.minor);
+          const double A = el.major, Bm = el.minor, q = Bm / A;
+          const double var_t = 2 * s2 * (1 + q * q) / (n_rim * A * A) /
+                               std::max(std::sin(lean) * std::sin(lean), 1e-12);
+          const double var_th = 2 * s2 * (A * A + Bm * Bm) / (n_rim * std::pow(A * A - Bm * Bm, 2));
+          rim_axis_sd = std::sqrt(0.5 * (var_t + std::sin(lean) * std::sin(lean) * var_th));
+          wall_tilt = lean / kDegToRad;
+        } else if (wall_tilt < 0) {
+          // A lean whose side nothing shows (the wall unseen, the bore's contents alike
+          // under both): the mouth's minor semi-axis is the diameter either way; the axis
+          // stays the face normal, its sd the lean's (one of the two leans is the truth).
+          hole.diameter = 2 * r_minor;
+          rim_axis_sd = lean / std::sqrt(2.0);
         }
       }
     }
@@ -1033,7 +1325,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       circle::PlaneBasis(axis, &u, &v);
       Eigen::Matrix2d across = Eigen::Matrix2d::Zero();
       double axis_sd = 0;  // radians
-      const bool from_wall = hole.axis_source != "face";
+      const bool from_wall = hole.axis_source == "wall" || hole.axis_source == "wall+face";
+      const bool from_rim = hole.axis_source == "rim";
       double s2 = 0;
       const internal::WallBound wb = from_wall ? wall_bound(u, v, &s2) : internal::WallBound{};
       if (wb.valid) {
@@ -1048,11 +1341,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       } else {
         Points2 q2;
         for (const auto& p : sized) q2.emplace_back(u.dot(p - center), v.dot(p - center));
-        const circle::KcrBound kcr = circle::CircleKcr(
-            q2, circle::Circle2{Vec2::Zero(), cut.radius}, std::max(cut.rms, 1e-6));
-        if (kcr.valid)
-          across = RimCorrelation(q2, cut.radius) * kcr.covariance.topLeftCorner<2, 2>();
-        axis_sd = face_axis_sd;
+        // Oblique: the rim samples seen along the axis lie on the cutter's circle.
+        const double rr = from_rim ? 0.5 * hole.diameter : cut.radius;
+        const double rms = from_rim ? rim_rms : cut.rms;
+        const circle::KcrBound kcr =
+            circle::CircleKcr(q2, circle::Circle2{Vec2::Zero(), rr}, std::max(rms, 1e-6));
+        if (kcr.valid) across = RimCorrelation(q2, rr) * kcr.covariance.topLeftCorner<2, 2>();
+        axis_sd = from_rim ? rim_axis_sd : std::max(face_axis_sd, rim_axis_sd);
       }
       if (fused_axis_sd >= 0) axis_sd = fused_axis_sd;
       Eigen::Matrix<double, 3, 2> uv;

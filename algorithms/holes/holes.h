@@ -101,7 +101,11 @@ struct Options {
   double max_depth = 50;          // mm: how far behind the face to look for wall and bottom
   int min_wall_points = 60;       // bore wall used for axis and diameter if seen over
   double min_wall_arc_deg = 90;   // this arc,
-  double max_wall_tilt_deg = 15;  // and its axis within this of the face normal
+  double max_wall_tilt_deg = 15;  // and its axis within this of the face normal,
+  // or, for an oblique hole, within this of it when the wall, gathered again about the wall
+  // fit's own axis (the first gathering, about the face normal, holds only the wall's top
+  // where the bore leans), gives that axis again
+  double max_oblique_deg = 45;
   // Coarse sampling (a steep view, dropouts, a sparse scanner). A disc of radius alpha that
   // holds m samples on average is empty by chance with probability about e^-m (Poisson
   // sampling; a lattice needs fewer), so where m < min_disc_samples the sampling's own gaps
@@ -140,7 +144,11 @@ struct Hole {
   double face_radius = 0;            // cylinder face radius
   double face_rms = 0;
   // "wall", "face", or "wall+face": the wall's axis fused with the face's normal (they agree
-  // within their uncertainties, as for a hole drilled square to its face)
+  // within their uncertainties, as for a hole drilled square to its face), or "rim": an
+  // oblique hole's axis from its elliptic mouth (the lean from the axes' ratio, its side from
+  // a flat bottom, the bore's contents or a wall seen at a graze), diameter the minor axis.
+  // An elliptic mouth whose side nothing shows keeps "face", with the minor axis for the
+  // diameter and the lean in axis_sd_deg.
   std::string axis_source = "face";
   std::size_t wall_points = 0;
   double wall_rms = 0, wall_arc_deg = 0;
