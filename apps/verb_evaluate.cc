@@ -305,7 +305,8 @@ void AddEvaluateVerb(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--hole-tilts", a->hole_tilts,
                   "Oblique holes: bore lean from the face normal, degrees (holes_anywhere, "
-                  "tilted plates)");
+                  "tilted plates)")
+      ->delimiter(',');
   cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals, holes_anywhere)")
       ->delimiter(',');
   cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');

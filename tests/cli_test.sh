@@ -145,6 +145,11 @@ expect 0 '"kind": "blind"' -- cat "$TMP/g8/truth.json"
 expect 0 '"sampling": "jittered"' -- cat "$TMP/g8/truth.json"
 expect 0 '"holes": 6' -- "$BIN" generate --scene curved-holes --seed 2 --out "$TMP/g9" $SMALL --param sampling=2 --json
 expect 0 '"type": "cylinder"' -- cat "$TMP/g9/truth.json"
+expect 0 '"holes": 8' -- "$BIN" generate --scene tilted-plate --seed 2 --out "$TMP/g10" $SMALL --param hole_tilt=20 --json
+expect 0 '"hole_tilt": 20' -- cat "$TMP/g10/truth.json"
+expect 2 'castbench: error: .*hole_tilt=50 is outside' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param hole_tilt=50
+expect 2 'castbench: error: .*blind_depth=9 mm at hole_tilt=30' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param hole_tilt=30 --param blind_depth=9 --param blind_fraction=1
+expect 2 'castbench: error: --hole-tilts must be in \[0, 40\]' -- "$BIN" evaluate --suite holes_anywhere --hole-tilts 50 --out "$TMP/o"
 expect 2 'castbench: error: .*sampling=3 is outside' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param sampling=3
 expect 2 'castbench: error: .*exceeds max_diameter' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param min_diameter=10 --param max_diameter=5
 expect 2 'castbench: error: .*exceed the radius' -- "$BIN" generate --scene curved-holes --seed 1 --out "$TMP/g7" --param radius=10
