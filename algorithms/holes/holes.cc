@@ -1083,23 +1083,21 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         // What lies under the face within the mouth's reach (a bottom, the table seen through,
         // the wall) lies in the bore: inside the cylinder of the true lean, while the other
         // lean's bore is displaced by 2 depth tan t. The count inside each, over the points
-        // gathered about the face normal above. A hole drilled square holds all it shows in
-        // its own cylinder about the face normal (the sight shifts what is seen of a bottom,
-        // not where the bore is), so a lean is taken only where its cylinder holds clearly
-        // more than that one too.
-        std::size_t in_bore[3] = {0, 0, 0};  // the two leans, square
-        const Vec3 bores[3] = {leans[0], leans[1], n_out};
+        // gathered about the face normal above. The square cylinder is no rival: seen head-on
+        // what shows of an oblique bore lies within it too (the mouth's minor disc), and a
+        // square hole does not get this far (the ellipse's gates above).
+        std::size_t in_bore[2] = {0, 0};
         for (const auto& b : behind) {
           if (-n_out.dot(b.p - face.point) < min_depth) continue;
-          for (int k = 0; k < 3; ++k) {
+          for (int k = 0; k < 2; ++k) {
             const Vec3 d = b.p - ec;
-            const double t = d.dot(bores[k]);
-            if (t < 0 && (d - t * bores[k]).norm() <= r_minor + wall_band) ++in_bore[k];
+            const double t = d.dot(leans[k]);
+            if (t < 0 && (d - t * leans[k]).norm() <= r_minor + wall_band) ++in_bore[k];
           }
         }
         const int k_more = in_bore[0] >= in_bore[1] ? 0 : 1;
         const std::size_t more = in_bore[k_more];
-        const std::size_t rival = std::max(in_bore[1 - k_more], in_bore[2]);
+        const std::size_t rival = in_bore[1 - k_more];
         const int side_inside =
             more >= 20 && more >= rival + std::max<std::size_t>(10, more / 10) ? k_more : -1;
         // A flat bottom, drilled square to the bore, has the axis for its normal: the plane of
