@@ -967,7 +967,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       wall_depth_sd =
           std::sqrt(std::max(m2 / static_cast<double>(wall_depth.size()) - m * m, 1e-12));
     };
-    double wall_tilt = -1;  // degrees from the face normal, of the wall fit (or the lean) taken
+    double wall_tilt = -1;  // degrees from the face normal of the wall fit taken; -1: none
     double rim_rms = 0, rim_axis_sd = 0;  // axis_source "rim": the oblique cutter's fit
     {
       double arc = 0;
@@ -1231,7 +1231,6 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                                std::max(std::sin(lean) * std::sin(lean), 1e-12);
           const double var_th = 2 * s2 * (A * A + Bm * Bm) / (n_rim * std::pow(A * A - Bm * Bm, 2));
           rim_axis_sd = std::sqrt(0.5 * (var_t + std::sin(lean) * std::sin(lean) * var_th));
-          wall_tilt = lean / kDegToRad;
         } else if (wall_tilt < 0) {
           // A lean whose side nothing shows (the wall unseen, the bore's contents alike
           // under both): the mouth's minor semi-axis is the diameter either way; the axis
