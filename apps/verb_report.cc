@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -87,10 +88,17 @@ void RunReport(const ReportArgs& a) {
   }
   if (a.kind == "holes") {
     std::vector<reports::Figure> figures;
-    const std::string path =
-        WriteReportFile(a, "holes.md",
-                        "# Boundary methods compared on holes\n\n" +
-                            reports::HolesSuiteSection(LoadRecords(a), &figures));
+    const std::vector<bench::Record> recs = LoadRecords(a);
+    // The holes suite's section, and the holes_anywhere suite's when its records are given.
+    const std::string anywhere = reports::HolesAnywhereSection(recs, &figures);
+    const bool plates = std::any_of(recs.begin(), recs.end(),
+                                    [](const bench::Record& r) { return r.family == "holes"; });
+    const std::string path = WriteReportFile(
+        a, "holes.md",
+        "# Boundary methods compared on holes\n\n" +
+            (plates || anywhere.empty() ? reports::HolesSuiteSection(recs, &figures) + "\n"
+                                        : std::string()) +
+            anywhere);
     WriteFigures(a, figures);
     std::cerr << "castbench: wrote " << path << " and " << figures.size() << " figures\n";
     return;

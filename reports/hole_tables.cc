@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "algorithms/boundary/boundary.h"
 #include "algorithms/core/timer.h"
@@ -332,6 +333,88 @@ std::string HolesSuiteSection(const std::vector<bench::Record>& records,
   md +=
       AddFigure(figures, {"holes_centre_vs_noise.svg",
                           "Hole centre error against noise per boundary method", svg::Render(fc)});
+  return md;
+}
+
+std::string HolesAnywhereSection(const std::vector<bench::Record>& records,
+                                 std::vector<Figure>* figures) {
+  // (scene, lean, method) -> view tilt -> records: every sampling, spacing, noise and instance
+  // of the run pooled per view tilt.
+  struct Key {
+    std::string scene;
+    double lean = 0;
+    std::string method;
+    bool operator<(const Key& o) const {
+      return std::tie(scene, lean, method) < std::tie(o.scene, o.lean, o.method);
+    }
+  };
+  std::map<Key, std::map<double, std::vector<const bench::Record*>>> by;
+  for (const auto& r : records) {
+    if (r.family != "holes_anywhere") continue;
+    const auto scene = r.labels.find("scene");
+    by[{scene == r.labels.end() ? std::string("?") : scene->second, r.Metric("hole_tilt", 0),
+        r.method}][r.Metric("tilt", 0)]
+        .push_back(&r);
+  }
+  if (by.empty()) return "";
+  Table t({"scene", "bore lean (deg)", "method", "view tilt (deg)", "scans", "holes found", "false",
+           "mean centre error (mm)", "mean |dD| (mm)", "axis max (deg)", "axes from wall / rim"});
+  svg::LinePlot fc, fd;
+  fc.title = "Hole centre error against view tilt (suite holes_anywhere)";
+  fd.title = "Hole diameter error against view tilt (suite holes_anywhere)";
+  for (auto* f : {&fc, &fd}) f->x = {"view tilt from the face normal (deg)", false};
+  fc.y = {"mean centre error (mm, log)", true};
+  fd.y = {"mean |dD| (mm, log)", true};
+  int k = 0;
+  for (const auto& [key, per_tilt] : by) {
+    svg::Series sc, sd;
+    sc.name = sd.name =
+        key.scene + (key.lean > 0 ? ", lean " + Fmt(key.lean, 0) : "") + ", " + key.method;
+    sc.colour = sd.colour = svg::Colour(k++);
+    sc.dashed = sd.dashed = key.method.rfind("pcl_", 0) == 0;
+    for (const auto& [tilt, rs] : per_tilt) {
+      double found = 0, expected = 0, false_holes = 0, centre = 0, diam = 0, axis_max = 0;
+      double wall = 0, rim = 0;
+      for (const auto* r : rs) {
+        const double m = r->Metric("matched", 0);
+        found += m;
+        expected += r->Metric("expected", 0);
+        false_holes += r->Metric("false_holes", 0);
+        centre += m * r->Metric("center_err_mean", 0);  // weighted by the holes matched
+        diam += m * r->Metric("diam_err_mean", 0);
+        axis_max = std::max(axis_max, r->Metric("axis_deg_max", 0));
+        wall += r->Metric("axis_from_wall", 0);
+        rim += r->Metric("axis_from_rim", 0);
+      }
+      const bool any = found > 0;
+      if (any) {
+        centre /= found;
+        diam /= found;
+      }
+      t.Row({key.scene, Fmt(key.lean, 0), "`" + key.method + "`", Fmt(tilt, 0),
+             std::to_string(rs.size()), Fmt(found, 0) + " / " + Fmt(expected, 0),
+             Fmt(false_holes, 0), any ? Fmt(centre, 4) : "—", any ? Fmt(diam, 4) : "—",
+             any ? Fmt(axis_max, 2) : "—", Fmt(wall, 0) + " / " + Fmt(rim, 0)});
+      if (!any) continue;
+      sc.x.push_back(tilt);
+      sc.y.push_back(centre);
+      sd.x.push_back(tilt);
+      sd.y.push_back(diam);
+    }
+    fc.series.push_back(sc);
+    fd.series.push_back(sd);
+  }
+  std::string md =
+      "## Holes on any face, from any view (suite holes_anywhere)\n\n"
+      "Tilted plates (a bore lean > 0: oblique holes) and curved faces, per view tilt, every "
+      "sampling, spacing and noise of the run pooled. Errors are means over the holes found; "
+      "the axis maximum is over them; the last column counts the axes taken from the bore "
+      "wall and from an oblique hole's elliptic mouth (the rest are the face's normal).\n\n" +
+      t.Markdown() + "\n";
+  md += AddFigure(figures, {"holes_anywhere_centre_vs_tilt.svg",
+                            "Hole centre error against view tilt", svg::Render(fc)});
+  md += AddFigure(figures, {"holes_anywhere_diameter_vs_tilt.svg",
+                            "Hole diameter error against view tilt", svg::Render(fd)});
   return md;
 }
 

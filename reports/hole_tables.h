@@ -29,4 +29,11 @@ std::string PaperHolesSection(const HolesSectionOptions& options = {},
 std::string HolesSuiteSection(const std::vector<bench::Record>& records,
                               std::vector<Figure>* figures = nullptr);
 
+// `castbench report holes`, the holes_anywhere suite (evaluate --suite holes_anywhere): per
+// scene, bore lean and method, the holes found and their errors against the view tilt, with
+// the centre and diameter errors plotted against it (figures, when `figures` is given).
+// Empty when the records hold none of that suite.
+std::string HolesAnywhereSection(const std::vector<bench::Record>& records,
+                                 std::vector<Figure>* figures = nullptr);
+
 }  // namespace castbench::reports

@@ -81,6 +81,41 @@ TEST(ReportFigures, HolesSuiteTableAndFigures) {
   EXPECT_NE(HolesSuiteSection({}).find("No sweep-plate records"), std::string::npos);
 }
 
+// The holes_anywhere section pools a view tilt's records over samplings, weighting each
+// record's mean errors by the holes it matched, and keeps the bore leans apart.
+TEST(ReportFigures, HolesAnywhereByViewTiltAndLean) {
+  std::vector<bench::Record> recs;
+  auto add = [&](double lean, double tilt, int sampling, double matched, double centre) {
+    bench::Record r;
+    r.family = "holes_anywhere";
+    r.method = "sweep_rolling_band";
+    r.labels["scene"] = "tilted-plate";
+    r.metrics = {{"tilt", tilt},          {"sampling", sampling}, {"matched", matched},
+                 {"expected", 8},         {"false_holes", 0},     {"center_err_mean", centre},
+                 {"diam_err_mean", 0.01}, {"axis_deg_max", 0.1},  {"axis_from_wall", 2}};
+    if (lean > 0) {
+      r.metrics["hole_tilt"] = lean;
+      r.metrics["axis_from_rim"] = 3;
+    }
+    recs.push_back(r);
+  };
+  add(0, 30, 0, 8, 0.01);
+  add(0, 30, 1, 4, 0.04);  // pooled with the line above: (8 x 0.01 + 4 x 0.04) / 12 = 0.02
+  add(20, 30, 0, 6, 0.05);
+  add(20, 0, 0, 7, 0.03);
+  std::vector<Figure> figures;
+  const std::string md = HolesAnywhereSection(recs, &figures);
+  ASSERT_EQ(figures.size(), 2u);
+  for (const auto& f : figures) ExpectFigure(md, f);
+  EXPECT_NE(md.find("| tilted-plate | 0 | `sweep_rolling_band` | 30 | 2 | 12 / 16 | 0 | 0.0200 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| tilted-plate | 20 | `sweep_rolling_band` | 0 | 1 | 7 / 8 |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| 2 / 3 |"), std::string::npos);  // the axes from the wall / the rim
+  EXPECT_TRUE(HolesAnywhereSection({}, nullptr).empty());
+}
+
 TEST(ReportFigures, Table3DrawsTheShortestAndLongestPaths) {
   Table3Options o;
   o.layouts = 5;
