@@ -11,8 +11,8 @@
 // holes at a slant). Issue 10's target, <= 3 s, is for both.
 #include <benchmark/benchmark.h>
 
-#include <memory>
 #include <string>
+#include <vector>
 
 #include "algorithms/features/features.h"
 #include "algorithms/segment/segment.h"
@@ -28,22 +28,19 @@ struct Scene {
 };
 
 // View `view` of the casting (seed 1, at full resolution): 0 looks down on it, 1-3 at the
-// scene's default 45 degrees from three azimuths.
-std::unique_ptr<Scene> MakeScene(std::size_t view) {
-  auto sc = std::make_unique<Scene>();
-  auto clouds = CastingClouds({}, 1, true, false);
-  sc->cloud = std::move(clouds.at(view));
-  sc->cloud.normals.clear();  // estimated by the method, as detect-features does
-  return sc;
-}
-
+// scene's default 45 degrees from three azimuths. Generated once, every view.
 const Scene& GetScene(std::size_t view = 0) {
-  if (view == 0) {
-    static const std::unique_ptr<Scene> top = MakeScene(0);
-    return *top;
-  }
-  static const std::unique_ptr<Scene> slant = MakeScene(view);
-  return *slant;
+  static const std::vector<Scene> views = [] {
+    std::vector<Scene> out;
+    for (auto& cloud : CastingClouds({}, 1, true, false)) {
+      Scene sc;
+      sc.cloud = std::move(cloud);
+      sc.cloud.normals.clear();  // estimated by the method, as detect-features does
+      out.push_back(std::move(sc));
+    }
+    return out;
+  }();
+  return views.at(view);
 }
 
 void BM_Segment(benchmark::State& state, const std::string& method) {

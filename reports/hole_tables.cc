@@ -18,6 +18,27 @@ namespace castbench::reports {
 
 namespace {
 
+// One group's series in the centre-error and the diameter-error plot: one name and style
+// (dashed for the PCL and CGAL peers), a point in each per x.
+struct ErrorSeries {
+  svg::Series centre, diameter;
+  ErrorSeries(const std::string& name, int k, const std::string& method) {
+    centre.name = diameter.name = name;
+    centre.colour = diameter.colour = svg::Colour(k);
+    centre.dashed = diameter.dashed = method.rfind("pcl_", 0) == 0 || method.rfind("cgal_", 0) == 0;
+  }
+  void Point(double x, double centre_err, double diameter_err) {
+    centre.x.push_back(x);
+    centre.y.push_back(centre_err);
+    diameter.x.push_back(x);
+    diameter.y.push_back(diameter_err);
+  }
+  void AddTo(svg::LinePlot* centre_plot, svg::LinePlot* diameter_plot) const {
+    centre_plot->series.push_back(centre);
+    diameter_plot->series.push_back(diameter);
+  }
+};
+
 // Figure 16: the specimen seen along its holes' mean axis, a subsample of the cloud, the
 // boundary points of the default method, the fitted holes and the true ones.
 // The plane across the holes' mean axis: u, v in it and the origin at the mean centre.
@@ -302,24 +323,16 @@ std::string HolesSuiteSection(const std::vector<bench::Record>& records,
   fd.y = {"mean |dD| (mm, log)", true};
   fc.y = {"mean centre error (mm, log)", true};
   for (std::size_t k = 0; k < methods.size(); ++k) {
-    svg::Series sd, sc;
-    sd.name = sc.name = methods[k];
-    sd.colour = sc.colour = svg::Colour(static_cast<int>(k));
-    sd.dashed = sc.dashed = methods[k].rfind("pcl_", 0) == 0 || methods[k].rfind("cgal_", 0) == 0;
+    ErrorSeries es(methods[k], static_cast<int>(k), methods[k]);
     for (const auto& [noise, rs] : by[methods[k]]) {
       const Cell c = cell(rs);
       t.Row({"`" + methods[k] + "`", Fmt(noise, 3), std::to_string(rs.size()),
              Fmt(c.found, 0) + " / " + Fmt(c.expected, 0), Fmt(c.false_holes, 0),
              c.n ? Fmt(c.center, 4) : "—", c.n ? Fmt(c.diam, 4) : "—",
              c.n ? Fmt(c.ratio_d, 2) : "—"});
-      if (c.n == 0) continue;
-      sd.x.push_back(noise);
-      sd.y.push_back(c.diam);
-      sc.x.push_back(noise);
-      sc.y.push_back(c.center);
+      if (c.n > 0) es.Point(noise, c.center, c.diam);
     }
-    fd.series.push_back(sd);
-    fc.series.push_back(sc);
+    es.AddTo(&fc, &fd);
   }
   std::string md =
       "## Holes on generated plates per boundary method (suite holes)\n\n"
@@ -367,11 +380,9 @@ std::string HolesAnywhereSection(const std::vector<bench::Record>& records,
   fd.y = {"mean |dD| (mm, log)", true};
   int k = 0;
   for (const auto& [key, per_tilt] : by) {
-    svg::Series sc, sd;
-    sc.name = sd.name =
-        key.scene + (key.lean > 0 ? ", lean " + Fmt(key.lean, 0) : "") + ", " + key.method;
-    sc.colour = sd.colour = svg::Colour(k++);
-    sc.dashed = sd.dashed = key.method.rfind("pcl_", 0) == 0;
+    ErrorSeries es(
+        key.scene + (key.lean > 0 ? ", lean " + Fmt(key.lean, 0) : "") + ", " + key.method, k++,
+        key.method);
     for (const auto& [tilt, rs] : per_tilt) {
       double found = 0, expected = 0, false_holes = 0, centre = 0, diam = 0, axis_max = 0;
       double wall = 0, rim = 0;
@@ -395,14 +406,9 @@ std::string HolesAnywhereSection(const std::vector<bench::Record>& records,
              std::to_string(rs.size()), Fmt(found, 0) + " / " + Fmt(expected, 0),
              Fmt(false_holes, 0), any ? Fmt(centre, 4) : "—", any ? Fmt(diam, 4) : "—",
              any ? Fmt(axis_max, 2) : "—", Fmt(wall, 0) + " / " + Fmt(rim, 0)});
-      if (!any) continue;
-      sc.x.push_back(tilt);
-      sc.y.push_back(centre);
-      sd.x.push_back(tilt);
-      sd.y.push_back(diam);
+      if (any) es.Point(tilt, centre, diam);
     }
-    fc.series.push_back(sc);
-    fd.series.push_back(sd);
+    es.AddTo(&fc, &fd);
   }
   std::string md =
       "## Holes on any face, from any view (suite holes_anywhere)\n\n"

@@ -417,6 +417,74 @@ TEST(Holes, ObliqueHolesTakeTheirAxisAndDiameterFromTheMouth) {
   EXPECT_GE(leaning, found * 2 / 3) << "of " << found;
 }
 
+// An oblique hole not from the generator: a jittered 0.2 mm sampling of a plane, placed
+// anywhere, with a mouth of radius 5 leaning 20 degrees and a flat bottom square to the bore
+// 6 mm down, sampled where a camera 400 mm above the mouth sees it through the mouth; the
+// wall is left out (a scanner drops it at a graze). The bottom tells the lean's side: the
+// axis must follow the lean to either side. Without the bottom nothing shows the side: the
+// diameter is still the mouth's minor axis and the axis sd owns up to the lean.
+TEST(Holes, ObliqueMouthOnAHandMadeSampling) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double r = 5, lean = 20 * kPi / 180, depth = 6, h = 0.2;
+  double diam_sum = 0;
+  int n = 0;
+  for (double azimuth : {40.0, 220.0})
+    for (std::uint64_t seed : {1u, 2u, 3u})
+      for (bool bottom : {true, false}) {
+        const double az = azimuth * kPi / 180;
+        const Vec3 a(std::sin(lean) * std::cos(az), std::sin(lean) * std::sin(az), std::cos(lean));
+        const Vec3 eye(0, 0, 400);
+        auto in_bore = [&](const Vec3& x) { return (x - x.dot(a) * a).norm() <= r; };
+        Rng rng(seed * 1000 + static_cast<std::uint64_t>(azimuth));
+        Points3 P;
+        for (double x = -30; x <= 30; x += h)
+          for (double y = -30; y <= 30; y += h) {
+            const Vec3 p(x + 0.5 * h * rng.Uniform(-1, 1), y + 0.5 * h * rng.Uniform(-1, 1), 0);
+            if (!in_bore(p)) P.push_back(p + Vec3(0, 0, 0.02 * rng.Normal()));
+          }
+        if (bottom) {
+          Vec3 u = a.cross(Vec3::UnitX()).normalized(), v = a.cross(u);
+          const Vec3 cb = -depth * a;
+          for (double x = -r; x <= r; x += h)
+            for (double y = -r; y <= r; y += h) {
+              const Vec3 q = cb + (x + 0.5 * h * rng.Uniform(-1, 1)) * u +
+                             (y + 0.5 * h * rng.Uniform(-1, 1)) * v;
+              if ((q - cb).norm() > r) continue;
+              const Vec3 cross = eye + (q - eye) * (eye.z() / (eye.z() - q.z()));  // at z = 0
+              if (in_bore(cross)) P.push_back(q + 0.02 * rng.Normal() * (q - eye).normalized());
+            }
+        }
+        // Placed anywhere.
+        const Eigen::Matrix3d R =
+            Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+        const Vec3 t(150, -80, 420);
+        for (auto& p : P) p = R * p + t;
+        holes::Options o;
+        o.viewpoint = R * eye + t;
+        const auto res = holes::DetectHoles(P, o);
+        ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
+        const std::string what = "azimuth " + std::to_string(azimuth) + ", seed " +
+                                 std::to_string(seed) + (bottom ? ", bottom seen" : ", no bottom");
+        ASSERT_EQ(res.holes.size(), 1u) << what << ": " << res.summary.message;
+        const auto& hole = res.holes[0];
+        EXPECT_LT((hole.center - t).norm(), 0.05) << what;
+        // The minor axis, from the rim samples near its two ends, scatters by about 0.04 mm
+        // over jitter draws; the circle's diameter is 0.32 mm too large on every draw.
+        EXPECT_NEAR(hole.diameter, 2 * r, 0.15) << what;
+        diam_sum += std::abs(hole.diameter - 2 * r);
+        ++n;
+        const double ang = std::acos(std::min(1.0, std::abs(hole.axis.dot(R * a)))) * 180 / kPi;
+        if (bottom) {
+          EXPECT_EQ(hole.axis_source, "rim") << what;
+          EXPECT_LT(ang, 3) << what;
+        } else {
+          EXPECT_EQ(hole.axis_source, "face") << what;
+          EXPECT_GE(hole.axis_sd_deg, 10) << what;  // the lean over sqrt(2)
+        }
+      }
+  EXPECT_LT(diam_sum / n, 0.06);
+}
+
 // The turn the open gaps leave, in degrees.
 double OpenDegrees(const Points3& pts, const Vec3& c, const Vec3& axis, double link) {
   double open = 0;

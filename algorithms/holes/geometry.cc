@@ -335,6 +335,31 @@ Ellipse FitEllipse(const Points2& q) {
   e.minor = scale * std::sqrt(k / qs.eigenvalues()(1 - mj));
   e.direction = qs.eigenvectors().col(mj).normalized();
   e.ok = std::isfinite(e.major) && std::isfinite(e.minor) && e.minor > 0;
+  if (!e.ok) return e;
+  // Geometric refinement as the section of a cutter of radius r leaning along tau (axis
+  // (tau, 1) / |(tau, 1)|): residual the distance from the axis less r, in the cutter's cross
+  // section. The algebraic fit is biased on noisy samples (by a few hundredths of a mm on a
+  // jittered 0.2 mm rim), the geometric one is not, to first order.
+  const double tan_t = std::sqrt(std::max(0.0, e.major * e.major / (e.minor * e.minor) - 1));
+  Eigen::VectorXd x(5);
+  x << e.center.x(), e.center.y(), tan_t * e.direction.x(), tan_t * e.direction.y(), e.minor;
+  auto fn = [&](const Eigen::VectorXd& y, Eigen::VectorXd* r) {
+    const Vec2 tau(y(2), y(3));
+    const double n2 = 1 + tau.squaredNorm();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 w = q[i] - Vec2(y(0), y(1));
+      const double along = w.dot(tau);
+      (*r)(static_cast<Eigen::Index>(i)) =
+          std::sqrt(std::max(0.0, w.squaredNorm() - along * along / n2)) - y(4);
+    }
+  };
+  if (LevenbergMarquardt(fn, static_cast<int>(n), &x) >= 0 && x.allFinite() && x(4) > 0) {
+    const Vec2 tau(x(2), x(3));
+    e.center = Vec2(x(0), x(1));
+    e.minor = x(4);
+    e.major = x(4) * std::sqrt(1 + tau.squaredNorm());
+    if (tau.norm() > 0) e.direction = tau.normalized();
+  }
   return e;
 }
 

@@ -92,7 +92,8 @@ Wall FitWall(const Points3& pts, const Vec3& p0, const Vec3& a0, double r0, doub
 // leans t from the face normal cuts the face in an ellipse of semi-axes r and r / cos t, the
 // major one along the lean. Direct least-squares ellipse fit (Fitzgibbon, Pilu and Fisher
 // 1999, in Halir and Flusser's numerically stable form, 1998) of 2-D points, on coordinates
-// centred and scaled first. major >= minor > 0; `direction` is the unit major axis. ok false
+// centred and scaled first, then refined geometrically as that cutter's section (distance
+// from its axis less r). major >= minor > 0; `direction` is the unit major axis. ok false
 // for fewer than 6 points or a conic that is not an ellipse.
 struct Ellipse {
   Vec2 center = Vec2::Zero(), direction = Vec2::UnitX();

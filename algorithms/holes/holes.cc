@@ -1015,32 +1015,32 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       // mouth's departure from its circle is systematic, twice the axes' difference over
       // 2 sqrt 2 where a circle's rim departs by its noise).
       if (elliptic && q2.size() < 60) elliptic = false;
+      // The mouth's centre, lean line and residual RMS about the cutter it implies (either
+      // lean: both cut the face in the ellipse).
+      const Vec3 n_out = face.normal.dot(axis) < 0 ? Vec3(-face.normal) : face.normal;
+      const Vec3 major = fu * el.direction.x() + fv * el.direction.y();
+      const Vec3 ec = face.point + fu * el.center.x() + fv * el.center.y();
+      double mouth_rms = 0;
       if (elliptic) {
-        const Vec3 ec0 = face.point + fu * el.center.x() + fv * el.center.y();
-        const Vec3 major0 = fu * el.direction.x() + fv * el.direction.y();
-        const Vec3 a0 = std::cos(lean) * face.normal + std::sin(lean) * major0;
+        const Vec3 a0 = std::cos(lean) * n_out + std::sin(lean) * major;
         double sse = 0;
         for (const auto& p : sized) {
-          const Vec3 d = p - ec0;
+          const Vec3 d = p - ec;
           const double e = (d - d.dot(a0) * a0).norm() - el.minor;
           sse += e * e;
         }
-        const double ellipse_rms = std::sqrt(sse / static_cast<double>(sized.size()));
-        if (!(ellipse_rms <= 0.8 * cut.rms)) elliptic = false;
+        mouth_rms = std::sqrt(sse / static_cast<double>(sized.size()));
+        if (!(mouth_rms <= 0.8 * cut.rms)) elliptic = false;
       }
       if (elliptic) {
-        const Vec3 ec0 = face.point + fu * el.center.x() + fv * el.center.y();
         std::vector<double> gaps;
-        for (const auto& p : sized) gaps.push_back(outward_gap(p, ec0, face.normal));
+        for (const auto& p : sized) gaps.push_back(outward_gap(p, ec, face.normal));
         std::sort(gaps.begin(), gaps.end());
         const double spread = gaps[gaps.size() * 9 / 10] - gaps[gaps.size() / 10];
         ab_floor += 0.5 * spread;
         elliptic = el.major - el.minor >= ab_floor;
       }
       if (elliptic) {
-        const Vec3 n_out = face.normal.dot(axis) < 0 ? Vec3(-face.normal) : face.normal;
-        const Vec3 major = fu * el.direction.x() + fv * el.direction.y();
-        const Vec3 ec = face.point + fu * el.center.x() + fv * el.center.y();
         const double r_minor = el.minor - (options.correct_bias ? f * hole.spacing : 0);
         struct Candidate {
           internal::Wall w;
@@ -1215,16 +1215,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           Points2 qa;
           Vec3 u, v;
           circle::PlaneBasis(axis, &u, &v);
-          double sse = 0;
           for (const auto& p : sized) {
             const Vec3 d = p - center;
             const Vec3 w = d - d.dot(axis) * axis;
             qa.emplace_back(u.dot(w), v.dot(w));
-            const double e = w.norm() - el.minor;
-            sse += e * e;
           }
           const double n_rim = static_cast<double>(sized.size());
-          rim_rms = std::sqrt(sse / n_rim);
+          rim_rms = mouth_rms;
           const double s2 = rim_rms * rim_rms * RimCorrelation(qa, el.minor);
           const double A = el.major, Bm = el.minor, q = Bm / A;
           const double var_t = 2 * s2 * (1 + q * q) / (n_rim * A * A) /
