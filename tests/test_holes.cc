@@ -11,6 +11,7 @@
 #include "algorithms/holes/holes.h"
 #include "algorithms/spatial/grid.h"
 #include "benchmarks/holes_accuracy.h"
+#include "generators/depth_camera.h"
 #include "generators/scenes.h"
 #include "tests/plate_sampler.h"
 
@@ -266,6 +267,59 @@ TEST(Holes, ThroughOrBlindOnTheTiltedPlate) {
       }
     }
   EXPECT_GE(4 * known, 3 * total) << known << " of " << total;
+}
+
+// The casting seen at 45 degrees: the table, the flange's top and the image's edge meet in
+// concave corners whose edges are boundary points too. A stretch of such an edge, closed by
+// unrelated boundary points near its circle, gave holes of 7-37 mm with centre sds of 1-24 mm
+// on the table and the flange (2-7 per splice in the build before). Every hole reported lies
+// on a true one, and the holes whose rim the view sees whole are found. Seeds the dev runs
+// did not use; a coarser camera than the scene's default, with the same field of view.
+TEST(Holes, NoHolesFromTheEdgesOfFacesOnTheCasting) {
+  int expected = 0, found = 0, false_holes = 0;
+  for (std::uint64_t seed : {7u, 8u}) {
+    const auto* info = generators::FindScene("casting");
+    const auto params = generators::ResolveParams(*info, {{"views", "3"},
+                                                          {"view_angle", "45"},
+                                                          {"spacing", "0.3"},
+                                                          {"width", "640"},
+                                                          {"height", "512"}});
+    const auto scans =
+        generators::GenerateScene(generators::BuildScene("casting", params, seed), seed);
+    const auto& setup = scans.setup;
+    for (std::size_t v = 0; v < scans.scans.size(); ++v) {
+      const Isometry3 T = setup.views[v].T_base_camera;
+      Points3 P;
+      for (const auto& p : scans.scans[v].xyz)
+        if (p.allFinite()) P.push_back(p.cast<double>());
+      holes::Options o;
+      o.viewpoint = Vec3::Zero();
+      const auto r = holes::DetectHoles(P, o);
+      ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+      std::vector<char> hit(setup.part.holes().size(), 0);
+      for (const auto& h : r.holes) {
+        const Vec3 c = T * h.center;
+        bool on_true = false;
+        for (std::size_t k = 0; k < setup.part.holes().size(); ++k) {
+          const auto& th = setup.part.holes()[k];
+          if ((th.center - c).norm() < 0.5 * th.diameter) on_true = hit[k] = 1;
+        }
+        false_holes += !on_true;
+        EXPECT_TRUE(on_true) << "seed " << seed << " view " << v << ": D " << h.diameter << " at "
+                             << c.transpose() << ", centre sd "
+                             << std::sqrt(h.center_covariance.trace());
+      }
+      for (std::size_t k = 0; k < setup.part.holes().size(); ++k) {
+        if (generators::RimVisibility(setup.part, setup.camera, T, setup.part.holes()[k]) < 1)
+          continue;
+        ++expected;
+        found += hit[k];
+      }
+    }
+  }
+  EXPECT_EQ(false_holes, 0);
+  EXPECT_GT(expected, 0);
+  EXPECT_GE(10 * found, 9 * expected) << found << " of " << expected;
 }
 
 // A tilted plate's first scan in base coordinates, detected with its camera as the viewpoint.

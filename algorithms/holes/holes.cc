@@ -372,6 +372,29 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     });
     return g;
   };
+  // Whether any sample lies outward of p (away from the axis (c, n)) within reach, in the
+  // cone and slab outward_gap searches, whatever its normal: steep noisy views scatter the
+  // face's normals past cos_face, but not its samples off the face.
+  auto material_outward = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
+    const Vec3 d = p - c;
+    Vec3 u = d - n.dot(d) * n;
+    const double un = u.norm();
+    if (!(un > 0)) return true;
+    u /= un;
+    bool any = false;
+    grid.ForEachInBox(p, gap_reach, [&](int j) {
+      const Vec3 q = P[j] - p;
+      const double along = q.dot(u);
+      if (!(along > 0 && along < gap_reach)) return true;
+      const double up = n.dot(q);
+      if ((q - along * u - up * n).norm() > tan_cone * along ||
+          std::abs(up) > std::max(4 * sigma, 0.5 * along))
+        return true;
+      any = true;
+      return false;
+    });
+    return any;
+  };
   // The radial residual of p about the circle less the outward allowance (a sample may sit
   // up to its outward gap plus the noise outside the edge, `band` already allows some), and
   // its height.
@@ -646,6 +669,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     if (closure < options.min_coverage) {
       ++summary->rejected_open;
       continue;
+    }
+    // A hole's rim has its face outward of it, all around: a rim whose samples mostly see no
+    // face sample outward within reach is the border of a face (the image's edge, the part's
+    // outline, the edge of a shadow cast by what lies in front of the face), and the closure
+    // above took its turn from unrelated boundary points that wide outward gaps let in.
+    {
+      std::size_t far = 0;
+      for (const auto& p : pts) far += !material_outward(p, c, n);
+      if (4 * far > pts.size()) {
+        ++summary->rejected_material;
+        continue;
+      }
     }
     // The face around the rim: points in the annulus r + 2h .. r + 2h + w about the rim's
     // axis whose normals agree with it, within a slab wide enough for a curved face
@@ -1350,6 +1385,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       const double normal_var = std::max(face.rms, sigma) * std::max(face.rms, sigma) / n_face;
       hole.center_covariance = uv * across * uv.transpose() + normal_var * axis * axis.transpose();
       hole.axis_sd_deg = axis_sd / kDegToRad;
+    }
+    // A rim that holds its circle loosely is not a hole's: a short stretch of some edge,
+    // closed by boundary points that happen to lie near its circle, puts the centre anywhere
+    // within a good part of the radius.
+    if (!(hole.center_covariance.trace() <= 0.01 * r * r)) {
+      ++summary->rejected_open;
+      continue;
     }
     // The same hole twice (two rims of one hole, each closed by gathering the other's
     // points): the first stands.
