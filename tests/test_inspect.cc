@@ -11,6 +11,7 @@
 
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/rng.h"
+#include "algorithms/cylinder/least_squares.h"
 #include "algorithms/inspect/inspect.h"
 #include "benchmarks/inspect_accuracy.h"
 #include "datasets/format_error.h"
@@ -415,6 +416,53 @@ TEST(Inspect, CylindersCarryTheirUncertainty) {
     EXPECT_NEAR(S(a, a) / c.covariance_hand_eye(a, a), 1, 0.15) << "axis " << a;
   EXPECT_TRUE((c.covariance - c.covariance_recognition - c.covariance_robot - c.covariance_hand_eye)
                   .isZero(1e-15));
+}
+
+// A cylinder's radius from its views' own points: two 120-degree patches of one cylinder, the
+// second misplaced by 0.02 mm (a splice's residual misregistration). The splice's fit takes
+// the misplacement into its radius, many times its bound; the views' fits do not, and their
+// fused sd is the scatter of the fused radius over 100 noise draws (mean NEES 1.07; 0.99 over
+// 300).
+TEST(Inspect, RadiusFromViewsIgnoresTheirPlacement) {
+  const double R = 40, sigma = 0.02;
+  const cylinder::Cylinder truth{Vec3(3, -2, 1), Vec3(0.1, 0.2, 1).normalized(), R};
+  const Vec3 e1 = truth.axis.unitOrthogonal(), e2 = truth.axis.cross(e1);
+  const Vec3 shift(0.012, -0.016, 0.004);
+  double nees = 0, splice_nees = 0;
+  const int draws = 100;
+  for (int d = 0; d < draws; ++d) {
+    Rng noise(100 + static_cast<std::uint64_t>(d));
+    std::vector<Points3> by_view(2);
+    Points3 all;
+    for (int v = 0; v < 2; ++v)
+      for (int i = -40; i <= 40; ++i)
+        for (int j = -60; j <= 60; ++j) {
+          const double phi = (v == 0 ? 0 : 150) * kDeg + j * kDeg, t = i * 0.5;
+          const Vec3 n = std::cos(phi) * e1 + std::sin(phi) * e2;
+          Vec3 p = truth.point + t * truth.axis + R * n + sigma * noise.Normal() * n;
+          if (v == 1) p += shift;
+          by_view[static_cast<std::size_t>(v)].push_back(p);
+          all.push_back(p);
+        }
+    const inspect::ViewRadius vr = inspect::RadiusFromViews(truth, by_view);
+    ASSERT_EQ(vr.views, 2);
+    ASSERT_GT(vr.sd, 0);
+    nees += std::pow((vr.radius - R) / vr.sd, 2);
+    cylinder::Cylinder splice = truth;
+    cylinder::Options co;
+    ASSERT_TRUE(IsUsable(cylinder::RefineLeastSquares(all, nullptr, co, &splice).termination));
+    const cylinder::FitBound fb = cylinder::Bound(splice, all, cylinder::Rms(splice, all));
+    splice_nees += std::pow((splice.radius - R) / fb.radius_sd_mm, 2);
+  }
+  nees /= draws;
+  splice_nees /= draws;
+  EXPECT_GT(nees, 0.6);
+  EXPECT_LT(nees, 1.5);
+  EXPECT_GT(splice_nees, 10) << "the misplacement should bias the splice's radius";
+  // A view with too few points is left out; none fitted gives views = 0.
+  std::vector<Points3> few(2);
+  few[0].push_back(truth.point + R * e1);
+  EXPECT_EQ(inspect::RadiusFromViews(truth, few).views, 0);
 }
 
 // The suite's cylinder check: a reported cylinder is matched to the true one it lies on, and

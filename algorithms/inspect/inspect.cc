@@ -8,6 +8,7 @@
 #include "algorithms/calibration/chain.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/cylinder/fitter.h"
+#include "algorithms/cylinder/least_squares.h"
 #include "algorithms/filter/filter.h"
 #include "algorithms/tour/instance.h"
 #include "algorithms/tour/problem.h"
@@ -247,6 +248,34 @@ Points3 RegistrationPoints(const Points3& points, const Options& options) {
   for (std::size_t k = 0; k < points.size(); ++k)
     if (fr.keep[k]) kept.push_back(points[k]);
   return kept;
+}
+
+ViewRadius RadiusFromViews(const cylinder::Cylinder& splice_fit,
+                           const std::vector<Points3>& by_view) {
+  ViewRadius out;
+  double info = 0, info_r = 0;
+  for (const Points3& pts : by_view) {
+    if (pts.size() < kMinViewRadiusPoints) continue;
+    cylinder::Cylinder cv = splice_fit;
+    cylinder::Options co;
+    co.max_iterations = 50;
+    const cylinder::RefineReport rep = cylinder::RefineLeastSquares(pts, nullptr, co, &cv);
+    if (!IsUsable(rep.termination) || !(cv.radius > 0) ||
+        cylinder::AxisAngle(cv.axis, splice_fit.axis) > 2 * kDeg ||
+        std::abs(cv.radius - splice_fit.radius) > std::max(0.5, 0.05 * splice_fit.radius))
+      continue;
+    const cylinder::FitBound fb = cylinder::Bound(cv, pts, cylinder::Rms(cv, pts));
+    if (!(fb.radius_sd_mm > 0)) continue;
+    const double w = 1 / (fb.radius_sd_mm * fb.radius_sd_mm);
+    info += w;
+    info_r += w * cv.radius;
+    ++out.views;
+  }
+  if (out.views > 0) {
+    out.radius = info_r / info;
+    out.sd = 1 / std::sqrt(info);
+  }
+  return out;
 }
 
 std::vector<std::vector<holes::Hole>> DetectPerScan(const std::vector<Scan>& scans,
@@ -523,19 +552,24 @@ Result Inspect(const std::vector<Scan>& scans, const Calibration& calibration,
         c.points = region.indices.size();
         Points3 held;
         held.reserve(region.indices.size());
-        std::vector<char> in_view(n, 0);
+        std::vector<Points3> by_view(n);
         for (const auto k : region.indices) {
           const auto idx = static_cast<std::size_t>(k);
           held.push_back(splice[idx]);
           const auto v = std::upper_bound(first.begin(), first.end(), idx) - first.begin() - 1;
-          in_view[static_cast<std::size_t>(v)] = 1;
+          by_view[static_cast<std::size_t>(v)].push_back(splice[idx]);
         }
         for (std::size_t i = 0; i < n; ++i)
-          if (in_view[i]) c.views.push_back(static_cast<int>(i));
+          if (!by_view[i].empty()) c.views.push_back(static_cast<int>(i));
         const cylinder::FitBound fb = cylinder::Bound(region.cylinder, held, region.rms);
         c.point = fb.point;
         c.covariance_recognition = fb.PointCovariance();
         c.radius_sd = fb.radius_sd_mm;
+        const ViewRadius vr = RadiusFromViews(region.cylinder, by_view);
+        if (vr.views > 0) {
+          c.radius = vr.radius;
+          c.radius_sd = vr.sd;
+        }
         const PlacementError pe = placement_error(c.point, c.axis, c.views);
         c.covariance_robot = pe.robot;
         c.covariance_hand_eye = pe.hand_eye;

@@ -39,6 +39,7 @@
 
 #include "algorithms/core/termination.h"
 #include "algorithms/core/types.h"
+#include "algorithms/cylinder/fitter.h"
 #include "algorithms/holes/holes.h"
 #include "algorithms/registration/registration.h"
 #include "algorithms/segment/segment.h"
@@ -117,7 +118,8 @@ struct CylinderFeature {
   // The axis point's covariance (mm^2; rank 2 in the recognition part: nothing along the axis)
   // as for holes: the fit's first-order bound at its RMS (cylinder::Bound, on the splice's
   // voxel samples), the robot's and the hand-eye's at the point; the axis direction's and the
-  // radius's standard deviations (the radius: the fit's alone).
+  // radius's standard deviations. The radius and its sd come from each view's own points
+  // (RadiusFromViews), else from the splice's fit.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d covariance_recognition = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d covariance_robot = Eigen::Matrix3d::Zero();
@@ -185,6 +187,20 @@ std::vector<std::vector<holes::Hole>> DetectPerScan(const std::vector<Scan>& sca
 // What the registration sees of a scan's (finite) points: the voxel_grid subsample at
 // options.registration_voxel (every point when it is negative or the filter keeps < 100).
 Points3 RegistrationPoints(const Points3& points, const Options& options);
+
+// A cylinder's radius from each view's own points: the splice's fit, refined by least squares
+// on one view's points (at least kMinViewRadiusPoints; a view whose fit strays more than 2
+// degrees or max(0.5 mm, 5 %) from the splice's is left out), weighted by the inverse of each
+// fit's bound. A radius does not depend on where its view is placed, so the splice's residual
+// misregistration stays out of it: a fraction of a micrometre with exact poses and microns with
+// the paper's robot, many times the bound of a fit on 10^5 points. views = 0: none fitted.
+inline constexpr std::size_t kMinViewRadiusPoints = 200;
+struct ViewRadius {
+  double radius = 0, sd = 0;
+  int views = 0;
+};
+ViewRadius RadiusFromViews(const cylinder::Cylinder& splice_fit,
+                           const std::vector<Points3>& by_view);
 
 // Never throws for bad data: an empty or unusable input is a failure Termination with a
 // message naming the scan or the field. Unknown method names throw UnknownNameError.
