@@ -174,8 +174,8 @@ void PriorSigmas(const Options& options, const Calibration& calibration, double*
   *sigma_mm =
       std::sqrt(options.robot_sigma_mm * options.robot_sigma_mm + (rot * lever) * (rot * lever));
   *sigma_deg = options.robot_sigma_deg;
-  if (!(*sigma_mm > 0)) *sigma_mm = 1e-3;
-  if (!(*sigma_deg > 0)) *sigma_deg = 1e-4;
+  if (!(*sigma_mm > 0)) *sigma_mm = 1e-6;
+  if (!(*sigma_deg > 0)) *sigma_deg = 1e-7;
 }
 
 Vec3 Displace(const Vector6& g, const Vec3& c, const Vec3& x) {

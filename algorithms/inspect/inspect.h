@@ -227,8 +227,10 @@ std::vector<Matrix6> PlacementWeights(const std::vector<Isometry3>& T_base_camer
                                       int reference, const std::vector<int>& seen);
 
 // The registration priors' per-axis sigmas about each camera centre, as Inspect sets them:
-// the flange's error plus its rotation's lever to the camera (an exact robot: 1e-3 mm and
-// 1e-4 degrees, a tight prior).
+// the flange's error plus its rotation's lever to the camera. An exact robot (sigma 0) gets
+// 1e-6 mm and 1e-7 degrees, poses held as given: at the former 1e-3 mm and 1e-4 degrees the
+// data's own biases moved exactly placed views by 0.3-0.7 um, which no covariance carried
+// (hole NEES up to 25, cylinder point NEES 4-10 on the casting at 45 degrees).
 void PriorSigmas(const Options& options, const Calibration& calibration, double* sigma_mm,
                  double* sigma_deg);
 
