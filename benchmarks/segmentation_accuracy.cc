@@ -338,6 +338,13 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
                             << s.spurious_max_points << "), small surfaces found "
                             << s.small_surfaces << ", ari " << s.ari << ", " << r.summary.seconds
                             << " s\n";
+                // The surfaces missed: the best IoU any region reached, and that region.
+                if (progress)
+                  for (const auto& ss : s.surfaces)
+                    if (ss.points >= o.min_points && !ss.recovered)
+                      *progress << "  surface " << ss.id << " (" << ss.points
+                                << " points) not recovered: IoU " << ss.iou << " with region "
+                                << ss.region << "\n";
               }
             }
             ++instance;
