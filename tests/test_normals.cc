@@ -361,6 +361,44 @@ TEST(Normals, OldEntryPointsKeepTheirResults) {
     ASSERT_TRUE(free.normals[i] == legacy[i] || free.normals[i] == -legacy[i]) << i;
 }
 
+// pca_knn from the caller's neighbour lists (segmentation's working graph): with the k - 1
+// nearest of each point, found here by brute force, the same normals and curvature as
+// EstimateNormals to rounding, oriented toward a viewpoint and over the graph; lists too short
+// for k are refused.
+TEST(Normals, FromNeighboursMatchesTheirOwnSearch) {
+  Sample s = CylinderPatch(35, 8, 0.25, 3);
+  Rng rng(9);
+  for (auto& p : s.points) p += 0.01 * Vec3(rng.Normal(), rng.Normal(), rng.Normal());
+  const int k = 12, stride = 14;
+  const std::size_t n = s.points.size();
+  std::vector<int> nbr(n * stride, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::pair<double, int>> d;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) d.emplace_back((s.points[j] - s.points[i]).squaredNorm(), static_cast<int>(j));
+    std::partial_sort(d.begin(), d.begin() + stride, d.end());
+    for (int t = 0; t < stride; ++t) nbr[i * stride + t] = d[t].second;
+  }
+  for (const bool toward : {true, false}) {
+    normals::Options o;
+    o.k = k;
+    if (toward) o.viewpoint = Vec3(0, 0, 2000);
+    const auto own = normals::EstimateNormals(s.points, o);
+    const auto given = normals::EstimateNormalsFromNeighbours(s.points, nbr, stride, o);
+    ASSERT_EQ(given.normals.size(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_LT((own.normals[i] - given.normals[i]).norm(), 1e-9) << i;
+      ASSERT_NEAR(own.curvature[i], given.curvature[i], 1e-12) << i;
+    }
+  }
+  normals::Options o;
+  o.k = 16;
+  EXPECT_THROW(normals::EstimateNormalsFromNeighbours(s.points, nbr, stride, o),
+               std::invalid_argument);
+  EXPECT_THROW(normals::EstimateNormalsFromNeighbours(s.points, std::vector<int>(5, -1), 4),
+               std::invalid_argument);
+}
+
 // pca_cells with the caller's grid (Options::cells_grid, as the hole pipeline passes its 3 h
 // grid): the same normals and curvature bit for bit, oriented or not; a grid of another cell,
 // or of other points, is not used (the same result again, from a grid of its own).

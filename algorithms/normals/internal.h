@@ -131,6 +131,10 @@ struct KnnPca {
 };
 // k is clamped to the point count. Parallel over points; the result does not depend on threads.
 KnnPca ComputeKnnPca(const Points3& P, int k, int threads);
+// The same from neighbour lists the caller has: point i and nbr[i * stride + j] (nearest
+// first, excluding i, -1 ending a short list) up to k in all.
+KnnPca KnnPcaFromNeighbours(const Points3& P, const std::vector<int>& nbr, int stride, int k,
+                            int threads);
 
 // Hoppe's propagation over the k-neighbour graph (pca_knn's orientation, unchanged): Prim's
 // MST with weights 1 - |n_i . n_j| from each component's lowest-curvature point, then each

@@ -13,10 +13,36 @@ Vec3 Centroid(const Points3& P) {
   return P.empty() ? c : Vec3(c / static_cast<double>(P.size()));
 }
 
-KnnPca ComputeKnnPca(const Points3& P, int k_wanted, int threads) {
-  const std::size_t n = P.size();
+namespace {
+
+// The PCA of point i's neighbourhood g->nbr[i * k .. i * k + count[i]).
+void PcaOf(const Points3& P, std::size_t i, KnnPca* g) {
+  const int k = g->k;
+  const int found = g->count[i];
+  const int* nb = g->nbr.data() + i * k;
+  Vec3 m = Vec3::Zero();
+  for (int j = 0; j < found; ++j) m += P[nb[j]];
+  m /= static_cast<double>(std::max(found, 1));
+  g->mean[i] = m;
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (int j = 0; j < found; ++j) {
+    const Vec3 q = P[nb[j]] - m;
+    C.selfadjointView<Eigen::Lower>().rankUpdate(q);
+  }
+  C = C.selfadjointView<Eigen::Lower>();
+  if (found < 3 || !(C.trace() > 0)) return;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(C);
+  const Vec3 ev = es.eigenvalues();
+  if (!(ev(1) > 1e-14 * ev(2))) return;  // collinear neighbourhood: no normal
+  g->normal[i] = es.eigenvectors().col(0).normalized();
+  g->lambda0[i] = std::max(ev(0), 0.0);
+  g->curvature[i] = std::max(ev(0), 0.0) / ev.sum();
+  g->ok[i] = 1;
+}
+
+KnnPca EmptyKnnPca(std::size_t n, int k) {
   KnnPca g;
-  const int k = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(k_wanted), n));
   g.k = k;
   g.nbr.assign(n * static_cast<std::size_t>(k), -1);
   g.count.assign(n, 0);
@@ -25,33 +51,45 @@ KnnPca ComputeKnnPca(const Points3& P, int k_wanted, int threads) {
   g.lambda0.assign(n, 0.0);
   g.curvature.assign(n, 0.0);
   g.ok.assign(n, 0);
+  return g;
+}
+
+}  // namespace
+
+KnnPca ComputeKnnPca(const Points3& P, int k_wanted, int threads) {
+  const std::size_t n = P.size();
+  const int k = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(k_wanted), n));
+  KnnPca g = EmptyKnnPca(n, k);
   if (n < 3) return g;
   const KnnGrid grid(P, k);
   spatial::ParallelFor(n, threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<std::pair<double, int>> scratch;
     for (std::size_t i = lo; i < hi; ++i) {
-      const int found = grid.Nearest(P, P[i], k, &scratch, g.nbr.data() + i * k);
-      g.count[i] = found;
-      const int* nb = g.nbr.data() + i * k;
-      Vec3 m = Vec3::Zero();
-      for (int j = 0; j < found; ++j) m += P[nb[j]];
-      m /= static_cast<double>(std::max(found, 1));
-      g.mean[i] = m;
-      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-      for (int j = 0; j < found; ++j) {
-        const Vec3 q = P[nb[j]] - m;
-        C.selfadjointView<Eigen::Lower>().rankUpdate(q);
+      g.count[i] = grid.Nearest(P, P[i], k, &scratch, g.nbr.data() + i * k);
+      PcaOf(P, i, &g);
+    }
+  });
+  return g;
+}
+
+KnnPca KnnPcaFromNeighbours(const Points3& P, const std::vector<int>& nbr, int stride, int k_wanted,
+                            int threads) {
+  const std::size_t n = P.size();
+  const int k = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(k_wanted), n));
+  KnnPca g = EmptyKnnPca(n, k);
+  if (n < 3) return g;
+  spatial::ParallelFor(n, threads, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      int* out = g.nbr.data() + i * k;
+      int found = 0;
+      out[found++] = static_cast<int>(i);
+      for (int j = 0; j < stride && found < k; ++j) {
+        const int q = nbr[i * static_cast<std::size_t>(stride) + j];
+        if (q < 0) break;
+        out[found++] = q;
       }
-      C = C.selfadjointView<Eigen::Lower>();
-      if (found < 3 || !(C.trace() > 0)) continue;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-      es.computeDirect(C);
-      const Vec3 ev = es.eigenvalues();
-      if (!(ev(1) > 1e-14 * ev(2))) continue;  // collinear neighbourhood: no normal
-      g.normal[i] = es.eigenvectors().col(0).normalized();
-      g.lambda0[i] = std::max(ev(0), 0.0);
-      g.curvature[i] = std::max(ev(0), 0.0) / ev.sum();
-      g.ok[i] = 1;
+      g.count[i] = found;
+      PcaOf(P, i, &g);
     }
   });
   return g;

@@ -196,25 +196,45 @@ void Orient(const Points3& points, const std::vector<std::uint8_t>& valid,
   }
 }
 
-Estimate EstimateNormals(const Points3& P, const Options& options) {
-  if (options.k < 3) throw std::invalid_argument("normals: k must be >= 3");
+namespace {
+
+// pca_knn's orientation of g's normals: toward the viewpoint, else over the k-neighbour graph.
+Estimate Oriented(const Points3& P, internal::KnnPca g, const Options& options) {
   Estimate out;
-  const std::size_t n = P.size();
-  if (n < 3) {
-    out.normals.assign(n, Vec3::Zero());
-    out.curvature.assign(n, 0.0);
-    return out;
-  }
-  internal::KnnPca g = internal::ComputeKnnPca(P, options.k, options.threads);
   out.normals = std::move(g.normal);
   out.curvature = g.curvature;
   if (options.viewpoint) {
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < P.size(); ++i)
       if (out.normals[i].dot(*options.viewpoint - P[i]) < 0) out.normals[i] = -out.normals[i];
     return out;
   }
   internal::OrientOverKnn(P, g, internal::Centroid(P), &out.normals);
   return out;
+}
+
+Estimate TooFew(std::size_t n) {
+  Estimate out;
+  out.normals.assign(n, Vec3::Zero());
+  out.curvature.assign(n, 0.0);
+  return out;
+}
+
+}  // namespace
+
+Estimate EstimateNormals(const Points3& P, const Options& options) {
+  if (options.k < 3) throw std::invalid_argument("normals: k must be >= 3");
+  if (P.size() < 3) return TooFew(P.size());
+  return Oriented(P, internal::ComputeKnnPca(P, options.k, options.threads), options);
+}
+
+Estimate EstimateNormalsFromNeighbours(const Points3& P, const std::vector<int>& nbr, int stride,
+                                       const Options& options) {
+  if (options.k < 3) throw std::invalid_argument("normals: k must be >= 3");
+  if (stride < options.k - 1 || nbr.size() != P.size() * static_cast<std::size_t>(stride))
+    throw std::invalid_argument("normals: the neighbour lists must hold k - 1 per point");
+  if (P.size() < 3) return TooFew(P.size());
+  return Oriented(P, internal::KnnPcaFromNeighbours(P, nbr, stride, options.k, options.threads),
+                  options);
 }
 
 Normals3 CellNormals(const Points3& points, double cell, int threads,

@@ -122,6 +122,12 @@ struct Estimate {
 // pca_knn without the checks: throws std::invalid_argument for k < 3; fewer than 3 points give
 // zero normals. Finite points expected.
 Estimate EstimateNormals(const Points3& P, const Options& options = {});
+// The same from the k - 1 nearest neighbours the caller has found: nbr[i * stride + j] for
+// j < stride, nearest first, excluding i (-1 ends a short list). The same neighbourhoods give
+// the same normals as EstimateNormals up to rounding (the sums run in another order). Throws
+// std::invalid_argument when stride < k - 1 or nbr is not stride per point.
+Estimate EstimateNormalsFromNeighbours(const Points3& P, const std::vector<int>& nbr, int stride,
+                                       const Options& options = {});
 
 // pca_cells' normals with its own sign rule: toward `viewpoint` if given, else the largest
 // component positive (not consistent across a curved surface; the boundary test does not

@@ -437,9 +437,12 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
     LocalPca(w, true, options.threads);
   } else {
     normals::Options no;
-    no.k = options.normals_k;
+    no.k = std::min(options.normals_k, w->k + 1);
     no.viewpoint = options.viewpoint;
-    normals::Estimate e = normals::EstimateNormals(w->points, no);
+    no.threads = options.threads;
+    // The working graph's lists hold the neighbours pca_knn would find (k - 1 of them, the
+    // point itself the k-th): no second search.
+    normals::Estimate e = normals::EstimateNormalsFromNeighbours(w->points, w->nbr, w->k, no);
     w->normals = std::move(e.normals);
     w->curvature = std::move(e.curvature);
     LocalPca(w, false, options.threads);
