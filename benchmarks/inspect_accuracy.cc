@@ -15,6 +15,7 @@
 #include "algorithms/handeye/handeye.h"
 #include "algorithms/registration/registration.h"
 #include "generators/calibration_session.h"
+#include "generators/depth_camera.h"
 #include "generators/robot_poses.h"
 #include "generators/scenes.h"
 
@@ -289,6 +290,18 @@ InspectRun RunInspectCase(const InspectCase& c, int threads) {
   run.evaluation = EvaluateInspection(run.result, setup.part.holes(), T_true, T_prior, o, cal);
   run.evaluation.cylinders =
       MatchCylinders(run.result, setup.part.surfaces(), &run.evaluation.cylinders_spurious);
+  {
+    std::vector<char> matched(setup.part.holes().size(), 0);
+    for (const auto& m : run.evaluation.matches) matched[static_cast<std::size_t>(m.truth)] = 1;
+    for (std::size_t k = 0; k < setup.part.holes().size(); ++k) {
+      bool seen = false;
+      for (std::size_t i = 0; i < setup.views.size() && !seen; ++i)
+        seen = generators::RimVisibility(setup.part, setup.camera, setup.views[i].T_base_camera,
+                                         setup.part.holes()[k]) >= 1;
+      run.evaluation.holes_seen += seen;
+      run.evaluation.matched_seen += seen && matched[k];
+    }
+  }
   return run;
 }
 
@@ -351,6 +364,8 @@ Record InspectRecord(const InspectRun& run) {
   r.seconds = run.result.summary.seconds;
   const auto& e = run.evaluation;
   r.metrics["holes_true"] = e.holes_true;
+  r.metrics["holes_seen"] = e.holes_seen;
+  r.metrics["matched_seen"] = e.matched_seen;
   r.metrics["holes_found"] = e.holes_found;
   r.metrics["matched"] = static_cast<double>(e.matches.size());
   r.metrics["missed"] = e.missed;

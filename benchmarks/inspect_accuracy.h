@@ -93,6 +93,9 @@ struct InspectEvaluation {
   int cylinders_spurious = 0;
   int holes_true = 0, holes_found = 0, missed = 0, duplicates = 0, spurious = 0;
   int kind_correct = 0, kind_unknown = 0;  // over the matched holes: through or blind
+  // The holes whose rim some view sees whole (generators::RimVisibility = 1: in view, unblocked,
+  // not grazing), and how many of those were matched: recall of what could be seen.
+  int holes_seen = 0, matched_seen = 0;
   double center_mean = 0, center_max = 0, distance_mean = 0, distance_max = 0;
   double limit_mean = 0, nees = 0;
 };

@@ -14,7 +14,7 @@ namespace {
 
 struct Acc {
   int runs = 0, holes_true = 0, matched = 0, duplicates = 0, spurious = 0, kind_ok = 0,
-      kind_unknown = 0;
+      kind_unknown = 0, holes_seen = 0, matched_seen = 0;
   double center = 0, center_max = 0, limit = 0, distance = 0, seconds = 0;
   int limit_n = 0, distance_n = 0;
   std::vector<double> nees;
@@ -41,6 +41,8 @@ struct Acc {
     }
     seconds += r.seconds;
     holes_true += static_cast<int>(r.Metric("holes_true", 0));
+    holes_seen += static_cast<int>(r.Metric("holes_seen", 0));
+    matched_seen += static_cast<int>(r.Metric("matched_seen", 0));
     const int m = static_cast<int>(r.Metric("matched", 0));
     matched += m;
     duplicates += static_cast<int>(r.Metric("duplicates", 0));
@@ -75,9 +77,9 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
     acc[key].Add(r);
   }
   if (order.empty()) return "No `inspect` records.\n";
-  Table t({"case", "registration", "runs", "found", "dup", "spurious", "kind ok / ?", "centre mean",
-           "centre max", "limit", "ratio", "hole-to-hole", "NEES", "NEES 95 %", "pooled p",
-           "s/run"});
+  Table t({"case", "registration", "runs", "found", "of seen whole", "dup", "spurious",
+           "kind ok / ?", "centre mean", "centre max", "limit", "ratio", "hole-to-hole", "NEES",
+           "NEES 95 %", "pooled p", "s/run"});
   for (const auto& key : order) {
     const Acc& a = acc.at(key);
     const double c = a.matched ? a.center / a.matched : std::nan("");
@@ -85,6 +87,7 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
     const bench::NeesConsistency n = bench::NeesOverRuns(a.nees, a.nees_n);
     t.Row({key.first, key.second, std::to_string(a.runs),
            std::to_string(a.matched) + "/" + std::to_string(a.holes_true),
+           std::to_string(a.matched_seen) + "/" + std::to_string(a.holes_seen),
            std::to_string(a.duplicates), std::to_string(a.spurious),
            std::to_string(a.kind_ok) + " / " + std::to_string(a.kind_unknown), Fmt(c, 4, true),
            Fmt(a.matched ? a.center_max : std::nan(""), 4, true), Fmt(l, 4, true),
@@ -126,7 +129,10 @@ std::string InspectSuiteSection(const std::vector<bench::Record>& records) {
                 ct.Markdown()
           : std::string();
   return t.Markdown() + cylinders +
-         "\n*kind ok / ?*: matched holes whose through or blind is right / not told. "
+         "\n*found*: holes matched / the part's holes; *of seen whole*: the same for the "
+         "holes whose rim at least one view sees whole (in view, unblocked, not grazing: "
+         "the generator's geometry). *kind ok / ?*: matched holes whose through or blind is "
+         "right / not told. "
          "Centres in mm in the robot base; *limit*: what the pose priors allow (the "
          "registration's placement rule applied to the injected errors), *ratio* = centre "
          "mean / limit where the limit exceeds 0.05 mm. *NEES*: the runs' mean of e^T C^-1 e "

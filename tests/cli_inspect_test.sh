@@ -54,13 +54,14 @@ printf '{"scans": [{"file": "scan_000.ply", "T_base_flange": [1,0,0,0, 0,1,0,0, 
 expect 2 'castbench: error: .*scan_000.ply' -- "$BIN" inspect --scans "$TMP/bad3" --calibration "$C"
 expect 2 'castbench: error: .*robot_correlation' -- "$BIN" inspect --scans "$S" --calibration "$C" --robot-correlation 2
 
-# The suite's report from records: two runs of one case, NEES interval and pooled p.
+# The suite's report from records: two runs of one case, the holes seen whole, NEES interval
+# and pooled p.
 mkdir -p "$TMP/rec"
 for k in 0 1; do
-  printf '{"family":"inspect","method":"joint_ceres","dataset":"tilted-plate_v3_a20_exact_exact","seed":%d,"instance":%d,"termination":"feasible","seconds":9,"metrics":{"center_max":0.01,"center_mean":0.005,"distance_mean":0.005,"duplicates":0,"holes_found":8,"holes_true":8,"limit_mean":0,"matched":8,"missed":0,"nees":%s,"nees_n":8,"spurious":0},"labels":{}}\n' $k $k $((k + 1)) >>"$TMP/rec/inspect.jsonl"
+  printf '{"family":"inspect","method":"joint_ceres","dataset":"tilted-plate_v3_a20_exact_exact","seed":%d,"instance":%d,"termination":"feasible","seconds":9,"metrics":{"center_max":0.01,"center_mean":0.005,"distance_mean":0.005,"duplicates":0,"holes_found":8,"holes_seen":7,"holes_true":8,"limit_mean":0,"matched":8,"matched_seen":7,"missed":0,"nees":%s,"nees_n":8,"spurious":0},"labels":{}}\n' $k $k $((k + 1)) >>"$TMP/rec/inspect.jsonl"
 done
 expect 0 '' -- "$BIN" report inspect --records "$TMP/rec/inspect.jsonl" --out "$TMP/rec"
-expect 0 '\| tilted-plate_v3_a20_exact_exact \| joint_ceres \| 2 \| 16/16 \| 0 \| 0 \| 0 / 0 \| 0.0050 .* \| 1.50 \| -4.85–7.85 \|' -- cat "$TMP/rec/inspect_suite.md"
+expect 0 '\| tilted-plate_v3_a20_exact_exact \| joint_ceres \| 2 \| 16/16 \| 14/14 \| 0 \| 0 \| 0 / 0 \| 0.0050 .* \| 1.50 \| -4.85–7.85 \|' -- cat "$TMP/rec/inspect_suite.md"
 expect 2 'castbench: error: .*needs --records' -- "$BIN" report inspect --out "$TMP/rec"
 # The suite's new axes are checked.
 expect 2 'castbench: error: .*--samplings' -- "$BIN" evaluate --suite inspect --samplings 5 --out "$TMP/rec"
