@@ -256,6 +256,46 @@ TEST(Segment, DisjointStripOfABoreJoinsIt) {
   EXPECT_NEAR(res.regions[0].cylinder.radius, r, 0.01);
 }
 
+// Strips of a narrow bore's wall with no wider piece of the wall beside them (a bore seen
+// through its mouth). Two strips of 22 degrees, 90 degrees apart, are each flat within 1.5
+// noise sigmas, so each is a plane; tangent to one cylinder and no wider than their flatness
+// allows on it, they are tried as one cylinder, which fits them no worse (two planes before).
+// One strip of 40 degrees, off its plane by 2.5 sigmas, was the cylinder before too (FitBest);
+// it stays one. (The refit of a plane region as a cylinder, when its proposal was flat but the
+// region grew off the plane, is seen on the casting's 30-degree views: two bore walls.)
+TEST(Segment, PlaneStripsOfABoreAreItsCylinder) {
+  const double r = 6, step = 0.12, sigma = 0.04;
+  for (const bool two : {false, true}) {
+    Rng rng(two ? 41 : 40);
+    LabelledCloud c;
+    auto band = [&](double from_deg, double to_deg) {
+      for (double phi = from_deg * kPi / 180; phi < to_deg * kPi / 180; phi += step / r)
+        for (double z = -10; z < 10; z += step) {
+          const double ph = phi + rng.Uniform(-0.3, 0.3) * step / r;
+          const double rr = r + rng.Normal(0, sigma);
+          c.points.emplace_back(rr * std::cos(ph), rr * std::sin(ph), z + rng.Uniform(-0.03, 0.03));
+          c.labels.push_back(0);
+        }
+    };
+    if (two) {
+      band(0, 22);
+      band(90, 112);
+    } else {
+      band(0, 40);
+    }
+    Options o = TestOptions();
+    o.viewpoint = Vec3(0, 0, 0);
+    o.min_points = 200;
+    const Result res = Segmenters().Get("region_growing").Segment(c.points, nullptr, o);
+    ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
+    ASSERT_EQ(res.regions.size(), 1u) << (two ? "two strips" : "one strip");
+    EXPECT_EQ(res.regions[0].type, PrimitiveType::kCylinder) << (two ? "two strips" : "one strip");
+    EXPECT_NEAR(res.regions[0].cylinder.radius, r, 0.1);
+    EXPECT_TRUE(res.regions[0].inner);
+    EXPECT_GE(res.regions[0].indices.size(), c.points.size() * 95 / 100);
+  }
+}
+
 // A library inside a method must not write to stdout: `detect-features --json` prints its
 // JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
 TEST_P(SegmentConformance, WritesNothingToStdout) {

@@ -132,6 +132,41 @@ std::vector<int> Strided(const std::vector<int>& idx) {
   return out;
 }
 
+// Whether two plane regions may be strips of one cylinder (a narrow bore's wall seen in
+// pieces, each flat within the tolerance). Each strip's plane is about tangent to the cylinder
+// at its centroid, so with the axis along n1 x n2 the centroids' offset across the axis is
+// R (n1 - n2) for one radius R (either sign of n2: the planes' signs are arbitrary). And a strip
+// of half-width s across the axis lies off its plane by an RMS of about 0.149 s^2 / R (a
+// circular arc against its least-squares chord), so its width is bounded by its RMS: a flat face
+// wider than that is not a strip of that cylinder. Cheap, before any cylinder fit.
+bool PlanesOnOneCylinder(const Points3& P, const Region& a, const Region& b, double spacing,
+                         const Options& options) {
+  const Vec3 n1 = a.plane.normal;
+  Vec3 axis = n1.cross(b.plane.normal);
+  if (axis.norm() < std::sin(5 * kPi / 180)) return false;  // parallel: SamePrimitive's case
+  axis.normalize();
+  const Vec3 c1 = a.plane.point, c2 = b.plane.point;
+  Vec3 d = c1 - c2;
+  d -= axis.dot(d) * axis;
+  for (const double sign : {1.0, -1.0}) {
+    const Vec3 dn = n1 - sign * b.plane.normal;
+    const double R = d.dot(dn) / dn.squaredNorm();
+    if (!(std::abs(R) >= options.min_radius && std::abs(R) <= options.max_radius)) continue;
+    if ((d - R * dn).norm() > 0.1 * std::abs(R)) continue;
+    bool narrow = true;
+    for (const Region* r : {&a, &b}) {
+      const Vec3 across = axis.cross(r->plane.normal).normalized();
+      double ss = 0;
+      const std::vector<int> sub = Strided(r->indices);
+      for (int i : sub) ss += std::pow(across.dot(P[i] - r->plane.point), 2);
+      const double half = std::sqrt(3 * ss / static_cast<double>(sub.size()));  // uniform
+      narrow = narrow && half <= 1.5 * std::sqrt(r->rms * std::abs(R) / 0.149) + spacing;
+    }
+    if (narrow) return true;
+  }
+  return false;
+}
+
 // The cone that nests a cylinder: radius R + s h at height h along the axis from the axis
 // point p (s = tan of the half-angle; s = 0 is the cylinder), fitted by Levenberg-Marquardt
 // (numeric Jacobian; 6 parameters: p and the axis each tilt in the two directions normal to
@@ -559,6 +594,7 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
   std::vector<int> working_of(P.size(), -1);
   for (std::size_t j = 0; j < w.source.size(); ++j) working_of[w.source[j]] = static_cast<int>(j);
   std::vector<Region> out;
+  std::vector<char> from_strip;  // per region of out: a plane strip refitted as a cylinder
   for (std::size_t c = 0; c < cand.size(); ++c) {
     if (members[c].size() < options.min_points) continue;
     Region r;
@@ -578,22 +614,59 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
           continue;
       }
     }
+    // Model selection against the cylinder, which nests the plane (a radius going to
+    // infinity): a plane region off its plane by more than the noise that a cylinder explains
+    // far better is a strip of a narrow cylinder within the tolerance (a bore's wall seen
+    // through its mouth). Tried on a strided subsample first.
+    bool strip = false;
+    if (r.type == PrimitiveType::kPlane && r.rms > 1.5 * w.noise &&
+        members[c].size() >= kAlternativeMin) {
+      const std::vector<int> sub = Strided(members[c]);
+      Region cyl;
+      if (FitPrimitive(P, nullptr, sub, PrimitiveType::kCylinder, options, &cyl) &&
+          cyl.rms < kAlternativeGain * RegionRms(r, P, sub) &&
+          FitPrimitive(P, nullptr, members[c], PrimitiveType::kCylinder, options, &cyl) &&
+          cyl.rms < kAlternativeGain * r.rms) {
+        r = std::move(cyl);
+        strip = true;
+      }
+    }
     if (r.type == PrimitiveType::kCylinder)
       r.inner = InnerFromNormals(r.cylinder, w.points, w.normals, wmembers[c]);
     r.indices = std::move(members[c]);
     out.push_back(std::move(r));
+    from_strip.push_back(strip);
   }
   // Regions of one primitive, adjacent or not, are one region (largest first; a region
   // takes every later one that passes the joint refit).
-  std::stable_sort(out.begin(), out.end(), [](const Region& a, const Region& b) {
-    return a.indices.size() > b.indices.size();
-  });
+  {
+    std::vector<std::size_t> order(out.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return out[a].indices.size() > out[b].indices.size();
+    });
+    std::vector<Region> sorted;
+    std::vector<char> strips;
+    for (std::size_t k : order) {
+      sorted.push_back(std::move(out[k]));
+      strips.push_back(from_strip[k]);
+    }
+    out.swap(sorted);
+    from_strip.swap(strips);
+  }
+  std::vector<std::size_t> grown;  // cylinders from plane strips
+  for (std::size_t a = 0; a < out.size(); ++a)
+    if (from_strip[a]) grown.push_back(a);
   for (std::size_t a = 0; options.merge_disjoint && a < out.size(); ++a) {
     if (out[a].indices.empty()) continue;
     for (std::size_t b = a + 1; b < out.size(); ++b) {
       if (out[b].indices.empty()) continue;
       const bool same = SamePrimitive(out[a], out[b]);
-      if (!same) {
+      // Two plane strips of one cylinder: tried as the cylinder, on the same rule as below.
+      const bool strips = !same && out[a].type == PrimitiveType::kPlane &&
+                          out[b].type == PrimitiveType::kPlane &&
+                          PlanesOnOneCylinder(P, out[a], out[b], w.spacing, options);
+      if (!same && !strips) {
         // A plane strip of a cylinder's wall (a bore seen by one view of a splice, apart
         // from the rest of its wall): the union as the cylinder when the strip lies on it
         // and the union fits no worse than the worse part (as region_growing's merge).
@@ -624,6 +697,53 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       m.indices = std::move(uni);
       out[a] = std::move(m);
       out[b].indices.clear();
+      if (strips) grown.push_back(a);
+    }
+  }
+  // A cylinder made of plane strips takes in the free points between them: those within
+  // epsilon of it, reached from its points in steps of two working spacings (the labelling's
+  // first radius; the strips' working points did not reach them).
+  if (!grown.empty()) {
+    std::vector<char> owned(P.size(), 0);
+    for (const auto& r : out)
+      for (int i : r.indices) owned[i] = 1;
+    const double reach = 2.0 * w.spacing, reach2 = reach * reach;
+    for (std::size_t a : grown) {
+      Region& g = out[a];
+      if (g.indices.empty() || g.type != PrimitiveType::kCylinder) continue;
+      std::vector<int> near;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (!owned[i] && Distance(g, P[i]) <= w.epsilon) near.push_back(static_cast<int>(i));
+      if (near.empty()) continue;
+      Points3 np;
+      for (int i : near) np.push_back(P[i]);
+      const spatial::Grid ngrid(np, reach);
+      std::vector<int> queue;
+      auto take = [&](const Vec3& q) {
+        ngrid.ForEachInBox(q, reach, [&](int f) {
+          if (owned[near[f]] || (np[f] - q).squaredNorm() > reach2) return true;
+          owned[near[f]] = 1;
+          queue.push_back(f);
+          return true;
+        });
+      };
+      for (int i : g.indices) take(P[i]);
+      for (std::size_t head = 0; head < queue.size(); ++head) take(np[queue[head]]);
+      if (queue.empty()) continue;
+      std::vector<int> more;
+      for (int f : queue) more.push_back(near[f]);
+      std::sort(more.begin(), more.end());
+      std::vector<int> uni;
+      std::merge(g.indices.begin(), g.indices.end(), more.begin(), more.end(),
+                 std::back_inserter(uni));
+      Region m;
+      if (FitPrimitive(P, nullptr, uni, PrimitiveType::kCylinder, options, &m)) {
+        m.inner = g.inner;
+        m.indices = std::move(uni);
+        g = std::move(m);
+      } else {
+        g.indices = std::move(uni);
+      }
     }
   }
   out.erase(
