@@ -224,21 +224,25 @@ TEST(RegionGrowing, CastingAtThirtyDegreesWithNoise) {
 // within its 0.04 mm noise, so it is a plane on its own; apart from the band, no adjacent
 // merge reaches it. The completion joins it to the cylinder it lies on (before: a cylinder
 // of 23,378 points and a plane of 2,170).
+// A band of a bore's wall (radius r about the z axis, 20 mm long) from from_deg to to_deg,
+// sampled every `step` with jitter and radial noise sigma, labelled 0.
+void BoreBand(Rng& rng, double r, double step, double sigma, double from_deg, double to_deg,
+              LabelledCloud* c) {
+  for (double phi = from_deg * kPi / 180; phi < to_deg * kPi / 180; phi += step / r)
+    for (double z = -10; z < 10; z += step) {
+      const double ph = phi + rng.Uniform(-0.3, 0.3) * step / r;
+      const double rr = r + rng.Normal(0, sigma);
+      c->points.emplace_back(rr * std::cos(ph), rr * std::sin(ph), z + rng.Uniform(-0.03, 0.03));
+      c->labels.push_back(0);
+    }
+}
+
 TEST(Segment, DisjointStripOfABoreJoinsIt) {
   Rng rng(31);
   LabelledCloud c;
   const double r = 6, step = 0.12, sigma = 0.04;
-  auto band = [&](double from_deg, double to_deg) {
-    for (double phi = from_deg * kPi / 180; phi < to_deg * kPi / 180; phi += step / r)
-      for (double z = -10; z < 10; z += step) {
-        const double ph = phi + rng.Uniform(-0.3, 0.3) * step / r;
-        const double rr = r + rng.Normal(0, sigma);
-        c.points.emplace_back(rr * std::cos(ph), rr * std::sin(ph), z + rng.Uniform(-0.03, 0.03));
-        c.labels.push_back(0);
-      }
-  };
-  band(0, 160);
-  band(200, 200 + 1.5 / r * 180 / kPi);
+  BoreBand(rng, r, step, sigma, 0, 160, &c);
+  BoreBand(rng, r, step, sigma, 200, 200 + 1.5 / r * 180 / kPi, &c);
   TruthPrimitive bore;
   bore.id = 0;
   bore.cylinder = true;
@@ -268,20 +272,11 @@ TEST(Segment, PlaneStripsOfABoreAreItsCylinder) {
   for (const bool two : {false, true}) {
     Rng rng(two ? 41 : 40);
     LabelledCloud c;
-    auto band = [&](double from_deg, double to_deg) {
-      for (double phi = from_deg * kPi / 180; phi < to_deg * kPi / 180; phi += step / r)
-        for (double z = -10; z < 10; z += step) {
-          const double ph = phi + rng.Uniform(-0.3, 0.3) * step / r;
-          const double rr = r + rng.Normal(0, sigma);
-          c.points.emplace_back(rr * std::cos(ph), rr * std::sin(ph), z + rng.Uniform(-0.03, 0.03));
-          c.labels.push_back(0);
-        }
-    };
     if (two) {
-      band(0, 22);
-      band(90, 112);
+      BoreBand(rng, r, step, sigma, 0, 22, &c);
+      BoreBand(rng, r, step, sigma, 90, 112, &c);
     } else {
-      band(0, 40);
+      BoreBand(rng, r, step, sigma, 0, 40, &c);
     }
     Options o = TestOptions();
     o.viewpoint = Vec3(0, 0, 0);

@@ -351,37 +351,15 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   // distance), up to `gap_reach`. The edge lies within it: about h across a rim seen head-on,
   // h / cos(tilt) across the rows of a steep view's near edge, where the face ends in a jump.
   const double gap_reach = std::max(8 * h, 1.5);
-  auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
+  // fn(j, along) for the samples outward of p (away from the axis (c, n)) within 30 degrees of
+  // outward and the slab (height within max(4 sigma, half the distance)), up to gap_reach; fn
+  // returns false to stop. False if p lies on the axis (no outward direction).
+  auto for_each_outward = [&](const Vec3& p, const Vec3& c, const Vec3& n, auto&& fn) {
     const Vec3 d = p - c;
     Vec3 u = d - n.dot(d) * n;
     const double un = u.norm();
-    if (!(un > 0)) return 0.0;
+    if (!(un > 0)) return false;
     u /= un;
-    double g = gap_reach;
-    grid.ForEachInBox(p, gap_reach, [&](int j) {
-      const Vec3 q = P[j] - p;
-      const double along = q.dot(u);
-      if (!(along > 0 && along < g)) return true;
-      const double up = n.dot(q);
-      if ((q - along * u - up * n).norm() > tan_cone * along ||
-          std::abs(up) > std::max(4 * sigma, 0.5 * along) || N[j].squaredNorm() == 0 ||
-          std::abs(N[j].dot(n)) < cos_face)
-        return true;
-      g = along;
-      return true;
-    });
-    return g;
-  };
-  // Whether any sample lies outward of p (away from the axis (c, n)) within reach, in the
-  // cone and slab outward_gap searches, whatever its normal: steep noisy views scatter the
-  // face's normals past cos_face, but not its samples off the face.
-  auto material_outward = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
-    const Vec3 d = p - c;
-    Vec3 u = d - n.dot(d) * n;
-    const double un = u.norm();
-    if (!(un > 0)) return true;
-    u /= un;
-    bool any = false;
     grid.ForEachInBox(p, gap_reach, [&](int j) {
       const Vec3 q = P[j] - p;
       const double along = q.dot(u);
@@ -390,10 +368,27 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       if ((q - along * u - up * n).norm() > tan_cone * along ||
           std::abs(up) > std::max(4 * sigma, 0.5 * along))
         return true;
+      return fn(j, along);
+    });
+    return true;
+  };
+  auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
+    double g = gap_reach;
+    const bool off_axis = for_each_outward(p, c, n, [&](int j, double along) {
+      if (along < g && N[j].squaredNorm() > 0 && std::abs(N[j].dot(n)) >= cos_face) g = along;
+      return true;
+    });
+    return off_axis ? g : 0.0;
+  };
+  // Whether any sample lies outward of p within reach, whatever its normal: steep noisy views
+  // scatter the face's normals past cos_face, but not its samples off the face.
+  auto material_outward = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
+    bool any = false;
+    const bool off_axis = for_each_outward(p, c, n, [&](int, double) {
       any = true;
       return false;
     });
-    return any;
+    return !off_axis || any;
   };
   // The radial residual of p about the circle less the outward allowance (a sample may sit
   // up to its outward gap plus the noise outside the edge, `band` already allows some), and
