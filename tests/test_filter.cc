@@ -175,5 +175,63 @@ TEST(Filter, VoxelGridKeepsOnePointPerVoxel) {
   EXPECT_GT(r.summary.kept, s.points.size() / 40);
 }
 
+// Grid::ForEachRunInSlab visits every cell that holds a point within tol of the plane, for
+// planes of any direction (along the column axes, across them, oblique), on a grid whose
+// columns were widened (a long thin cloud) and one whose were not.
+TEST(Grid, SlabVisitsEveryCellNearThePlane) {
+  Rng rng(13);
+  Points3 P;
+  for (int i = 0; i < 20000; ++i)
+    P.emplace_back(rng.Uniform(-40, 40), rng.Uniform(-30, 30), rng.Uniform(-5, 5));
+  for (const double cell : {0.7, 2.0, 1e-3}) {  // 1e-3: more columns than allowed, widened
+    const spatial::Grid g(P, cell);
+    for (int trial = 0; trial < 40; ++trial) {
+      Vec3 n = trial == 0   ? Vec3::UnitZ()
+               : trial == 1 ? Vec3::UnitX()
+               : trial == 2 ? Vec3::UnitY()
+                            : Vec3(rng.Normal(), rng.Normal(), rng.Normal());
+      n.normalize();
+      const Vec3 q(rng.Uniform(-20, 20), rng.Uniform(-20, 20), rng.Uniform(-3, 3));
+      const double tol = rng.Uniform(0.05, 1.5);
+      std::vector<std::uint8_t> visited(P.size(), 0);
+      std::size_t runs = 0;
+      g.ForEachRunInSlab(q, n, tol, [&](const spatial::Grid::Run& run) {
+        ++runs;
+        for (std::uint32_t t = run.begin; t < run.end; ++t) visited[g.order()[t]] = 1;
+        return true;
+      });
+      std::size_t near = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        if (std::abs(n.dot(P[i] - q)) > tol) continue;
+        ++near;
+        ASSERT_TRUE(visited[i]) << "cell " << cell << " trial " << trial << " point " << i;
+      }
+      if (cell == 0.7 && trial < 3) {
+        // Fewer cells than the grid holds: the slab is not the whole cloud.
+        EXPECT_LT(runs, g.runs().size() / 2) << trial;
+      }
+      EXPECT_GT(near, 0u);
+    }
+    // Stopping early stops the walk.
+    int calls = 0;
+    EXPECT_FALSE(g.ForEachRunInSlab(Vec3::Zero(), Vec3::UnitZ(), 10, [&](const auto&) {
+      ++calls;
+      return false;
+    }));
+    EXPECT_EQ(calls, 1);
+  }
+  // Degenerate input visits nothing.
+  const spatial::Grid g(P, 1.0);
+  int calls = 0;
+  auto count = [&](const auto&) {
+    ++calls;
+    return true;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(g.ForEachRunInSlab(Vec3(nan, 0, 0), Vec3::UnitZ(), 1, count));
+  EXPECT_TRUE(g.ForEachRunInSlab(Vec3::Zero(), Vec3::UnitZ(), -1, count));
+  EXPECT_EQ(calls, 0);
+}
+
 }  // namespace
 }  // namespace castbench

@@ -194,11 +194,18 @@ TEST(Holes, PlaneExtendsBeyondOnlyForAWidePlane) {
     return P;
   };
   const Vec3 o(0, 0, -5), n = Vec3::UnitZ();
+  // On a grid of cell 2 (the patch grows point by point) and of cell 0.6, the link (it grows
+  // cell by cell): the same answers.
   auto test = [&](const Points3& P, const Vec3& normal, bool skip_all = false) {
     const std::vector<Vec3> N(P.size(), normal);
-    const spatial::Grid g(P, 2.0);
-    return holes::internal::PlaneExtendsBeyond(g, N, o, n, 0.2, 10, 0.6, 500, 15,
-                                               [&](const Vec3&) { return skip_all; });
+    bool out[2];
+    for (int k = 0; k < 2; ++k) {
+      const spatial::Grid g(P, k == 0 ? 2.0 : 0.6);
+      out[k] = holes::internal::PlaneExtendsBeyond(g, N, o, n, 0.2, 10, 0.6, 500, 15,
+                                                   [&](const Vec3&) { return skip_all; });
+    }
+    EXPECT_EQ(out[0], out[1]);
+    return out[0];
   };
   const Points3 wide = grid(-80, 80, -60, 60, -5, 0.5);
   EXPECT_TRUE(test(wide, n));
@@ -210,6 +217,14 @@ TEST(Holes, PlaneExtendsBeyondOnlyForAWidePlane) {
     if ((p - Vec3(40, 0, -5)).norm() <= 30) disc.push_back(p);  // a 60 mm bottom
   EXPECT_FALSE(test(disc, n));
   EXPECT_FALSE(test(grid(-80, 80, 20, 27, -5, 0.5), n));  // a strip 7 mm wide
+  // Strips 30 mm wide, 1 mm apart (more than the link): not one patch, so not wide.
+  Points3 strips = grid(-80, 80, -31, -1, -5, 0.5);
+  for (const auto& p : grid(-80, 80, 0, 30, -5, 0.5)) strips.push_back(p);
+  EXPECT_FALSE(test(strips, n));
+  // 0.5 mm apart (within it): one patch.
+  strips = grid(-80, 80, -30.5, -0.5, -5, 0.5);
+  for (const auto& p : grid(-80, 80, 0, 30, -5, 0.5)) strips.push_back(p);
+  EXPECT_TRUE(test(strips, n));
   // Within `away` of the axis: the hole's own bottom does not count.
   EXPECT_FALSE(test(grid(-9, 9, -6, 6, -5, 0.2), n));
 }
@@ -302,7 +317,10 @@ TEST(Holes, NoHolesFromTheEdgesOfFacesOnTheCasting) {
         bool on_true = false;
         for (std::size_t k = 0; k < setup.part.holes().size(); ++k) {
           const auto& th = setup.part.holes()[k];
-          if ((th.center - c).norm() < 0.5 * th.diameter) on_true = hit[k] = 1;
+          if ((th.center - c).norm() < 0.5 * th.diameter) {
+            hit[k] = 1;
+            on_true = true;
+          }
         }
         false_holes += !on_true;
         EXPECT_TRUE(on_true) << "seed " << seed << " view " << v << ": D " << h.diameter << " at "

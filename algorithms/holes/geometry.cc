@@ -368,52 +368,135 @@ bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, c
                         double min_extent, const std::function<bool(const Vec3&)>& skip) {
   const Points3& P = grid.points();
   if (!(link > 0) || N.size() < P.size()) return false;
+  // -1 not tested yet, else whether P[i] is a candidate (each point is tested once).
+  std::vector<std::int8_t> cand(P.size(), -1);
   auto candidate = [&](std::size_t i) {
+    if (cand[i] >= 0) return cand[i] == 1;
     const Vec3 d = P[i] - point;
     const double z = normal.dot(d);
-    if (std::abs(z) > tol || (d - z * normal).squaredNorm() <= away * away) return false;
-    if (std::abs(N[i].dot(normal)) < 0.9) return false;  // also a zero normal
-    return !(skip && skip(P[i]));
+    bool ok = !(std::abs(z) > tol || (d - z * normal).squaredNorm() <= away * away);
+    ok = ok && std::abs(N[i].dot(normal)) >= 0.9;  // not for a zero normal either
+    ok = ok && !(skip && skip(P[i]));
+    cand[i] = ok ? 1 : 0;
+    return ok;
   };
   Vec3 u, v;
   Perp(normal, &u, &v);
-  std::vector<std::uint8_t> seen(P.size(), 0);
+  // The patch's in-plane moments, for its narrower extent.
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+  double count = 0, next_check = 1024;
+  auto add = [&](std::size_t i) {
+    const Vec3 d = P[i] - point;
+    const Eigen::Vector2d x(u.dot(d), v.dot(d));
+    m += x;
+    S += x * x.transpose();
+    count += 1;
+  };
+  auto wide = [&]() {
+    if (count <= min_points) return false;
+    const Eigen::Vector2d mean = m / count;
+    const Eigen::Matrix2d C = S / count - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+    return std::sqrt(std::max(es.eigenvalues()(0), 0.0)) >= min_extent;
+  };
+  auto start = [&]() {
+    m.setZero();
+    S.setZero();
+    count = 0;
+    next_check = 1024;
+  };
+  // Every 1024 points, and at the patch's end.
+  auto check = [&](bool end) {
+    if (!end && count < next_check) return false;
+    while (next_check <= count) next_check += 1024;
+    return wide();
+  };
+  const auto& order = grid.order();
+  const auto& runs = grid.runs();
   std::vector<int> queue;
-  for (std::size_t s = 0; s < P.size(); ++s) {
-    if (seen[s] || !candidate(s)) continue;
-    // The patch's in-plane moments, for its narrower extent.
-    Eigen::Vector2d m = Eigen::Vector2d::Zero();
-    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-    auto add = [&](std::size_t i) {
-      seen[i] = 1;
-      queue.push_back(static_cast<int>(i));
-      const Vec3 d = P[i] - point;
-      const Eigen::Vector2d x(u.dot(d), v.dot(d));
-      m += x;
-      S += x * x.transpose();
+  // A grid of cell `link` (cubic), as the hole pipeline passes: the patch grows by cells. A
+  // cell's candidates all join it when one cell next to it holds a candidate within `link` of
+  // one of them (within a cell they lie at most sqrt 3 link apart): the cost is a few distance
+  // tests per cell, not a neighbour search per point, and a patch is hundreds of thousands of
+  // points at a fine spacing.
+  if (grid.cell() == link && grid.column_cell() == link) {
+    std::vector<std::uint8_t> reached(runs.size(), 0);
+    auto has_candidate = [&](const spatial::Grid::Run& run) {
+      for (std::uint32_t t = run.begin; t < run.end; ++t)
+        if (candidate(static_cast<std::size_t>(order[t]))) return true;
+      return false;
     };
+    auto touches = [&](const spatial::Grid::Run& a, const spatial::Grid::Run& b) {
+      for (std::uint32_t s = a.begin; s < a.end; ++s) {
+        const auto i = static_cast<std::size_t>(order[s]);
+        if (cand[i] != 1) continue;
+        for (std::uint32_t t = b.begin; t < b.end; ++t) {
+          const auto j = static_cast<std::size_t>(order[t]);
+          if (candidate(j) && (P[j] - P[i]).squaredNorm() <= link * link) return true;
+        }
+      }
+      return false;
+    };
+    auto flood = [&](std::size_t seed) {
+      start();
+      queue.clear();
+      queue.push_back(static_cast<int>(seed));
+      reached[seed] = 1;
+      for (std::size_t k = 0; k < queue.size(); ++k) {
+        const spatial::Grid::Run& run = runs[static_cast<std::size_t>(queue[k])];
+        for (std::uint32_t t = run.begin; t < run.end; ++t)
+          if (cand[static_cast<std::size_t>(order[t])] == 1)
+            add(static_cast<std::size_t>(order[t]));
+        grid.ForEachRunInBlock(static_cast<std::size_t>(queue[k]),
+                               [&](const spatial::Grid::Run& next) {
+                                 const auto j = static_cast<std::size_t>(&next - runs.data());
+                                 if (reached[j] || !has_candidate(next) || !touches(run, next))
+                                   return;
+                                 reached[j] = 1;
+                                 queue.push_back(static_cast<int>(j));
+                               });
+        if (check(false)) return true;
+      }
+      return check(true);
+    };
+    return !grid.ForEachRunInSlab(point, normal, tol, [&](const spatial::Grid::Run& run) {
+      const auto k = static_cast<std::size_t>(&run - runs.data());
+      return reached[k] || !has_candidate(run) || !flood(k);
+    });
+  }
+  // Any other grid: the patch grows by points linked within `link`.
+  std::vector<std::uint8_t> seen(P.size(), 0);
+  auto flood = [&](std::size_t seed) {
+    start();
     queue.clear();
-    add(s);
-    auto wide = [&]() {
-      const double k = static_cast<double>(queue.size());
-      if (k <= min_points) return false;
-      const Eigen::Vector2d mean = m / k;
-      const Eigen::Matrix2d C = S / k - mean * mean.transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
-      return std::sqrt(std::max(es.eigenvalues()(0), 0.0)) >= min_extent;
-    };
+    queue.push_back(static_cast<int>(seed));
+    seen[seed] = 1;
+    add(seed);
     for (std::size_t k = 0; k < queue.size(); ++k) {
       const Vec3 q = P[static_cast<std::size_t>(queue[k])];
       grid.ForEachInBox(q, link, [&](int j) {
         const auto jj = static_cast<std::size_t>(j);
-        if (!seen[jj] && (P[jj] - q).squaredNorm() <= link * link && candidate(jj)) add(jj);
+        if (!seen[jj] && (P[jj] - q).squaredNorm() <= link * link && candidate(jj)) {
+          seen[jj] = 1;
+          queue.push_back(j);
+          add(jj);
+        }
         return true;
       });
-      if ((k + 1) % 1024 == 0 && wide()) return true;
+      if (check(false)) return true;
     }
-    if (wide()) return true;
-  }
-  return false;
+    return check(true);
+  };
+  // Seeds from the cells the slab crosses only (no candidate lies elsewhere): the cost is that
+  // of the slab, not of the cloud.
+  return !grid.ForEachRunInSlab(point, normal, tol, [&](const spatial::Grid::Run& run) {
+    for (std::uint32_t t = run.begin; t < run.end; ++t) {
+      const auto i = static_cast<std::size_t>(order[t]);
+      if (!seen[i] && candidate(i) && flood(i)) return false;
+    }
+    return true;
+  });
 }
 
 WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& axis, const Vec3& u,

@@ -6,9 +6,11 @@
 // Columns are capped at kMaxColumns by widening them (queries stay exact).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "algorithms/core/types.h"
@@ -68,6 +70,48 @@ class Grid {
         if (!fn(order_[t])) return false;
       return true;
     });
+  }
+
+  // fn(run) for every run (non-empty cell) that may hold points x within `tol` of the plane
+  // through q with unit normal n, |n.(x - q)| <= tol: per column, the cells along it that the
+  // slab crosses over the column's box (a superset; the caller tests the points). fn returns
+  // false to stop early. O(columns + runs visited), not O(points).
+  template <typename F>
+  bool ForEachRunInSlab(const Vec3& q, const Vec3& n, double tol, F&& fn) const {
+    if (order_.empty() || !(tol >= 0) || !n.allFinite() || !q.allFinite()) return true;
+    const double na = n(ax_[0]), nb = n(ax_[1]), nc = n(ax_[2]);
+    const double qa = q(ax_[0]), qb = q(ax_[1]), qc = q(ax_[2]);
+    // Slack for the rounding of the cell bounds below.
+    const double slack = tol + 1e-9 * (cell_ + std::abs(qa) + std::abs(qb) + std::abs(qc));
+    for (int b = 0; b < nb_; ++b) {
+      const double b0 = ob_ + b * col_cell_ - qb, b1 = b0 + col_cell_;
+      const double tb_lo = std::min(nb * b0, nb * b1), tb_hi = std::max(nb * b0, nb * b1);
+      for (int a = 0; a < na_; ++a) {
+        const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
+        const std::uint32_t k0 = col_start_[col], k1 = col_start_[col + 1];
+        if (k0 == k1) continue;
+        const double a0 = oa_ + a * col_cell_ - qa, a1 = a0 + col_cell_;
+        const double lo = std::min(na * a0, na * a1) + tb_lo;
+        const double hi = std::max(na * a0, na * a1) + tb_hi;
+        // nc (c - qc) must lie in [-slack - hi, slack - lo].
+        double zlo = -std::numeric_limits<double>::infinity(), zhi = -zlo;
+        if (std::abs(nc) > 1e-12) {
+          double c0 = (-slack - hi) / nc, c1 = (slack - lo) / nc;
+          if (c0 > c1) std::swap(c0, c1);
+          zlo = std::floor((qc + c0 - oc_) / cell_);
+          zhi = std::floor((qc + c1 - oc_) / cell_);
+        } else if (lo > slack || hi < -slack) {
+          continue;
+        }
+        for (std::uint32_t k = k0; k < k1; ++k) {
+          const Run& run = runs_[k];
+          if (run.zc < zlo) continue;
+          if (run.zc > zhi) break;
+          if (!fn(run)) return false;
+        }
+      }
+    }
+    return true;
   }
 
   // fn(run) for every run (non-empty cell) in the 3 x 3 x 3 block of cells around `run`,
