@@ -205,6 +205,10 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.view_angles.empty()) o.view_angles = a.view_angles;
     if (!a.sigmas.empty()) o.noises = a.sigmas;
     if (!a.spacings.empty()) o.spacings = a.spacings;
+    if (!a.samplings.empty()) o.samplings = a.samplings;
+    for (int v : o.samplings)
+      if (v < 0 || v > 2)
+        throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
     for (double v : o.placements)
       if (!(v >= 0 && v <= 20)) throw UsageError("--placements must be in [0, 20] mm");
     for (double v : o.view_angles)
@@ -310,8 +314,9 @@ void AddEvaluateVerb(CLI::App& app) {
   cmd->add_option("--tilts", a->tilts, "View tilts in degrees (normals, holes_anywhere)")
       ->delimiter(',');
   cmd->add_option("--radii", a->radii, "Curved-face radii in mm (normals)")->delimiter(',');
-  cmd->add_option("--samplings", a->samplings,
-                  "Samplings (holes_anywhere, inspect): 0 lattice, 1 jittered, 2 line scanner")
+  cmd->add_option(
+         "--samplings", a->samplings,
+         "Samplings (holes_anywhere, inspect, segmentation): 0 lattice, 1 jittered, 2 line scanner")
       ->delimiter(',');
   cmd->add_flag("--peer", a->peer,
                 "holes_anywhere, inspect: also the pcl_peer hole pipeline (slow)");

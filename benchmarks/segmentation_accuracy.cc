@@ -311,44 +311,48 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
     for (double placement : o.placements)
       for (double angle : o.view_angles)
         for (double noise : o.noises)
-          for (double spacing : o.spacings) {
-            if (!o.shard.Take(instance)) {
-              ++instance;
-              continue;
-            }
-            const auto clouds = CastingClouds({{"placement", Fmt(placement)},
-                                               {"view_angle", Fmt(angle)},
-                                               {"noise", Fmt(noise)},
-                                               {"spacing", Fmt(spacing)}},
-                                              seed, true, o.splice);
-            for (const auto& c : clouds) {
-              const std::string ds = c.name + "_p" + Fmt(placement) + "_a" + Fmt(angle) + "_n" +
-                                     Fmt(noise) + "_s" + Fmt(spacing);
-              for (const auto& m : methods) {
-                segment::Options so;
-                so.seed = seed;
-                const segment::Result r = segment::Segmenters().Get(m).Segment(
-                    c.points, c.normals.empty() ? nullptr : &c.normals, so);
-                const SegmentationScore s = ScoreSegmentation(c, r, o.min_points);
-                out.push_back(SegmentationRecord(m, ds, seed, instance, r, s));
-                out.back().case_index = instance;
-                if (progress)
-                  *progress << m << " " << ds << ": " << s.recovered << "/" << s.true_surfaces
-                            << " recovered, spurious " << s.spurious << " (max "
-                            << s.spurious_max_points << "), small surfaces found "
-                            << s.small_surfaces << ", ari " << s.ari << ", " << r.summary.seconds
-                            << " s\n";
-                // The surfaces missed: the best IoU any region reached, and that region.
-                if (progress)
-                  for (const auto& ss : s.surfaces)
-                    if (ss.points >= o.min_points && !ss.recovered)
-                      *progress << "  surface " << ss.id << " (" << ss.points
-                                << " points) not recovered: IoU " << ss.iou << " with region "
-                                << ss.region << "\n";
+          for (double spacing : o.spacings)
+            for (int sampling : o.samplings) {
+              if (!o.shard.Take(instance)) {
+                ++instance;
+                continue;
               }
+              const auto clouds = CastingClouds({{"placement", Fmt(placement)},
+                                                 {"view_angle", Fmt(angle)},
+                                                 {"noise", Fmt(noise)},
+                                                 {"spacing", Fmt(spacing)},
+                                                 {"sampling", std::to_string(sampling)}},
+                                                seed, true, o.splice);
+              for (const auto& c : clouds) {
+                static const char* const kSampling[] = {"", "_jittered", "_line"};
+                const std::string ds = c.name + "_p" + Fmt(placement) + "_a" + Fmt(angle) + "_n" +
+                                       Fmt(noise) + "_s" + Fmt(spacing) +
+                                       kSampling[std::clamp(sampling, 0, 2)];
+                for (const auto& m : methods) {
+                  segment::Options so;
+                  so.seed = seed;
+                  const segment::Result r = segment::Segmenters().Get(m).Segment(
+                      c.points, c.normals.empty() ? nullptr : &c.normals, so);
+                  const SegmentationScore s = ScoreSegmentation(c, r, o.min_points);
+                  out.push_back(SegmentationRecord(m, ds, seed, instance, r, s));
+                  out.back().case_index = instance;
+                  if (progress)
+                    *progress << m << " " << ds << ": " << s.recovered << "/" << s.true_surfaces
+                              << " recovered, spurious " << s.spurious << " (max "
+                              << s.spurious_max_points << "), small surfaces found "
+                              << s.small_surfaces << ", ari " << s.ari << ", " << r.summary.seconds
+                              << " s\n";
+                  // The surfaces missed: the best IoU any region reached, and that region.
+                  if (progress)
+                    for (const auto& ss : s.surfaces)
+                      if (ss.points >= o.min_points && !ss.recovered)
+                        *progress << "  surface " << ss.id << " (" << ss.points
+                                  << " points) not recovered: IoU " << ss.iou << " with region "
+                                  << ss.region << "\n";
+                }
+              }
+              ++instance;
             }
-            ++instance;
-          }
   SetCases(&out, instance);
   return out;
 }

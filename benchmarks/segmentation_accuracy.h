@@ -94,10 +94,12 @@ struct SegmentationSuiteOptions {
   std::vector<double> view_angles = {30, 45};  // degrees
   std::vector<double> noises = {0.02, 0.05};   // depth sigma, mm
   std::vector<double> spacings = {0.2};        // mm per pixel
-  std::vector<std::string> methods;            // empty: every registered method
+  std::vector<int> samplings = {
+      0};  // 0 lattice, 1 jittered, 2 line scanner (datasets _jittered, _line)
+  std::vector<std::string> methods;  // empty: every registered method
   bool splice = true;
   std::size_t min_points = 2000;
-  Shard shard;  // cases: the scenes (seed, placement, angle, noise, spacing), views and splice
+  Shard shard;  // cases: the scenes (seed, placement, angle, noise, spacing, sampling)
 };
 
 std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& options,

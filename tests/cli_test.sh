@@ -150,6 +150,7 @@ expect 0 '"hole_tilt": 20' -- cat "$TMP/g10/truth.json"
 expect 2 'castbench: error: .*hole_tilt=50 is outside' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param hole_tilt=50
 expect 2 'castbench: error: .*blind_depth=9 mm at hole_tilt=30' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param hole_tilt=30 --param blind_depth=9 --param blind_fraction=1
 expect 2 'castbench: error: --hole-tilts must be in \[0, 40\]' -- "$BIN" evaluate --suite holes_anywhere --hole-tilts 50 --out "$TMP/o"
+expect 2 'castbench: error: --samplings must be 0 \(lattice\)' -- "$BIN" evaluate --suite segmentation --samplings 3 --out "$TMP/o"
 expect 2 'castbench: error: .*sampling=3 is outside' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param sampling=3
 expect 2 'castbench: error: .*exceeds max_diameter' -- "$BIN" generate --scene tilted-plate --seed 1 --out "$TMP/g7" --param min_diameter=10 --param max_diameter=5
 expect 2 'castbench: error: .*exceed the radius' -- "$BIN" generate --scene curved-holes --seed 1 --out "$TMP/g7" --param radius=10
