@@ -291,6 +291,62 @@ TEST(Segment, PlaneStripsOfABoreAreItsCylinder) {
   }
 }
 
+// A narrow bore seen sparsely beside a face sampled densely (a splice's overlaps hold every
+// view's samples, a bore seen by one view at a slant a fraction of that), with a working set
+// of about 1 % of the input. A uniform draw follows the input's density and left the bore's
+// wall about 40 working points, too few for a region (IoU 0; at 6,000 working points it was
+// found); the working set is spread evenly over the surface instead.
+TEST(Segment, SparseBoreBesideADenseFace) {
+  Rng rng(57);
+  LabelledCloud c;
+  const double r = 6;
+  for (double x = -30; x < 30; x += 0.1)
+    for (double y = -30; y < 30; y += 0.1) {
+      const double px = x + rng.Uniform(-0.03, 0.03), py = y + rng.Uniform(-0.03, 0.03);
+      if (std::hypot(px - 10, py - 5) < r) continue;
+      c.points.emplace_back(px, py, rng.Normal(0, 0.02));
+      c.labels.push_back(1);
+    }
+  std::size_t bore_points = 0;
+  for (double phi = 0; phi < 200 * kPi / 180; phi += 0.3 / r)
+    for (double z = -15; z < 0; z += 0.3) {
+      const double ph = phi + rng.Uniform(-0.3, 0.3) * 0.3 / r;
+      const double rr = r + rng.Normal(0, 0.02);
+      c.points.emplace_back(10 + rr * std::cos(ph), 5 + rr * std::sin(ph),
+                            z + rng.Uniform(-0.1, 0.1));
+      c.labels.push_back(0);
+      ++bore_points;
+    }
+  TruthPrimitive bore;
+  bore.id = 0;
+  bore.cylinder = true;
+  bore.inner = true;
+  bore.point = Vec3(10, 5, 0);
+  bore.axis = Vec3::UnitZ();
+  bore.radius = r;
+  c.truth.push_back(bore);
+  TruthPrimitive face;
+  face.id = 1;
+  face.normal = Vec3::UnitZ();
+  c.truth.push_back(face);
+  // 3,000: more cells of three pilot spacings than the budget (the face lies on a cell
+  // boundary), so the cells are widened.
+  for (const std::size_t budget : {4000u, 3000u}) {
+    Options o = TestOptions();
+    o.viewpoint = Vec3(0, 0, 400);
+    o.max_working_points = budget;
+    const Result res = Segmenters().Get("region_growing").Segment(c.points, nullptr, o);
+    ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
+    EXPECT_EQ(res.summary.working_points, budget);
+    const auto s = bench::ScoreSegmentation(c, res, 2000, false);
+    std::cout << "bore " << bore_points << " of " << c.points.size() << " points, " << budget
+              << " working; IoU " << s.surfaces[0].iou << ", face " << s.surfaces[1].iou << "\n";
+    EXPECT_EQ(s.true_surfaces, 2);
+    EXPECT_EQ(s.recovered, 2) << budget << ": iou_min " << s.iou_min;
+    EXPECT_EQ(s.spurious, 0) << budget;
+  }
+}
+
 // A library inside a method must not write to stdout: `detect-features --json` prints its
 // JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
 TEST_P(SegmentConformance, WritesNothingToStdout) {

@@ -402,6 +402,12 @@ bool FitBest(const Points3& points, const Normals3* normals, const std::vector<i
   return false;
 }
 
+// The working subsample's cells, in spacings of a uniform draw of the same size: a few
+// working points across, so a cell is smaller than a narrow bore's wall. On the segmentation
+// suite (lattice, jittered and line-scanner casting views and splices, 80 records) 3 recovered
+// all 516 surfaces, 4 left 3 of them; 3 was also the faster.
+constexpr double kEvenCellSpacings = 3;
+
 bool Prepare(const Points3& P, const Normals3* N, const Options& options, WorkingSet* w,
              Result* failed) {
   std::string why;
@@ -428,17 +434,80 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
         "fewer points than min_points (" + std::to_string(options.min_points) + ")";
     return false;
   }
-  // Subsample: a seeded partial Fisher-Yates draw, then sorted (input order kept).
+  // Subsample, evenly over the surface (see Options::max_working_points): a seeded partial
+  // Fisher-Yates draw first, whose median spacing s sets cells of edge kEvenCellSpacings s;
+  // then at most K points of each cell, K the largest count within the budget (one more in
+  // cells chosen at random among the fuller ones, to fill it), drawn at random within the
+  // cell; sorted (input order kept).
   const std::size_t n = P.size();
   std::vector<int> src(n);
   std::iota(src.begin(), src.end(), 0);
   if (n > options.max_working_points) {
+    const std::size_t budget = options.max_working_points;
     Rng rng(DeriveSeed(options.seed, "segment_subsample"));
-    for (std::size_t i = 0; i < options.max_working_points; ++i) {
+    for (std::size_t i = 0; i < budget; ++i) {
       const std::size_t j = i + static_cast<std::size_t>(rng.Below(n - i));
       std::swap(src[i], src[j]);
     }
-    src.resize(options.max_working_points);
+    src.resize(budget);
+    Points3 pilot;
+    pilot.reserve(budget);
+    for (int i : src) pilot.push_back(P[i]);
+    double cell = kEvenCellSpacings * spatial::EstimateSpacing(pilot);
+    std::optional<spatial::Grid> even;
+    // Fewer cells than the budget (a grid's cells may halve a face that lies on their
+    // boundary): else wider ones, up to three times.
+    for (int attempt = 0; attempt < 4 && cell > 0 && std::isfinite(cell); ++attempt) {
+      even.emplace(P, cell);
+      const double cells = static_cast<double>(even->runs().size());
+      if (cells <= static_cast<double>(budget)) break;
+      even.reset();
+      cell *= 1.25 * std::sqrt(cells / static_cast<double>(budget));
+    }
+    if (even) {
+      const spatial::Grid& g = *even;
+      const auto& runs = g.runs();
+      auto size = [&](std::size_t k) {
+        return static_cast<std::size_t>(runs[k].end - runs[k].begin);
+      };
+      auto total = [&](std::size_t K) {
+        std::size_t t = 0;
+        for (std::size_t k = 0; k < runs.size(); ++k) t += std::min(K, size(k));
+        return t;
+      };
+      std::size_t lo = 1, hi = 1;
+      for (std::size_t k = 0; k < runs.size(); ++k) hi = std::max(hi, size(k));
+      while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo + 1) / 2;
+        if (total(mid) <= budget)
+          lo = mid;
+        else
+          hi = mid - 1;
+      }
+      const std::size_t K = lo;
+      std::vector<std::size_t> fuller;
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        if (size(k) > K) fuller.push_back(k);
+      const std::size_t used = total(K);
+      const std::size_t extra = std::min(fuller.size(), budget > used ? budget - used : 0);
+      std::vector<std::uint8_t> plus(runs.size(), 0);
+      for (std::size_t i = 0; i < extra; ++i) {
+        const std::size_t j = i + static_cast<std::size_t>(rng.Below(fuller.size() - i));
+        std::swap(fuller[i], fuller[j]);
+        plus[fuller[i]] = 1;
+      }
+      src.clear();
+      std::vector<int> in_cell;
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        in_cell.assign(g.order().begin() + runs[k].begin, g.order().begin() + runs[k].end);
+        const std::size_t m = in_cell.size(), take = std::min(K + plus[k], m);
+        for (std::size_t i = 0; i < take; ++i) {
+          const std::size_t j = i + static_cast<std::size_t>(rng.Below(m - i));
+          std::swap(in_cell[i], in_cell[j]);
+        }
+        src.insert(src.end(), in_cell.begin(), in_cell.begin() + static_cast<std::ptrdiff_t>(take));
+      }
+    }
     std::sort(src.begin(), src.end());
   }
   w->source = src;
@@ -594,7 +663,7 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
   std::vector<int> working_of(P.size(), -1);
   for (std::size_t j = 0; j < w.source.size(); ++j) working_of[w.source[j]] = static_cast<int>(j);
   std::vector<Region> out;
-  std::vector<char> from_strip;  // per region of out: a plane strip refitted as a cylinder
+  std::vector<char> from_strip;  // per region of out: plane strips refitted as a cylinder
   for (std::size_t c = 0; c < cand.size(); ++c) {
     if (members[c].size() < options.min_points) continue;
     Region r;
@@ -654,9 +723,6 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
     out.swap(sorted);
     from_strip.swap(strips);
   }
-  std::vector<std::size_t> grown;  // cylinders from plane strips
-  for (std::size_t a = 0; a < out.size(); ++a)
-    if (from_strip[a]) grown.push_back(a);
   for (std::size_t a = 0; options.merge_disjoint && a < out.size(); ++a) {
     if (out[a].indices.empty()) continue;
     for (std::size_t b = a + 1; b < out.size(); ++b) {
@@ -697,23 +763,37 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       m.indices = std::move(uni);
       out[a] = std::move(m);
       out[b].indices.clear();
-      if (strips) grown.push_back(a);
+      if (strips) from_strip[a] = 1;
     }
   }
-  // A cylinder made of plane strips takes in the free points between them: those within
-  // epsilon of it, reached from its points in steps of two working spacings (the labelling's
-  // first radius; the strips' working points did not reach them).
+  // A cylinder takes in the free points within epsilon of it, reached from its points in
+  // steps of two working spacings (the labelling's first radius): one made of plane strips
+  // (the points between the strips were reached by neither strip's working points), and,
+  // when the working set is a subsample, every cylinder (a narrow wall seen by one view of a
+  // splice at a slant holds few working points: a piece of it formed a region under
+  // min_points, which was dropped, and its points stayed free). Not on a full working set:
+  // there a free point near a cylinder had a working point of its own, and was left free for
+  // a reason (on Fit4CAD's clouds, a fillet's torus or a cone meeting the cylinder).
+  const bool subsampled = w.points.size() < P.size();
+  std::vector<std::size_t> grown;
+  for (std::size_t a = 0; a < out.size(); ++a)
+    if (!out[a].indices.empty() && out[a].type == PrimitiveType::kCylinder &&
+        (from_strip[a] || subsampled))
+      grown.push_back(a);
   if (!grown.empty()) {
     std::vector<char> owned(P.size(), 0);
     for (const auto& r : out)
       for (int i : r.indices) owned[i] = 1;
+    std::vector<int> free_points;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (!owned[i]) free_points.push_back(static_cast<int>(i));
     const double reach = 2.0 * w.spacing, reach2 = reach * reach;
     for (std::size_t a : grown) {
       Region& g = out[a];
-      if (g.indices.empty() || g.type != PrimitiveType::kCylinder) continue;
+      if (g.indices.empty()) continue;
       std::vector<int> near;
-      for (std::size_t i = 0; i < P.size(); ++i)
-        if (!owned[i] && Distance(g, P[i]) <= w.epsilon) near.push_back(static_cast<int>(i));
+      for (int i : free_points)
+        if (!owned[i] && Distance(g, P[i]) <= w.epsilon) near.push_back(i);
       if (near.empty()) continue;
       Points3 np;
       for (int i : near) np.push_back(P[i]);
@@ -737,7 +817,7 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       std::merge(g.indices.begin(), g.indices.end(), more.begin(), more.end(),
                  std::back_inserter(uni));
       Region m;
-      if (FitPrimitive(P, nullptr, uni, PrimitiveType::kCylinder, options, &m)) {
+      if (FitPrimitive(P, nullptr, uni, g.type, options, &m)) {
         m.inner = g.inner;
         m.indices = std::move(uni);
         g = std::move(m);

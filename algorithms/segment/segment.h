@@ -2,9 +2,12 @@
 // regions, each a plane or a cylinder, without ground-truth labels (issue 10).
 //
 // Every method shares one frame (segment.cc):
-// 1. Working set: at most options.max_working_points points, a seeded uniform subsample of the
-//    input when it is larger; normals (given, or algorithms/normals PCA, oriented toward
-//    options.viewpoint when set) and the point spacing and noise of the working set.
+// 1. Working set: at most options.max_working_points points, a seeded subsample of the input
+//    when it is larger, spread evenly over the surface (at most K points per cell of a few
+//    working spacings, not a uniform draw, which follows the input's density: a splice's
+//    overlaps hold every view's samples, a bore seen by one view at a slant a fraction of
+//    that); normals (given, or algorithms/normals PCA, oriented toward options.viewpoint when
+//    set) and the point spacing and noise of the working set.
 // 2. The method proper proposes regions on the working set (index lists, with the primitive
 //    type when the method knows it).
 // 3. Completion, the same for every method: each proposal is refitted with our own fitters
@@ -20,6 +23,9 @@
 //    is one plane): SamePrimitive, and their joint refit's RMS within 1.25 times the larger
 //    of theirs and the noise; and a plane whose points lie on a cylinder (a strip of a
 //    bore's wall) joins it when the union's cylinder fits no worse than the worse part.
+//    Last, each cylinder takes in the free points within epsilon of it that are reached from
+//    its points in steps of two working spacings (a piece of a narrow wall too small for a
+//    region of its own).
 //
 // A cylinder's kind is `inner` when most of its points' normals point toward the axis (the
 // scanner sees the wall from the void: a bore), `outer` otherwise; its arc is 360 degrees
@@ -55,7 +61,7 @@ struct Region {
 
 struct Options {
   std::uint64_t seed = 0;
-  std::size_t max_working_points = 150000;  // larger inputs are subsampled for the methods
+  std::size_t max_working_points = 150000;  // larger inputs are subsampled (evenly, step 1)
   int normals_k = 16;
   std::optional<Vec3> viewpoint;  // orients estimated normals (a single scan's camera)
   double epsilon = 0;             // mm, point-to-primitive tolerance; <= 0: 4 noise sigmas
