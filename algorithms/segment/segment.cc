@@ -767,13 +767,14 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
     }
   }
   // A cylinder takes in the free points within epsilon of it, reached from its points in
-  // steps of two working spacings (the labelling's first radius): one made of plane strips
+  // steps of four working spacings (the labelling's second radius): one made of plane strips
   // (the points between the strips were reached by neither strip's working points), and,
   // when the working set is a subsample, every cylinder (a narrow wall seen by one view of a
   // splice at a slant holds few working points: a piece of it formed a region under
-  // min_points, which was dropped, and its points stayed free). Not on a full working set:
-  // there a free point near a cylinder had a working point of its own, and was left free for
-  // a reason (on Fit4CAD's clouds, a fillet's torus or a cone meeting the cylinder).
+  // min_points, which was dropped, and its points stayed free; steps of two spacings did not
+  // cross from one view's piece of a 5 mm flange hole's wall to another's). Not on a full
+  // working set: there a free point near a cylinder had a working point of its own, and was
+  // left free for a reason (on Fit4CAD's clouds, a fillet's torus or a cone meeting it).
   const bool subsampled = w.points.size() < P.size();
   std::vector<std::size_t> grown;
   for (std::size_t a = 0; a < out.size(); ++a)
@@ -787,7 +788,7 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
     std::vector<int> free_points;
     for (std::size_t i = 0; i < P.size(); ++i)
       if (!owned[i]) free_points.push_back(static_cast<int>(i));
-    const double reach = 2.0 * w.spacing, reach2 = reach * reach;
+    const double reach = 4.0 * w.spacing, reach2 = reach * reach;
     for (std::size_t a : grown) {
       Region& g = out[a];
       if (g.indices.empty()) continue;

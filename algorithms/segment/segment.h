@@ -23,9 +23,10 @@
 //    is one plane): SamePrimitive, and their joint refit's RMS within 1.25 times the larger
 //    of theirs and the noise; and a plane whose points lie on a cylinder (a strip of a
 //    bore's wall) joins it when the union's cylinder fits no worse than the worse part.
-//    Last, each cylinder takes in the free points within epsilon of it that are reached from
-//    its points in steps of two working spacings (a piece of a narrow wall too small for a
-//    region of its own).
+//    Last, when the working set is a subsample, each cylinder takes in the free points within
+//    epsilon of it that are reached from its points in steps of four working spacings (a
+//    piece of a narrow wall too small for a region of its own); on a full working set only
+//    cylinders made of plane strips do.
 //
 // A cylinder's kind is `inner` when most of its points' normals point toward the axis (the
 // scanner sees the wall from the void: a bore), `outer` otherwise; its arc is 360 degrees
