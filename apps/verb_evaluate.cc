@@ -45,6 +45,13 @@ const char* kSuites =
     "tour_comparison, tsplib, cylinder_arcs, holes, holes_anywhere, normals, calibration, "
     "segmentation, fit4cad, registration, inspect";
 
+// --samplings, as the generator's `sampling` parameter takes them.
+void CheckSamplings(const std::vector<int>& samplings) {
+  for (int v : samplings)
+    if (v < 0 || v > 2)
+      throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+}
+
 void RunEvaluate(const EvalArgs& a) {
   const bench::Shard shard = a.shard.empty() ? bench::Shard{} : bench::ParseShard(a.shard);
   std::filesystem::create_directories(a.out);
@@ -124,9 +131,7 @@ void RunEvaluate(const EvalArgs& a) {
       if (!(v >= 0 && v <= 80)) throw UsageError("--tilts must be in [0, 80] degrees");
     for (double v : o.hole_tilts)
       if (!(v >= 0 && v <= 40)) throw UsageError("--hole-tilts must be in [0, 40] degrees");
-    for (int v : o.samplings)
-      if (v < 0 || v > 2)
-        throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+    CheckSamplings(o.samplings);
     for (const auto& m : a.methods) boundary::Detectors().Get(m);
     o.methods = a.methods;
     o.peer = a.peer;
@@ -206,9 +211,7 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.sigmas.empty()) o.noises = a.sigmas;
     if (!a.spacings.empty()) o.spacings = a.spacings;
     if (!a.samplings.empty()) o.samplings = a.samplings;
-    for (int v : o.samplings)
-      if (v < 0 || v > 2)
-        throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+    CheckSamplings(o.samplings);
     for (double v : o.placements)
       if (!(v >= 0 && v <= 20)) throw UsageError("--placements must be in [0, 20] mm");
     for (double v : o.view_angles)
@@ -246,9 +249,7 @@ void RunEvaluate(const EvalArgs& a) {
     if (!a.spacings.empty()) o.spacings = a.spacings;
     for (double v : o.spacings)
       if (!(v >= 0.05 && v <= 1)) throw UsageError("--spacings must be in [0.05, 1] mm");
-    for (int v : o.samplings)
-      if (v < 0 || v > 2)
-        throw UsageError("--samplings must be 0 (lattice), 1 (jittered) or 2 (line scanner)");
+    CheckSamplings(o.samplings);
     for (double v : o.view_angles)
       if (!(v >= 0 && v <= 60)) throw UsageError("--view-angles must be in [0, 60] degrees");
     for (double v : o.noises)

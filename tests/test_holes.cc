@@ -194,13 +194,13 @@ TEST(Holes, PlaneExtendsBeyondOnlyForAWidePlane) {
     return P;
   };
   const Vec3 o(0, 0, -5), n = Vec3::UnitZ();
-  // On a grid of cell 2 (the patch grows point by point) and of cell 0.6, the link (it grows
-  // cell by cell): the same answers.
+  // On a grid of cell 0.6, the link (as the hole pipeline passes), and of cell 2 (the
+  // function builds one of the link's cell): the same answers.
   auto test = [&](const Points3& P, const Vec3& normal, bool skip_all = false) {
     const std::vector<Vec3> N(P.size(), normal);
     bool out[2];
     for (int k = 0; k < 2; ++k) {
-      const spatial::Grid g(P, k == 0 ? 2.0 : 0.6);
+      const spatial::Grid g(P, k == 0 ? 0.6 : 2.0);
       out[k] = holes::internal::PlaneExtendsBeyond(g, N, o, n, 0.2, 10, 0.6, 500, 15,
                                                    [&](const Vec3&) { return skip_all; });
     }

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "algorithms/circle/fit3d.h"
 #include "algorithms/plane/fitter.h"
@@ -412,77 +413,48 @@ bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, c
     while (next_check <= count) next_check += 1024;
     return wide();
   };
-  const auto& order = grid.order();
-  const auto& runs = grid.runs();
+  // The patch grows by cells of edge `link` (the hole pipeline passes such a grid; any other
+  // gets one): a cell's candidates all join it when one cell next to it holds a candidate
+  // within `link` of one of them (within a cell they lie at most sqrt 3 link apart). The cost
+  // is a few distance tests per cell, not a neighbour search per point: a patch is hundreds
+  // of thousands of points at a fine spacing.
+  std::optional<spatial::Grid> own;
+  if (!(grid.cell() == link && grid.column_cell() == link)) own.emplace(P, link);
+  const spatial::Grid& g = own ? *own : grid;
+  const auto& order = g.order();
+  const auto& runs = g.runs();
   std::vector<int> queue;
-  // A grid of cell `link` (cubic), as the hole pipeline passes: the patch grows by cells. A
-  // cell's candidates all join it when one cell next to it holds a candidate within `link` of
-  // one of them (within a cell they lie at most sqrt 3 link apart): the cost is a few distance
-  // tests per cell, not a neighbour search per point, and a patch is hundreds of thousands of
-  // points at a fine spacing.
-  if (grid.cell() == link && grid.column_cell() == link) {
-    std::vector<std::uint8_t> reached(runs.size(), 0);
-    auto has_candidate = [&](const spatial::Grid::Run& run) {
-      for (std::uint32_t t = run.begin; t < run.end; ++t)
-        if (candidate(static_cast<std::size_t>(order[t]))) return true;
-      return false;
-    };
-    auto touches = [&](const spatial::Grid::Run& a, const spatial::Grid::Run& b) {
-      for (std::uint32_t s = a.begin; s < a.end; ++s) {
-        const auto i = static_cast<std::size_t>(order[s]);
-        if (cand[i] != 1) continue;
-        for (std::uint32_t t = b.begin; t < b.end; ++t) {
-          const auto j = static_cast<std::size_t>(order[t]);
-          if (candidate(j) && (P[j] - P[i]).squaredNorm() <= link * link) return true;
-        }
+  std::vector<std::uint8_t> reached(runs.size(), 0);
+  auto has_candidate = [&](const spatial::Grid::Run& run) {
+    for (std::uint32_t t = run.begin; t < run.end; ++t)
+      if (candidate(static_cast<std::size_t>(order[t]))) return true;
+    return false;
+  };
+  auto touches = [&](const spatial::Grid::Run& a, const spatial::Grid::Run& b) {
+    for (std::uint32_t s = a.begin; s < a.end; ++s) {
+      const auto i = static_cast<std::size_t>(order[s]);
+      if (cand[i] != 1) continue;
+      for (std::uint32_t t = b.begin; t < b.end; ++t) {
+        const auto j = static_cast<std::size_t>(order[t]);
+        if (candidate(j) && (P[j] - P[i]).squaredNorm() <= link * link) return true;
       }
-      return false;
-    };
-    auto flood = [&](std::size_t seed) {
-      start();
-      queue.clear();
-      queue.push_back(static_cast<int>(seed));
-      reached[seed] = 1;
-      for (std::size_t k = 0; k < queue.size(); ++k) {
-        const spatial::Grid::Run& run = runs[static_cast<std::size_t>(queue[k])];
-        for (std::uint32_t t = run.begin; t < run.end; ++t)
-          if (cand[static_cast<std::size_t>(order[t])] == 1)
-            add(static_cast<std::size_t>(order[t]));
-        grid.ForEachRunInBlock(static_cast<std::size_t>(queue[k]),
-                               [&](const spatial::Grid::Run& next) {
-                                 const auto j = static_cast<std::size_t>(&next - runs.data());
-                                 if (reached[j] || !has_candidate(next) || !touches(run, next))
-                                   return;
-                                 reached[j] = 1;
-                                 queue.push_back(static_cast<int>(j));
-                               });
-        if (check(false)) return true;
-      }
-      return check(true);
-    };
-    return !grid.ForEachRunInSlab(point, normal, tol, [&](const spatial::Grid::Run& run) {
-      const auto k = static_cast<std::size_t>(&run - runs.data());
-      return reached[k] || !has_candidate(run) || !flood(k);
-    });
-  }
-  // Any other grid: the patch grows by points linked within `link`.
-  std::vector<std::uint8_t> seen(P.size(), 0);
+    }
+    return false;
+  };
   auto flood = [&](std::size_t seed) {
     start();
     queue.clear();
     queue.push_back(static_cast<int>(seed));
-    seen[seed] = 1;
-    add(seed);
+    reached[seed] = 1;
     for (std::size_t k = 0; k < queue.size(); ++k) {
-      const Vec3 q = P[static_cast<std::size_t>(queue[k])];
-      grid.ForEachInBox(q, link, [&](int j) {
-        const auto jj = static_cast<std::size_t>(j);
-        if (!seen[jj] && (P[jj] - q).squaredNorm() <= link * link && candidate(jj)) {
-          seen[jj] = 1;
-          queue.push_back(j);
-          add(jj);
-        }
-        return true;
+      const spatial::Grid::Run& run = runs[static_cast<std::size_t>(queue[k])];
+      for (std::uint32_t t = run.begin; t < run.end; ++t)
+        if (cand[static_cast<std::size_t>(order[t])] == 1) add(static_cast<std::size_t>(order[t]));
+      g.ForEachRunInBlock(static_cast<std::size_t>(queue[k]), [&](const spatial::Grid::Run& next) {
+        const auto j = static_cast<std::size_t>(&next - runs.data());
+        if (reached[j] || !has_candidate(next) || !touches(run, next)) return;
+        reached[j] = 1;
+        queue.push_back(static_cast<int>(j));
       });
       if (check(false)) return true;
     }
@@ -490,12 +462,9 @@ bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, c
   };
   // Seeds from the cells the slab crosses only (no candidate lies elsewhere): the cost is that
   // of the slab, not of the cloud.
-  return !grid.ForEachRunInSlab(point, normal, tol, [&](const spatial::Grid::Run& run) {
-    for (std::uint32_t t = run.begin; t < run.end; ++t) {
-      const auto i = static_cast<std::size_t>(order[t]);
-      if (!seen[i] && candidate(i) && flood(i)) return false;
-    }
-    return true;
+  return !g.ForEachRunInSlab(point, normal, tol, [&](const spatial::Grid::Run& run) {
+    const auto k = static_cast<std::size_t>(&run - runs.data());
+    return reached[k] || !has_candidate(run) || !flood(k);
   });
 }
 

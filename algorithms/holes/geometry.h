@@ -106,10 +106,11 @@ Ellipse FitEllipse(const Points2& q);
 // the line through `point` along `normal`, a connected patch of more than `min_points` points
 // of `grid` within `tol` of it whose normals N lie within 25.8 degrees of `normal`
 // (|n.normal| >= 0.9): a surface that continues far beyond a hole's bottom. Patch points link
-// within `link`; the patch must also extend in both directions of the plane: the standard
-// deviation of its points along its narrower principal direction at least `min_extent` (a
-// curved face crosses the plane in a narrow strip). A point without a normal (zero) or for
-// which `skip` is true does not qualify. The search stops at the first patch that qualifies.
+// within `link`, by cells of that edge (the candidates of one cell join together; pass a grid
+// of cell `link`, else one is built); the patch must also extend in both directions of the plane:
+// the standard deviation of its points along its narrower principal direction at least `min_extent`
+// (a curved face crosses the plane in a narrow strip). A point without a normal (zero) or for which
+// `skip` is true does not qualify. The search stops at the first patch that qualifies.
 bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, const Vec3& point,
                         const Vec3& normal, double tol, double away, double link, double min_points,
                         double min_extent, const std::function<bool(const Vec3&)>& skip);
