@@ -391,7 +391,7 @@ TEST_P(Conformance, ChecksItsInput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registration, Conformance, ::testing::ValuesIn(Registrars().Names()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 // With priors off by pure translations e_i (equal sigmas), the data fix the relative poses and
 // the priors place the splice: a common rigid motion (w about the mean camera centre cbar,

@@ -291,31 +291,17 @@ TEST(Segment, PlaneStripsOfABoreAreItsCylinder) {
   }
 }
 
-// A narrow bore seen sparsely beside a face sampled densely (a splice's overlaps hold every
-// view's samples, a bore seen by one view at a slant a fraction of that), with a working set
-// of about 1 % of the input. A uniform draw follows the input's density and left the bore's
-// wall about 40 working points, too few for a region (IoU 0; at 6,000 working points it was
-// found); the working set is spread evenly over the surface instead.
-TEST(Segment, SparseBoreBesideADenseFace) {
-  Rng rng(57);
+// A face z = 0 over [-30, 30]^2 (label 1), a jittered lattice of `pitch` (each sample moved
+// by up to `jitter` along x and y, noise 0.02 mm along z), cut by the mouth of a bore of
+// radius r about (10, 5) along z (label 0, its samples left to the caller); both truths.
+LabelledCloud FaceAroundABore(Rng& rng, double pitch, double jitter, double r) {
   LabelledCloud c;
-  const double r = 6;
-  for (double x = -30; x < 30; x += 0.1)
-    for (double y = -30; y < 30; y += 0.1) {
-      const double px = x + rng.Uniform(-0.03, 0.03), py = y + rng.Uniform(-0.03, 0.03);
+  for (double x = -30; x < 30; x += pitch)
+    for (double y = -30; y < 30; y += pitch) {
+      const double px = x + rng.Uniform(-jitter, jitter), py = y + rng.Uniform(-jitter, jitter);
       if (std::hypot(px - 10, py - 5) < r) continue;
       c.points.emplace_back(px, py, rng.Normal(0, 0.02));
       c.labels.push_back(1);
-    }
-  std::size_t bore_points = 0;
-  for (double phi = 0; phi < 200 * kPi / 180; phi += 0.3 / r)
-    for (double z = -15; z < 0; z += 0.3) {
-      const double ph = phi + rng.Uniform(-0.3, 0.3) * 0.3 / r;
-      const double rr = r + rng.Normal(0, 0.02);
-      c.points.emplace_back(10 + rr * std::cos(ph), 5 + rr * std::sin(ph),
-                            z + rng.Uniform(-0.1, 0.1));
-      c.labels.push_back(0);
-      ++bore_points;
     }
   TruthPrimitive bore;
   bore.id = 0;
@@ -329,6 +315,28 @@ TEST(Segment, SparseBoreBesideADenseFace) {
   face.id = 1;
   face.normal = Vec3::UnitZ();
   c.truth.push_back(face);
+  return c;
+}
+
+// A narrow bore seen sparsely beside a face sampled densely (a splice's overlaps hold every
+// view's samples, a bore seen by one view at a slant a fraction of that), with a working set
+// of about 1 % of the input. A uniform draw follows the input's density and left the bore's
+// wall about 40 working points, too few for a region (IoU 0; at 6,000 working points it was
+// found); the working set is spread evenly over the surface instead.
+TEST(Segment, SparseBoreBesideADenseFace) {
+  Rng rng(57);
+  const double r = 6;
+  LabelledCloud c = FaceAroundABore(rng, 0.1, 0.03, r);
+  std::size_t bore_points = 0;
+  for (double phi = 0; phi < 200 * kPi / 180; phi += 0.3 / r)
+    for (double z = -15; z < 0; z += 0.3) {
+      const double ph = phi + rng.Uniform(-0.3, 0.3) * 0.3 / r;
+      const double rr = r + rng.Normal(0, 0.02);
+      c.points.emplace_back(10 + rr * std::cos(ph), 5 + rr * std::sin(ph),
+                            z + rng.Uniform(-0.1, 0.1));
+      c.labels.push_back(0);
+      ++bore_points;
+    }
   // 3,000: more cells of three pilot spacings than the budget (the face lies on a cell
   // boundary), so the cells are widened.
   for (const std::size_t budget : {4000u, 3000u}) {
@@ -345,6 +353,37 @@ TEST(Segment, SparseBoreBesideADenseFace) {
     EXPECT_EQ(s.recovered, 2) << budget << ": iou_min " << s.iou_min;
     EXPECT_EQ(s.spurious, 0) << budget;
   }
+}
+
+// The converse: a short bore wall sampled densely (seen head-on at a steep view) beside a face
+// sampled sparsely. The even subsample caps the wall's cells as it caps the face's, so its
+// working points stand for more input points each; the region's size counts their weights.
+// Scaling min_points by the mean ratio working / input alone asked 843 working points of a
+// region, and the wall's 178 (standing for 3,959 input points) were dropped (IoU 0).
+TEST(Segment, DenseWallBesideASparseFace) {
+  Rng rng(58);
+  const double r = 7;
+  LabelledCloud c = FaceAroundABore(rng, 0.3, 0.1, r);
+  std::size_t wall_points = 0;
+  for (double phi = 0; phi < 120 * kPi / 180; phi += 0.1 / r)
+    for (double z = -3.1; z < -0.1; z += 0.1) {
+      const double rr = r + rng.Normal(0, 0.02);
+      c.points.emplace_back(10 + rr * std::cos(phi), 5 + rr * std::sin(phi),
+                            z + rng.Uniform(-0.03, 0.03));
+      c.labels.push_back(0);
+      ++wall_points;
+    }
+  Options o = TestOptions();
+  o.viewpoint = Vec3(0, 0, 400);
+  o.max_working_points = 12000;
+  o.min_points = 3000;
+  const Result res = Segmenters().Get("region_growing").Segment(c.points, nullptr, o);
+  ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
+  const auto s = bench::ScoreSegmentation(c, res, 2000, false);
+  std::cout << "wall " << wall_points << " of " << c.points.size() << " points; IoU "
+            << s.surfaces[0].iou << ", face " << s.surfaces[1].iou << "\n";
+  EXPECT_EQ(s.recovered, 2) << "iou_min " << s.iou_min;
+  EXPECT_EQ(s.spurious, 0);
 }
 
 // A library inside a method must not write to stdout: `detect-features --json` prints its
@@ -440,7 +479,7 @@ TEST_P(SegmentConformance, CoplanarPatchesAreOnePlane) {
 
 INSTANTIATE_TEST_SUITE_P(AllSegmenters, SegmentConformance,
                          ::testing::ValuesIn(Segmenters().Names()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 TEST(SegmentRegistry, DefaultIsRegistered) { EXPECT_TRUE(Segmenters().Contains(kDefaultMethod)); }
 

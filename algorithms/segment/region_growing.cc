@@ -34,6 +34,7 @@ Result RegionGrowing::Segment(const Points3& P, const Normals3* N, const Options
     return result;
   }
   const std::size_t n = w.points.size();
+  const bool subsampled = n < P.size();
   const int k = w.k;
   const double cos_smooth = std::cos(options.normal_angle_deg * kPi / 180);
   std::vector<int> order(n);
@@ -99,7 +100,13 @@ Result RegionGrowing::Segment(const Points3& P, const Normals3* N, const Options
       queue = g.idx;
       head = 0;
     }
-    if (g.idx.size() < w.min_points) continue;  // its points stay free for later regions
+    // A region standing for fewer than min_points input points leaves its points free for
+    // later regions. On a subsample, half of that: Complete's gate, as a cylinder's final
+    // count then also takes in the free points Complete extends it over (on a full working
+    // set it does not, and a strip of a cone that passed half the minimum grew into a
+    // cylinder there).
+    const double at_least = (subsampled ? 0.5 : 1.0) * static_cast<double>(options.min_points);
+    if (Represented(w, g.idx) < at_least) continue;
     Region m;
     if (!FitBest(w.points, nullptr, g.idx, w.noise, options, &m)) continue;
     g.model = std::move(m);

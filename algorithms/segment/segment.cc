@@ -442,8 +442,10 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
   const std::size_t n = P.size();
   std::vector<int> src(n);
   std::iota(src.begin(), src.end(), 0);
+  std::vector<float> stands_for;  // input points per working point, by input index
   if (n > options.max_working_points) {
     const std::size_t budget = options.max_working_points;
+    stands_for.assign(n, static_cast<float>(n) / static_cast<float>(budget));
     Rng rng(DeriveSeed(options.seed, "segment_subsample"));
     for (std::size_t i = 0; i < budget; ++i) {
       const std::size_t j = i + static_cast<std::size_t>(rng.Below(n - i));
@@ -504,6 +506,7 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
         for (std::size_t i = 0; i < take; ++i) {
           const std::size_t j = i + static_cast<std::size_t>(rng.Below(m - i));
           std::swap(in_cell[i], in_cell[j]);
+          stands_for[in_cell[i]] = static_cast<float>(m) / static_cast<float>(take);
         }
         src.insert(src.end(), in_cell.begin(), in_cell.begin() + static_cast<std::ptrdiff_t>(take));
       }
@@ -511,6 +514,9 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
     std::sort(src.begin(), src.end());
   }
   w->source = src;
+  w->weight.clear();
+  w->weight.reserve(src.size());
+  for (int i : src) w->weight.push_back(stands_for.empty() ? 1.0f : stands_for[i]);
   w->points.clear();
   w->points.reserve(src.size());
   for (int i : src) w->points.push_back(P[i]);
@@ -564,6 +570,12 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
   return true;
 }
 
+double Represented(const WorkingSet& w, const std::vector<int>& idx) {
+  double sum = 0;
+  for (int i : idx) sum += w.weight[static_cast<std::size_t>(i)];
+  return sum;
+}
+
 void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>& proposals,
               const Options& options, Result* result) {
   Summary& s = result->summary;
@@ -577,7 +589,9 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
   std::vector<Region> cand;
   std::vector<int> wlabel(w.points.size(), -1);
   for (const Proposal& prop : proposals) {
-    if (prop.indices.size() < std::max<std::size_t>(6, w.min_points / 2)) continue;
+    if (prop.indices.size() < 6 ||
+        Represented(w, prop.indices) < 0.5 * static_cast<double>(options.min_points))
+      continue;
     Region r;
     const bool ok = prop.type
                         ? FitPrimitive(w.points, &w.normals, prop.indices, *prop.type, options, &r)

@@ -6,10 +6,12 @@
 //    when it is larger, spread evenly over the surface (at most K points per cell of a few
 //    working spacings, not a uniform draw, which follows the input's density: a splice's
 //    overlaps hold every view's samples, a bore seen by one view at a slant a fraction of
-//    that); normals (given, or algorithms/normals PCA, oriented toward options.viewpoint when
-//    set) and the point spacing and noise of the working set.
+//    that); each working point's weight, the input points it stands for (its cell's count
+//    over those taken); normals (given, or algorithms/normals PCA, oriented toward
+//    options.viewpoint when set) and the point spacing and noise of the working set.
 // 2. The method proper proposes regions on the working set (index lists, with the primitive
-//    type when the method knows it).
+//    type when the method knows it). A proposal standing for fewer than half of
+//    options.min_points input points (the sum of its weights) is not refitted.
 // 3. Completion, the same for every method: each proposal is refitted with our own fitters
 //    (plane: total least squares, cylinder: robust_least_squares; an untyped proposal takes
 //    the model that fits within the noise, the plane when both do); then EVERY input point is
@@ -119,8 +121,17 @@ struct WorkingSet {
   int k = 0;                      // neighbours per point
   std::vector<int> nbr;           // nbr[i * k + j]: j-th nearest of i (itself excluded), -1: none
   double spacing = 0, noise = 0, epsilon = 0;
-  std::size_t min_points = 0;  // options.min_points scaled to the working set
+  // Input points each working point stands for: its cell's count over the points taken from
+  // it (1 without subsampling). An even subsample thins dense patches more than sparse ones,
+  // so a region's working count alone misjudges its size in the input.
+  std::vector<float> weight;
+  // options.min_points scaled by the mean ratio working / input: the count handed to the
+  // library methods, whose minimum is a plain count.
+  std::size_t min_points = 0;
 };
+
+// Input points that the working points idx stand for (the sum of their weights).
+double Represented(const WorkingSet& w, const std::vector<int>& idx);
 
 // A method's proposal: working-set indices and, if known, the primitive.
 struct Proposal {
