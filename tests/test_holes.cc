@@ -2,8 +2,10 @@
 // the hand-made plate, and degenerate input reported cleanly.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "algorithms/core/rng.h"
@@ -154,9 +156,12 @@ TEST(Holes, WallBoundMatchesClosedForms) {
 }
 
 // The bound is the scatter of the actual fit: FitWall on noisy samples of a 120-degree wall
-// (noise 0.01), 200 trials; the crossing of the fitted axis with the plane z = 0 scatters as
+// (noise 0.01), 400 trials; the crossing of the fitted axis with the plane z = 0 scatters as
 // sigma^2 times the bound (each variance within 25 %, about 3.5 standard errors of a variance
-// estimated from 200 trials).
+// estimated from 400 trials), and so does its tilt along the principal directions of the tilt
+// block (measured: crossing 1.00 and 1.07, tilt 0.88 and 1.00 times the bound). That block is
+// not round: one principal variance is 2.4 times the other here (the fusion with the face
+// normal must weigh the two apart).
 TEST(Holes, WallBoundIsTheFitsScatter) {
   const double R = 3, L = 4, sigma = 0.01, pi = 3.14159265358979323846;
   const Points3 clean = WallPoints(R, 0.3, 0.3 + 2 * pi / 3, L, 40, 10);
@@ -164,8 +169,8 @@ TEST(Holes, WallBoundIsTheFitsScatter) {
   const auto bound = holes::internal::WallCenterBound(clean, Vec3::Zero(), z, u, v);
   ASSERT_TRUE(bound.valid);
   Rng rng(5);
-  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-  const int trials = 200;
+  Eigen::Matrix2d S = Eigen::Matrix2d::Zero(), St = Eigen::Matrix2d::Zero();
+  const int trials = 400;
   for (int t = 0; t < trials; ++t) {
     Points3 P = clean;
     for (auto& p : P) {
@@ -177,10 +182,54 @@ TEST(Holes, WallBoundIsTheFitsScatter) {
     const Vec3 x = w.point - (w.point.z() / w.axis.z()) * w.axis;  // at z = 0
     const Eigen::Vector2d e(x.x(), x.y());
     S += e * e.transpose() / trials;
+    const Eigen::Vector2d tilt(w.axis.x() / w.axis.z(), w.axis.y() / w.axis.z());
+    St += tilt * tilt.transpose() / trials;
   }
   const Eigen::Matrix2d B = sigma * sigma * bound.across;
   EXPECT_NEAR(S(0, 0) / B(0, 0), 1, 0.25);
   EXPECT_NEAR(S(1, 1) / B(1, 1), 1, 0.25);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(sigma * sigma * bound.tilt);
+  const Eigen::Vector2d lo = es.eigenvectors().col(0), hi = es.eigenvectors().col(1);
+  EXPECT_GT(es.eigenvalues()(1), 2 * es.eigenvalues()(0));
+  EXPECT_NEAR(lo.dot(St * lo) / es.eigenvalues()(0), 1, 0.25);
+  EXPECT_NEAR(hi.dot(St * hi) / es.eigenvalues()(1), 1, 0.25);
+}
+
+// The fusion weighs the wall's tilt by its covariance, its smaller principal variance taken
+// no less than the mean: a face normal 2.5 sigmas off along the wall's weak direction agrees
+// (a test on the mean variance would refuse it: 7.5 sigma_u against 3.03 sqrt(5) sigma_u =
+// 6.8); along the strong one the mean variance holds: 5 sigma_u agrees, 7.5 does not. The
+// fused axis follows the far better face normal, with a smaller sd than either.
+TEST(HolesGeometry, FuseAxisWeighsTheWallByItsCovariance) {
+  const Vec3 a = Vec3::UnitZ(), u = Vec3::UnitX(), v = Vec3::UnitY();
+  const double su = 0.001, sv = 0.003, sf = 0.0002;
+  Eigen::Matrix2d Cw = Eigen::Matrix2d::Zero();
+  Cw(0, 0) = su * su;
+  Cw(1, 1) = sv * sv;
+  Vec3 fused = Vec3::Zero();
+  double sd = -1;
+  const Vec3 weak = (a + 2.5 * sv * v).normalized();
+  ASSERT_TRUE(holes::internal::FuseAxis(a, u, v, Cw, weak, sf * sf, &fused, &sd));
+  EXPECT_LT(std::acos(std::min(1.0, fused.dot(weak))), 0.01 * 2.5 * sv);
+  EXPECT_GT(sd, 0);
+  EXPECT_LT(sd, sf);
+  // The mean-variance test would have refused it.
+  EXPECT_GT(std::pow(2.5 * sv, 2), 9.21 * (0.5 * (su * su + sv * sv) + sf * sf));
+  EXPECT_TRUE(
+      holes::internal::FuseAxis(a, u, v, Cw, (a + 5 * su * u).normalized(), sf * sf, &fused, &sd));
+  fused = Vec3::Zero();
+  sd = -1;
+  EXPECT_FALSE(holes::internal::FuseAxis(a, u, v, Cw, (a + 7.5 * su * u).normalized(), sf * sf,
+                                         &fused, &sd));
+  EXPECT_EQ(fused, Vec3::Zero());
+  EXPECT_EQ(sd, -1);
+  // Along the axis: fused is the axis itself. The wrong side, or a NaN covariance: refused.
+  ASSERT_TRUE(holes::internal::FuseAxis(a, u, v, Cw, a, sf * sf, &fused, &sd));
+  EXPECT_NEAR((fused - a).norm(), 0, 1e-12);
+  EXPECT_FALSE(holes::internal::FuseAxis(a, u, v, Cw, -weak, sf * sf, &fused, &sd));
+  Eigen::Matrix2d bad = Cw;
+  bad(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(holes::internal::FuseAxis(a, u, v, bad, weak, sf * sf, &fused, &sd));
 }
 
 // The "continues beyond the part" test of a through hole's bottom: a wide plane passes; a

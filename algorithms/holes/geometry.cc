@@ -496,4 +496,27 @@ WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& a
   return b;
 }
 
+bool FuseAxis(const Vec3& axis, const Vec3& u, const Vec3& v, const Eigen::Matrix2d& Cw,
+              const Vec3& nf, double var_f, Vec3* fused, double* sd) {
+  const double na = nf.dot(axis);
+  if (!(na > 0) || !Cw.allFinite() || !(var_f >= 0)) return false;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(0.5 * (Cw + Cw.transpose()));
+  if (es.info() != Eigen::Success) return false;
+  const double mean = std::max(0.5 * es.eigenvalues().sum(), 0.0);
+  const Eigen::Vector2d lam = es.eigenvalues().cwiseMax(mean);
+  const Eigen::Matrix2d C = es.eigenvectors() * lam.asDiagonal() * es.eigenvectors().transpose();
+  const Eigen::Matrix2d Cf = var_f * Eigen::Matrix2d::Identity();
+  const Eigen::LLT<Eigen::Matrix2d> sum(C + Cf);
+  if (sum.info() != Eigen::Success) return false;
+  const Eigen::Vector2d xf(nf.dot(u) / na, nf.dot(v) / na);
+  if (!(xf.dot(sum.solve(xf)) <= 9.21)) return false;
+  // The mean of 0 (covariance C) and xf (covariance Cf): C (C + Cf)^-1 xf, with covariance
+  // C (C + Cf)^-1 Cf.
+  const Eigen::Vector2d x = C * sum.solve(xf);
+  const Eigen::Matrix2d Cx = C * sum.solve(Cf);
+  *fused = (axis + x(0) * u + x(1) * v).normalized();
+  *sd = std::sqrt(std::max(0.5 * Cx.trace(), 0.0));
+  return true;
+}
+
 }  // namespace castbench::holes::internal

@@ -128,4 +128,21 @@ struct WallBound {
 WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& axis, const Vec3& u,
                           const Vec3& v);
 
+// The wall's axis and the face's normal nf fused, when they agree: in the tangent plane of
+// `axis` (unit u, v across it; a tilt x gives axis + x(0) u + x(1) v, normalised), the wall
+// fit's tilt covariance Cw (radians^2) and the face normal's variance var_f on each axis.
+// A wall seen over part of its circle fixes its tilt worse in one direction than the other
+// (2.4 times in variance on a 120-degree arc of radius 3 and depth 4), and a test on the
+// mean variance refused faces well within the weak direction's spread. The test takes Cw
+// with each principal variance at least the mean of the two: the weak direction's own, and
+// no less than the mean in the strong one. The fits' tilt errors ran larger than the bound
+// in both directions: on 21 walls of the holes_anywhere scenes the mean Mahalanobis square
+// was 4.3 against the chi-square's 2. Agreeing: nf's tilt within the 99 % chi-square
+// (2 dof) of that covariance plus var_f I. Then *fused is the inverse-covariance mean and
+// *sd the per-axis standard deviation of its tilt (radians, sqrt(trace / 2) of its
+// covariance). False (outputs untouched) when they disagree, nf is not on axis's side, or
+// Cw is not finite.
+bool FuseAxis(const Vec3& axis, const Vec3& u, const Vec3& v, const Eigen::Matrix2d& Cw,
+              const Vec3& nf, double var_f, Vec3* fused, double* sd);
+
 }  // namespace castbench::holes::internal

@@ -1294,12 +1294,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       };
       ClassifyKind(seen, t, &hole);
     }
-    // The wall's axis and the face's normal, fused when they agree: a hole drilled square to
-    // its face has its axis along the normal, which the face's thousands of samples fix far
-    // better than a short or partly seen wall (at a steep view the wall shows a narrow band).
-    // Agreeing: the angle between them within the 99 % chi-square (2 dof) of their summed
-    // variances; then the inverse-variance mean, through the wall's axis at the wall's middle,
-    // pierced into the face. An oblique hole keeps the wall's axis.
+    // The wall's axis and the face's normal, fused when they agree (internal::FuseAxis): a
+    // hole drilled square to its face has its axis along the normal, which the face's
+    // thousands of samples fix far better than a short or partly seen wall (at a steep view
+    // the wall shows a narrow band). Through the wall's axis at the wall's middle, pierced
+    // into the face. An oblique hole keeps the wall's axis.
     const double rho2 = (ann_in * ann_in + ann_out * ann_out) / 2;
     const double n_face = static_cast<double>(annulus.size());
     const double face_axis_sd = std::max(face.rms, sigma) / (std::sqrt(n_face) * std::sqrt(rho2));
@@ -1324,20 +1323,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       circle::PlaneBasis(axis, &u, &v);
       double s2 = 0;
       const internal::WallBound wb = wall_bound(u, v, &s2);
-      const double var_w = wb.valid ? s2 * 0.5 * wb.tilt.trace() : -1;
       Vec3 nf = face.NormalAt(center);
       if (nf.dot(axis) < 0) nf = -nf;
-      const double var_f = face_axis_sd * face_axis_sd;
-      const double ang = std::acos(std::clamp(nf.dot(axis), -1.0, 1.0));
-      Vec3 pierce;
-      if (var_w > 0 && ang * ang <= 9.21 * (var_w + var_f)) {
-        const Vec3 fused = (axis / var_w + nf / var_f).normalized();
-        if (face.Pierce(wall_mid, fused, &pierce) && (pierce - center).norm() <= 0.25 * r_rim) {
-          axis = fused;
-          center = pierce;
-          hole.axis_source = "wall+face";
-          fused_axis_sd = std::sqrt(1 / (1 / var_w + 1 / var_f));
-        }
+      Vec3 fused, pierce;
+      double sd = 0;
+      if (wb.valid &&
+          internal::FuseAxis(axis, u, v, s2 * wb.tilt, nf, face_axis_sd * face_axis_sd, &fused,
+                             &sd) &&
+          face.Pierce(wall_mid, fused, &pierce) && (pierce - center).norm() <= 0.25 * r_rim) {
+        axis = fused;
+        center = pierce;
+        hole.axis_source = "wall+face";
+        fused_axis_sd = sd;
       }
     }
     hole.center = center;
