@@ -97,11 +97,11 @@ Vec3 EstimateTcp(const InspectCase& c, const Vec3& pivot, std::uint64_t robot_se
 }
 
 std::string InspectCase::Name() const {
-  static const char* const kSampling[] = {"", "_jittered", "_line"};
   return scene + "_v" + std::to_string(views) + "_a" + Num(view_angle) +
          (noise != kDefaultCase.noise ? "_n" + Num(noise) : std::string()) +
          (spacing != kDefaultCase.spacing ? "_h" + Num(spacing) : std::string()) +
-         kSampling[std::clamp(sampling, 0, 2)] + "_" + robot + "_" + calibration +
+         generators::SamplingSuffix(static_cast<generators::Sampling>(std::clamp(sampling, 0, 2))) +
+         "_" + robot + "_" + calibration +
          (pipeline != "castbench" ? "_" + pipeline : std::string());
 }
 

@@ -1,16 +1,19 @@
 #include "benchmarks/segmentation_accuracy.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <ostream>
 #include <unordered_map>
 
+#include "algorithms/circle/fit3d.h"
 #include "algorithms/core/timer.h"
 #include "algorithms/cylinder/robust_least_squares.h"
 #include "algorithms/normals/normals.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "datasets/fit4cad.h"
+#include "generators/depth_camera.h"
 #include "generators/scenes.h"
 
 namespace castbench::bench {
@@ -129,6 +132,10 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
   }
   std::vector<char> is_match(R, 0);
   double iou_sum = 0;
+  double ratio_ss = 0, truth_ss = 0;  // sums of squared CRB ratios, and their counts
+  int ratio_n = 0, truth_n = 0;
+  double plane_ss = 0, plane_truth_ss = 0;  // the same for plane normals
+  int plane_n = 0;
   for (const TruthPrimitive& tp : cloud.truth) {
     const auto ts = tsize.find(tp.id);
     if (ts == tsize.end() || ts->second < min_points) continue;
@@ -160,6 +167,47 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
         ss.offset_mm = std::fabs(reg.plane.normal.dot(tp.point - reg.plane.point));
         s.plane_deg_max = std::max(s.plane_deg_max, ss.angle_deg);
         s.plane_offset_max = std::max(s.plane_offset_max, ss.offset_mm);
+        if (crb) {
+          // The normal's Cramer-Rao bound from the truth-labelled points at sigma = their RMS
+          // distance from the true plane: covariance sigma^2 (sum q q^T)^-1 of the tilt, q the
+          // points' in-plane offsets from their centroid; the bound on the angle sqrt(trace).
+          // And the same ratio of a total least-squares plane of those points.
+          Points3 pts;
+          for (std::size_t i = 0; i < n; ++i)
+            if (cloud.labels[i] == tp.id) pts.push_back(cloud.points[i]);
+          if (pts.size() >= 3) {
+            Vec3 mean = Vec3::Zero();
+            for (const auto& p : pts) mean += p;
+            mean /= static_cast<double>(pts.size());
+            Vec3 u, v;
+            circle::PlaneBasis(tp.normal, &u, &v);
+            Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
+            Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+            double ss2 = 0;
+            for (const auto& p : pts) {
+              const Vec3 d = p - mean;
+              const Eigen::Vector2d q(u.dot(d), v.dot(d));
+              M += q * q.transpose();
+              C += d * d.transpose();
+              const double e = tp.normal.dot(p - tp.point);
+              ss2 += e * e;
+            }
+            const double sigma2 = ss2 / static_cast<double>(pts.size());
+            const double det = M.determinant();
+            if (det > 1e-12 * M.trace() * M.trace() && sigma2 > 0) {
+              // trace(M^-1) = trace(M) / det(M) for a 2x2 matrix.
+              const double bound = std::sqrt(sigma2 * M.trace() / det) * 180 / kPi;
+              const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+              const double tls = AngleDeg(es.eigenvectors().col(0), tp.normal);
+              ss.ratio_angle = ss.angle_deg / bound;
+              ss.truth_ratio_angle = tls / bound;
+              s.plane_ratio_max = std::max(s.plane_ratio_max, ss.ratio_angle);
+              plane_ss += ss.ratio_angle * ss.ratio_angle;
+              plane_truth_ss += ss.truth_ratio_angle * ss.truth_ratio_angle;
+              ++plane_n;
+            }
+          }
+        }
       } else if (ss.type_ok) {
         ss.kind_ok = reg.inner == tp.inner;
         if (!ss.kind_ok) ++s.kind_errors;
@@ -193,6 +241,11 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
           ss.ratio_offset = ratio(ss.offset_mm, b.axis_dist_mm);
           ss.ratio_radius = ratio(ss.radius_mm, b.radius_mm);
           s.ratio_max = std::max({s.ratio_max, ss.ratio_angle, ss.ratio_offset, ss.ratio_radius});
+          for (double q : {ss.ratio_angle, ss.ratio_offset, ss.ratio_radius})
+            if (q >= 0) {
+              ratio_ss += q * q;
+              ++ratio_n;
+            }
           const cylinder::Result tf = cylinder::RobustLeastSquares().Fit(raw, nullptr, {});
           if (IsUsable(tf.summary.termination)) {
             const CylinderErrors te = CompareCylinders(truth, tf.cylinder, surf);
@@ -201,6 +254,11 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
             ss.truth_ratio_radius = ratio(std::fabs(te.radius_err_mm), b.radius_mm);
             s.truth_ratio_max = std::max({s.truth_ratio_max, ss.truth_ratio_angle,
                                           ss.truth_ratio_offset, ss.truth_ratio_radius});
+            for (double q : {ss.truth_ratio_angle, ss.truth_ratio_offset, ss.truth_ratio_radius})
+              if (q >= 0) {
+                truth_ss += q * q;
+                ++truth_n;
+              }
           }
         }
       }
@@ -208,6 +266,12 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
     s.surfaces.push_back(ss);
   }
   if (s.true_surfaces > 0) s.iou_mean = iou_sum / s.true_surfaces;
+  if (ratio_n > 0) s.ratio_rms = std::sqrt(ratio_ss / ratio_n);
+  if (truth_n > 0) s.truth_ratio_rms = std::sqrt(truth_ss / truth_n);
+  if (plane_n > 0) {
+    s.plane_ratio_rms = std::sqrt(plane_ss / plane_n);
+    s.plane_truth_ratio_rms = std::sqrt(plane_truth_ss / plane_n);
+  }
   for (std::size_t r = 0; r < R; ++r) {
     int big = 0;
     for (const auto& [t, cnt] : rtruth[r]) {
@@ -296,6 +360,11 @@ Record SegmentationRecord(const std::string& method, const std::string& dataset,
   m["cyl_radius_max"] = s.cyl_radius_max;
   m["crb_ratio_max"] = s.ratio_max;
   m["truth_crb_ratio_max"] = s.truth_ratio_max;
+  m["plane_crb_ratio_max"] = s.plane_ratio_max;
+  m["plane_crb_ratio_rms"] = s.plane_ratio_rms;
+  m["truth_plane_crb_ratio_rms"] = s.plane_truth_ratio_rms;
+  m["crb_ratio_rms"] = s.ratio_rms;
+  m["truth_crb_ratio_rms"] = s.truth_ratio_rms;
   m["noise"] = result.summary.noise;
   m["epsilon"] = result.summary.epsilon;
   return rec;
@@ -324,10 +393,10 @@ std::vector<Record> RunSegmentationSuite(const SegmentationSuiteOptions& o,
                                                  {"sampling", std::to_string(sampling)}},
                                                 seed, true, o.splice);
               for (const auto& c : clouds) {
-                static const char* const kSampling[] = {"", "_jittered", "_line"};
                 const std::string ds = c.name + "_p" + Fmt(placement) + "_a" + Fmt(angle) + "_n" +
                                        Fmt(noise) + "_s" + Fmt(spacing) +
-                                       kSampling[std::clamp(sampling, 0, 2)];
+                                       generators::SamplingSuffix(static_cast<generators::Sampling>(
+                                           std::clamp(sampling, 0, 2)));
                 for (const auto& m : methods) {
                   segment::Options so;
                   so.seed = seed;

@@ -15,11 +15,18 @@
 //   ari              the adjusted Rand index (Hubert & Arabie 1985) over all points, the
 //                    unlabelled points (-1) one class on either side
 // Primitive errors of every recovered surface (the fitted primitive of its match):
-//   plane_deg        angle between normals;  plane_offset  |n . (p_true - p_fit)|
+//   plane_deg        angle between normals;  plane_offset  |n . (p_true - p_fit)|; the
+//                    angle's ratio to the normal's Cramer-Rao bound of the truth-labelled
+//                    points at sigma = their RMS distance from the true plane, and that of
+//                    their total least-squares plane (maximum and RMS over the planes)
 //   cyl_deg, cyl_axis_mm, cyl_radius_mm   as CompareCylinders (cylinder_accuracy.h), with
 //                    their ratios to the Cramer-Rao bound of the true points' projections onto
 //                    the true cylinder at sigma = their RMS residual, and the same ratios of
 //                    robust_least_squares on the truth-labelled points (`truth_ratio_*`);
+//                    their maximum and their root mean square over the cylinders' three
+//                    quantities. A ratio is one error over its standard deviation: an
+//                    efficient fit gives an RMS of 1, while the maximum over a few dozen
+//                    quantities runs to 2.5-3 by chance alone;
 //   kind_errors      cylinders whose inner/outer differs from the truth; type_errors
 //                    surfaces matched by a region of the other primitive type
 #pragma once
@@ -56,7 +63,7 @@ struct SurfaceScore {
   int region = -1;
   bool recovered = false, type_ok = true, kind_ok = true;
   double angle_deg = 0, offset_mm = 0, radius_mm = 0;             // errors
-  double ratio_angle = -1, ratio_offset = -1, ratio_radius = -1;  // cylinders: error / CRB
+  double ratio_angle = -1, ratio_offset = -1, ratio_radius = -1;  // error / CRB
   double truth_ratio_angle = -1, truth_ratio_offset = -1, truth_ratio_radius = -1;
 };
 
@@ -68,6 +75,10 @@ struct SegmentationScore {
   double plane_deg_max = 0, plane_offset_max = 0;
   double cyl_deg_max = 0, cyl_axis_max = 0, cyl_radius_max = 0;
   double ratio_max = 0, truth_ratio_max = 0;  // cylinders, over the three quantities
+  double ratio_rms = 0, truth_ratio_rms = 0;  // the same, root mean square (0: none)
+  // Plane normals: error / CRB (ratio_angle of their SurfaceScore), and of a total
+  // least-squares plane of the truth-labelled points (truth_ratio_angle).
+  double plane_ratio_max = 0, plane_ratio_rms = 0, plane_truth_ratio_rms = 0;
   std::vector<SurfaceScore> surfaces;
 };
 

@@ -157,6 +157,18 @@ const char* SamplingName(Sampling s) {
   return "?";
 }
 
+const char* SamplingSuffix(Sampling s) {
+  switch (s) {
+    case Sampling::kLattice:
+      return "";
+    case Sampling::kJittered:
+      return "_jittered";
+    case Sampling::kLineScanner:
+      return "_line";
+  }
+  return "?";
+}
+
 double PointSpacing(const CameraModel& cam, double z) {
   const double along = z / cam.K.fx;
   return cam.sampling == Sampling::kLineScanner ? std::max(along, cam.profile_spacing) : along;

@@ -33,6 +33,9 @@ struct Intrinsics {
 
 enum class Sampling { kLattice = 0, kJittered = 1, kLineScanner = 2 };
 const char* SamplingName(Sampling s);
+// The suffix of a dataset scanned with s: "" for the lattice (whose names came first),
+// "_jittered", "_line".
+const char* SamplingSuffix(Sampling s);
 
 struct CameraModel {
   Intrinsics K;
