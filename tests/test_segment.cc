@@ -386,6 +386,32 @@ TEST(Segment, DenseWallBesideASparseFace) {
   EXPECT_EQ(s.spurious, 0);
 }
 
+// Plane normals to their Cramer-Rao bound: on the casting seen at 45 degrees with 0.05 mm
+// noise (seed 2, view 2), the large face's samples nearest an edge lie within the tolerance
+// of the small face beyond it, all on one side of its plane, and some were labelled there:
+// they tilted a small face's normal 0.0136 degrees, 4.35 times its bound (a total
+// least-squares plane of the true points: 0.34 times, RMS over the planes). Each plane's last refit
+// leaves out the points that another region's primitive explains too (after: 0.0006
+// degrees, 0.39 bounds).
+TEST(RegionGrowing, PlaneNormalsReachTheirBoundBesideAnEdge) {
+  const auto clouds = bench::CastingClouds(
+      {{"placement", "5"}, {"view_angle", "45"}, {"noise", "0.05"}, {"spacing", "0.2"}}, 2, true,
+      false);
+  ASSERT_GE(clouds.size(), 3u);
+  const LabelledCloud& c = clouds[2];
+  Options o;
+  o.seed = 2;
+  const Result r = Segmenters().Get("region_growing").Segment(c.points, &c.normals, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  const auto s = bench::ScoreSegmentation(c, r, 2000, true);
+  EXPECT_EQ(s.recovered, s.true_surfaces);
+  std::cout << "plane normals: max " << s.plane_deg_max << " deg, " << s.plane_ratio_max
+            << " bounds at most, RMS " << s.plane_ratio_rms << " (true points' planes "
+            << s.plane_truth_ratio_rms << ")\n";
+  EXPECT_LT(s.plane_deg_max, 0.01);
+  EXPECT_LT(s.plane_ratio_max, 3);
+}
+
 // A library inside a method must not write to stdout: `detect-features --json` prints its
 // JSON there. Two planes at an angle made CGAL 5.5's region growing print 271 lines.
 TEST_P(SegmentConformance, WritesNothingToStdout) {

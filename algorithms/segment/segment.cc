@@ -841,6 +841,47 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
       }
     }
   }
+  // A plane's last refit leaves out its points that lie within epsilon of another region's
+  // primitive too (and within that region's bounding box grown by epsilon). Along the edge
+  // where two faces meet, the other face's samples nearest the edge lie within epsilon of
+  // this plane, all on one side of it, and some are labelled here (the other face's working
+  // points there, their normals blended across the edge, joined no region): on the casting
+  // splice at 45 degrees and 0.05 mm noise, 63-135 samples of the large face on small faces
+  // of 2,000-14,000 points tilted their normals 0.010-0.023 degrees, 6-9 times the normal's
+  // Cramer-Rao bound (a total least-squares plane of their true points: 0.5-1.8 times).
+  // Leaving out both sides of the edge alike keeps the fit unbiased.
+  {
+    std::vector<Eigen::AlignedBox3d> box(out.size());
+    for (std::size_t q = 0; q < out.size(); ++q) {
+      for (int i : out[q].indices) box[q].extend(P[i]);
+      if (!box[q].isEmpty()) {
+        box[q].min().array() -= w.epsilon;
+        box[q].max().array() += w.epsilon;
+      }
+    }
+    for (std::size_t a = 0; a < out.size(); ++a) {
+      Region& r = out[a];
+      if (r.indices.empty() || r.type != PrimitiveType::kPlane) continue;
+      std::vector<std::uint8_t> shared(r.indices.size(), 0);
+      spatial::ParallelFor(r.indices.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t k = lo; k < hi; ++k) {
+          const Vec3& x = P[r.indices[k]];
+          for (std::size_t q = 0; q < out.size() && !shared[k]; ++q)
+            shared[k] = q != a && !out[q].indices.empty() && box[q].contains(x) &&
+                        Distance(out[q], x) <= w.epsilon;
+        }
+      });
+      std::vector<int> clear;
+      clear.reserve(r.indices.size());
+      for (std::size_t k = 0; k < r.indices.size(); ++k)
+        if (!shared[k]) clear.push_back(r.indices[k]);
+      if (clear.size() == r.indices.size() || 2 * clear.size() < r.indices.size()) continue;
+      Region m;
+      if (!FitPrimitive(P, nullptr, clear, PrimitiveType::kPlane, options, &m)) continue;
+      r.plane = m.plane;
+      r.rms = RegionRms(r, P, r.indices);
+    }
+  }
   out.erase(
       std::remove_if(out.begin(), out.end(), [](const Region& r) { return r.indices.empty(); }),
       out.end());
