@@ -1,6 +1,7 @@
 #include "algorithms/segment/segment.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <iterator>

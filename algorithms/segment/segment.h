@@ -28,9 +28,9 @@
 //    Last, when the working set is a subsample, each cylinder takes in the free points within
 //    epsilon of it that are reached from its points in steps of four working spacings (a
 //    piece of a narrow wall too small for a region of its own); on a full working set only
-//    cylinders made of plane strips do. Last, each plane is refitted without its points that
-//    lie within epsilon of another region's primitive too (both sides of an edge alike: the
-//    other face's samples nearest the edge tilt the plane).
+//    cylinders made of plane strips do. Finally each plane is refitted without its points
+//    that lie within epsilon of another region's primitive too (both sides of an edge alike:
+//    the other face's samples nearest the edge tilt the plane).
 //
 // A cylinder's kind is `inner` when most of its points' normals point toward the axis (the
 // scanner sees the wall from the void: a bore), `outer` otherwise; its arc is 360 degrees
