@@ -136,12 +136,14 @@ WallBound WallCenterBound(const Points3& wall, const Vec3& center, const Vec3& a
 // mean variance refused faces well within the weak direction's spread. The test takes Cw
 // with each principal variance at least the mean of the two: the weak direction's own, and
 // no less than the mean in the strong one. The fits' tilt errors ran larger than the bound
-// in both directions: on 21 walls of the holes_anywhere scenes the mean Mahalanobis square
-// was 4.3 against the chi-square's 2. Agreeing: nf's tilt within the 99 % chi-square
-// (2 dof) of that covariance plus var_f I. Then *fused is the inverse-covariance mean and
-// *sd the per-axis standard deviation of its tilt (radians, sqrt(trace / 2) of its
-// covariance). False (outputs untouched) when they disagree, nf is not on axis's side, or
-// Cw is not finite.
+// in both directions: on 19 square holes' walls of three holes_anywhere scenes (curved
+// and tilted 30 degrees at 0.2 mm, tilted 60 degrees at 0.3 mm with 0.05 mm noise) the face
+// normal's mean Mahalanobis square was about 3.5 against the chi-square's 2, and three of the
+// 60-degree walls lay 2.1-3.1 sigmas off along the strong direction. Agreeing: nf's tilt
+// within the 99 % chi-square (2 dof) of that covariance plus var_f I. Then *fused is the
+// inverse-covariance mean and *sd the per-axis standard deviation of its tilt (radians,
+// sqrt(trace / 2) of its covariance). False (outputs untouched) when they disagree, nf is
+// not on axis's side, or Cw is not finite.
 bool FuseAxis(const Vec3& axis, const Vec3& u, const Vec3& v, const Eigen::Matrix2d& Cw,
               const Vec3& nf, double var_f, Vec3* fused, double* sd);
 
