@@ -192,6 +192,24 @@ TEST_P(SegmentConformance, ConeIsNotACylinder) {
         << ", rms " << g.rms;
 }
 
+// region_growing on view `view` of the casting (these overrides, seeded `seed`, no splice),
+// scored against its labels (surfaces of at least 2,000 points; `crb`: with the bounds).
+bench::SegmentationScore SegmentCastingView(
+    const std::vector<std::pair<std::string, std::string>>& params, std::uint64_t seed,
+    std::size_t view, bool crb) {
+  const auto clouds = bench::CastingClouds(params, seed, true, false);
+  if (view >= clouds.size()) {
+    ADD_FAILURE() << "the casting has no view " << view;
+    return {};
+  }
+  const LabelledCloud& c = clouds[view];
+  Options o;
+  o.seed = seed;
+  const Result r = Segmenters().Get("region_growing").Segment(c.points, &c.normals, o);
+  EXPECT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  return bench::ScoreSegmentation(c, r, 2000, crb);
+}
+
 // The casting seen at 30 degrees with 0.04 mm noise (seed 3, view 1, 1.1 M points): the walls
 // of its 6 mm bores (about 2,100 points each) are seen as narrow slanted bands whose strips
 // lie within the noise of their tangent planes, and grow as planes; the outer cylinder's
@@ -201,19 +219,12 @@ TEST_P(SegmentConformance, ConeIsNotACylinder) {
 // strips, IoU 0.40 and 0.44); the segmentation suite over seeds 2 and 3, 30 and 60 degrees,
 // 0.01 and 0.04 mm noise has every surface of every view.
 TEST(RegionGrowing, CastingAtThirtyDegreesWithNoise) {
-  const auto clouds = bench::CastingClouds({{"placement", "5"},
-                                            {"view_angle", "30"},
-                                            {"noise", "0.04"},
-                                            {"spacing", "0.2"},
-                                            {"views", "2"}},
-                                           3, true, false);
-  ASSERT_EQ(clouds.size(), 2u);
-  const LabelledCloud& c = clouds[1];
-  Options o;
-  o.seed = 3;
-  const Result r = Segmenters().Get("region_growing").Segment(c.points, &c.normals, o);
-  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-  const auto s = bench::ScoreSegmentation(c, r, 2000, false);
+  const auto s = SegmentCastingView({{"placement", "5"},
+                                     {"view_angle", "30"},
+                                     {"noise", "0.04"},
+                                     {"spacing", "0.2"},
+                                     {"views", "2"}},
+                                    3, 1, false);
   EXPECT_EQ(s.true_surfaces, 8);
   EXPECT_EQ(s.recovered, s.true_surfaces) << "iou_min " << s.iou_min;
   EXPECT_EQ(s.spurious, 0);
@@ -390,20 +401,13 @@ TEST(Segment, DenseWallBesideASparseFace) {
 // noise (seed 2, view 2), the large face's samples nearest an edge lie within the tolerance
 // of the small face beyond it, all on one side of its plane, and some were labelled there:
 // they tilted a small face's normal 0.0136 degrees, 4.35 times its bound (a total
-// least-squares plane of the true points: 0.34 times, RMS over the planes). Each plane's last refit
-// leaves out the points that another region's primitive explains too (after: 0.0006
-// degrees, 0.39 bounds).
+// least-squares plane of the true points: 0.34 times, RMS over the planes). Each plane's
+// last refit leaves out the points that another region's primitive explains too (after:
+// 0.0006 degrees, 0.39 bounds).
 TEST(RegionGrowing, PlaneNormalsReachTheirBoundBesideAnEdge) {
-  const auto clouds = bench::CastingClouds(
-      {{"placement", "5"}, {"view_angle", "45"}, {"noise", "0.05"}, {"spacing", "0.2"}}, 2, true,
-      false);
-  ASSERT_GE(clouds.size(), 3u);
-  const LabelledCloud& c = clouds[2];
-  Options o;
-  o.seed = 2;
-  const Result r = Segmenters().Get("region_growing").Segment(c.points, &c.normals, o);
-  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-  const auto s = bench::ScoreSegmentation(c, r, 2000, true);
+  const auto s = SegmentCastingView(
+      {{"placement", "5"}, {"view_angle", "45"}, {"noise", "0.05"}, {"spacing", "0.2"}}, 2, 2,
+      true);
   EXPECT_EQ(s.recovered, s.true_surfaces);
   std::cout << "plane normals: max " << s.plane_deg_max << " deg, " << s.plane_ratio_max
             << " bounds at most, RMS " << s.plane_ratio_rms << " (true points' planes "
