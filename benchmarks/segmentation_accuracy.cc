@@ -1,6 +1,6 @@
 #include "benchmarks/segmentation_accuracy.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,6 +11,7 @@
 #include "algorithms/core/timer.h"
 #include "algorithms/cylinder/robust_least_squares.h"
 #include "algorithms/normals/normals.h"
+#include "algorithms/plane/fitter.h"
 #include "benchmarks/cylinder_accuracy.h"
 #include "datasets/fit4cad.h"
 #include "generators/depth_camera.h"
@@ -31,6 +32,31 @@ std::string Fmt(double v) {
 double AngleDeg(const Vec3& a, const Vec3& b) {
   const double c = std::min(1.0, std::fabs(a.normalized().dot(b.normalized())));
   return std::acos(c) * 180 / kPi;
+}
+
+// The Cramer-Rao bound (degrees) of a plane normal fitted to pts, at sigma = their RMS
+// distance from the true plane t: the tilt's covariance sigma^2 (sum q q^T)^-1, q the points'
+// in-plane offsets from their centroid, and the angle's bound the root of its trace. -1 for
+// fewer than 3 points, collinear points or no residual.
+double PlaneNormalBoundDeg(const Points3& pts, const TruthPrimitive& t) {
+  if (pts.size() < 3) return -1;
+  Vec3 mean = Vec3::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Vec3 u, v;
+  circle::PlaneBasis(t.normal, &u, &v);
+  Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
+  double ss2 = 0;
+  for (const auto& p : pts) {
+    const Eigen::Vector2d q(u.dot(p - mean), v.dot(p - mean));
+    M += q * q.transpose();
+    const double e = t.normal.dot(p - t.point);
+    ss2 += e * e;
+  }
+  const double sigma2 = ss2 / static_cast<double>(pts.size());
+  const double det = M.determinant();  // trace(M^-1) = trace(M) / det(M) for a 2x2 matrix
+  if (!(det > 1e-12 * M.trace() * M.trace()) || !(sigma2 > 0)) return -1;
+  return std::sqrt(sigma2 * M.trace() / det) * 180 / kPi;
 }
 
 double Choose2(double n) { return n * (n - 1) / 2; }
@@ -168,44 +194,18 @@ SegmentationScore ScoreSegmentation(const LabelledCloud& cloud, const segment::R
         s.plane_deg_max = std::max(s.plane_deg_max, ss.angle_deg);
         s.plane_offset_max = std::max(s.plane_offset_max, ss.offset_mm);
         if (crb) {
-          // The normal's Cramer-Rao bound from the truth-labelled points at sigma = their RMS
-          // distance from the true plane: covariance sigma^2 (sum q q^T)^-1 of the tilt, q the
-          // points' in-plane offsets from their centroid; the bound on the angle sqrt(trace).
-          // And the same ratio of a total least-squares plane of those points.
           Points3 pts;
           for (std::size_t i = 0; i < n; ++i)
             if (cloud.labels[i] == tp.id) pts.push_back(cloud.points[i]);
-          if (pts.size() >= 3) {
-            Vec3 mean = Vec3::Zero();
-            for (const auto& p : pts) mean += p;
-            mean /= static_cast<double>(pts.size());
-            Vec3 u, v;
-            circle::PlaneBasis(tp.normal, &u, &v);
-            Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
-            Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-            double ss2 = 0;
-            for (const auto& p : pts) {
-              const Vec3 d = p - mean;
-              const Eigen::Vector2d q(u.dot(d), v.dot(d));
-              M += q * q.transpose();
-              C += d * d.transpose();
-              const double e = tp.normal.dot(p - tp.point);
-              ss2 += e * e;
-            }
-            const double sigma2 = ss2 / static_cast<double>(pts.size());
-            const double det = M.determinant();
-            if (det > 1e-12 * M.trace() * M.trace() && sigma2 > 0) {
-              // trace(M^-1) = trace(M) / det(M) for a 2x2 matrix.
-              const double bound = std::sqrt(sigma2 * M.trace() / det) * 180 / kPi;
-              const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
-              const double tls = AngleDeg(es.eigenvectors().col(0), tp.normal);
-              ss.ratio_angle = ss.angle_deg / bound;
-              ss.truth_ratio_angle = tls / bound;
-              s.plane_ratio_max = std::max(s.plane_ratio_max, ss.ratio_angle);
-              plane_ss += ss.ratio_angle * ss.ratio_angle;
-              plane_truth_ss += ss.truth_ratio_angle * ss.truth_ratio_angle;
-              ++plane_n;
-            }
+          const double bound = PlaneNormalBoundDeg(pts, tp);
+          const plane::Result tls = plane::Fitters().Get("least_squares").Fit(pts, {});
+          if (bound > 0 && IsUsable(tls.summary.termination)) {
+            ss.ratio_angle = ss.angle_deg / bound;
+            ss.truth_ratio_angle = AngleDeg(tls.plane.normal, tp.normal) / bound;
+            s.plane_ratio_max = std::max(s.plane_ratio_max, ss.ratio_angle);
+            plane_ss += ss.ratio_angle * ss.ratio_angle;
+            plane_truth_ss += ss.truth_ratio_angle * ss.truth_ratio_angle;
+            ++plane_n;
           }
         }
       } else if (ss.type_ok) {

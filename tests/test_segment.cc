@@ -329,6 +329,26 @@ LabelledCloud FaceAroundABore(Rng& rng, double pitch, double jitter, double r) {
   return c;
 }
 
+// The wall of FaceAroundABore's bore (label 0): samples `step` mm apart along the arc
+// [0, arc_deg] and along z in [z0, z1), noise 0.02 mm across the wall; each moved by up to
+// `phi_jitter` steps along the arc (none: no draw) and `z_jitter` mm along z. Returns the
+// samples added.
+std::size_t AddBoreWall(LabelledCloud* c, Rng& rng, double r, double arc_deg, double z0, double z1,
+                        double step, double phi_jitter, double z_jitter) {
+  std::size_t added = 0;
+  for (double phi = 0; phi < arc_deg * kPi / 180; phi += step / r)
+    for (double z = z0; z < z1; z += step) {
+      const double ph =
+          phi_jitter > 0 ? phi + rng.Uniform(-phi_jitter, phi_jitter) * step / r : phi;
+      const double rr = r + rng.Normal(0, 0.02);
+      c->points.emplace_back(10 + rr * std::cos(ph), 5 + rr * std::sin(ph),
+                             z + rng.Uniform(-z_jitter, z_jitter));
+      c->labels.push_back(0);
+      ++added;
+    }
+  return added;
+}
+
 // A narrow bore seen sparsely beside a face sampled densely (a splice's overlaps hold every
 // view's samples, a bore seen by one view at a slant a fraction of that), with a working set
 // of about 1 % of the input. A uniform draw follows the input's density and left the bore's
@@ -338,16 +358,7 @@ TEST(Segment, SparseBoreBesideADenseFace) {
   Rng rng(57);
   const double r = 6;
   LabelledCloud c = FaceAroundABore(rng, 0.1, 0.03, r);
-  std::size_t bore_points = 0;
-  for (double phi = 0; phi < 200 * kPi / 180; phi += 0.3 / r)
-    for (double z = -15; z < 0; z += 0.3) {
-      const double ph = phi + rng.Uniform(-0.3, 0.3) * 0.3 / r;
-      const double rr = r + rng.Normal(0, 0.02);
-      c.points.emplace_back(10 + rr * std::cos(ph), 5 + rr * std::sin(ph),
-                            z + rng.Uniform(-0.1, 0.1));
-      c.labels.push_back(0);
-      ++bore_points;
-    }
+  const std::size_t bore_points = AddBoreWall(&c, rng, r, 200, -15, 0, 0.3, 0.3, 0.1);
   // 3,000: more cells of three pilot spacings than the budget (the face lies on a cell
   // boundary), so the cells are widened.
   for (const std::size_t budget : {4000u, 3000u}) {
@@ -375,15 +386,7 @@ TEST(Segment, DenseWallBesideASparseFace) {
   Rng rng(58);
   const double r = 7;
   LabelledCloud c = FaceAroundABore(rng, 0.3, 0.1, r);
-  std::size_t wall_points = 0;
-  for (double phi = 0; phi < 120 * kPi / 180; phi += 0.1 / r)
-    for (double z = -3.1; z < -0.1; z += 0.1) {
-      const double rr = r + rng.Normal(0, 0.02);
-      c.points.emplace_back(10 + rr * std::cos(phi), 5 + rr * std::sin(phi),
-                            z + rng.Uniform(-0.03, 0.03));
-      c.labels.push_back(0);
-      ++wall_points;
-    }
+  const std::size_t wall_points = AddBoreWall(&c, rng, r, 120, -3.1, -0.1, 0.1, 0, 0.03);
   Options o = TestOptions();
   o.viewpoint = Vec3(0, 0, 400);
   o.max_working_points = 12000;

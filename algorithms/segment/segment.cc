@@ -409,6 +409,81 @@ bool FitBest(const Points3& points, const Normals3* normals, const std::vector<i
 // all 516 surfaces, 4 left 3 of them; 3 was also the faster.
 constexpr double kEvenCellSpacings = 3;
 
+namespace {
+
+// The even subsample of P (Prepare's step 1): `src` holds a uniform draw of `budget` input
+// indices on entry; their median spacing s sets cells of edge kEvenCellSpacings s, and src
+// becomes at most K indices of each cell (K the largest count within the budget, one more in
+// cells chosen at random among the fuller ones, to fill it), drawn at random within the
+// cell, unsorted. stands_for[i] becomes the input points that a taken point i stands for (its
+// cell's count over those taken). Unchanged when no grid of few enough cells is found.
+void EvenSubsample(const Points3& P, std::size_t budget, Rng& rng, std::vector<int>* src_out,
+                   std::vector<float>* stands_for_out) {
+  std::vector<int>& src = *src_out;
+  std::vector<float>& stands_for = *stands_for_out;
+  Points3 pilot;
+  pilot.reserve(budget);
+  for (int i : src) pilot.push_back(P[i]);
+  double cell = kEvenCellSpacings * spatial::EstimateSpacing(pilot);
+  std::optional<spatial::Grid> even;
+  // Fewer cells than the budget (a grid's cells may halve a face that lies on their
+  // boundary): else wider ones, up to three times.
+  for (int attempt = 0; attempt < 4 && cell > 0 && std::isfinite(cell); ++attempt) {
+    even.emplace(P, cell);
+    const double cells = static_cast<double>(even->runs().size());
+    if (cells <= static_cast<double>(budget)) break;
+    even.reset();
+    cell *= 1.25 * std::sqrt(cells / static_cast<double>(budget));
+  }
+  if (even) {
+    const spatial::Grid& g = *even;
+    const auto& runs = g.runs();
+    auto size = [&](std::size_t k) {
+      return static_cast<std::size_t>(runs[k].end - runs[k].begin);
+    };
+    auto total = [&](std::size_t K) {
+      std::size_t t = 0;
+      for (std::size_t k = 0; k < runs.size(); ++k) t += std::min(K, size(k));
+      return t;
+    };
+    std::size_t lo = 1, hi = 1;
+    for (std::size_t k = 0; k < runs.size(); ++k) hi = std::max(hi, size(k));
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo + 1) / 2;
+      if (total(mid) <= budget)
+        lo = mid;
+      else
+        hi = mid - 1;
+    }
+    const std::size_t K = lo;
+    std::vector<std::size_t> fuller;
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (size(k) > K) fuller.push_back(k);
+    const std::size_t used = total(K);
+    const std::size_t extra = std::min(fuller.size(), budget > used ? budget - used : 0);
+    std::vector<std::uint8_t> plus(runs.size(), 0);
+    for (std::size_t i = 0; i < extra; ++i) {
+      const std::size_t j = i + static_cast<std::size_t>(rng.Below(fuller.size() - i));
+      std::swap(fuller[i], fuller[j]);
+      plus[fuller[i]] = 1;
+    }
+    src.clear();
+    std::vector<int> in_cell;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      in_cell.assign(g.order().begin() + runs[k].begin, g.order().begin() + runs[k].end);
+      const std::size_t m = in_cell.size(), take = std::min(K + plus[k], m);
+      for (std::size_t i = 0; i < take; ++i) {
+        const std::size_t j = i + static_cast<std::size_t>(rng.Below(m - i));
+        std::swap(in_cell[i], in_cell[j]);
+        stands_for[in_cell[i]] = static_cast<float>(m) / static_cast<float>(take);
+      }
+      src.insert(src.end(), in_cell.begin(), in_cell.begin() + static_cast<std::ptrdiff_t>(take));
+    }
+  }
+}
+
+}  // namespace
+
 bool Prepare(const Points3& P, const Normals3* N, const Options& options, WorkingSet* w,
              Result* failed) {
   std::string why;
@@ -436,10 +511,7 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
     return false;
   }
   // Subsample, evenly over the surface (see Options::max_working_points): a seeded partial
-  // Fisher-Yates draw first, whose median spacing s sets cells of edge kEvenCellSpacings s;
-  // then at most K points of each cell, K the largest count within the budget (one more in
-  // cells chosen at random among the fuller ones, to fill it), drawn at random within the
-  // cell; sorted (input order kept).
+  // Fisher-Yates draw first, then EvenSubsample; sorted (input order kept).
   const std::size_t n = P.size();
   std::vector<int> src(n);
   std::iota(src.begin(), src.end(), 0);
@@ -453,65 +525,7 @@ bool Prepare(const Points3& P, const Normals3* N, const Options& options, Workin
       std::swap(src[i], src[j]);
     }
     src.resize(budget);
-    Points3 pilot;
-    pilot.reserve(budget);
-    for (int i : src) pilot.push_back(P[i]);
-    double cell = kEvenCellSpacings * spatial::EstimateSpacing(pilot);
-    std::optional<spatial::Grid> even;
-    // Fewer cells than the budget (a grid's cells may halve a face that lies on their
-    // boundary): else wider ones, up to three times.
-    for (int attempt = 0; attempt < 4 && cell > 0 && std::isfinite(cell); ++attempt) {
-      even.emplace(P, cell);
-      const double cells = static_cast<double>(even->runs().size());
-      if (cells <= static_cast<double>(budget)) break;
-      even.reset();
-      cell *= 1.25 * std::sqrt(cells / static_cast<double>(budget));
-    }
-    if (even) {
-      const spatial::Grid& g = *even;
-      const auto& runs = g.runs();
-      auto size = [&](std::size_t k) {
-        return static_cast<std::size_t>(runs[k].end - runs[k].begin);
-      };
-      auto total = [&](std::size_t K) {
-        std::size_t t = 0;
-        for (std::size_t k = 0; k < runs.size(); ++k) t += std::min(K, size(k));
-        return t;
-      };
-      std::size_t lo = 1, hi = 1;
-      for (std::size_t k = 0; k < runs.size(); ++k) hi = std::max(hi, size(k));
-      while (lo < hi) {
-        const std::size_t mid = lo + (hi - lo + 1) / 2;
-        if (total(mid) <= budget)
-          lo = mid;
-        else
-          hi = mid - 1;
-      }
-      const std::size_t K = lo;
-      std::vector<std::size_t> fuller;
-      for (std::size_t k = 0; k < runs.size(); ++k)
-        if (size(k) > K) fuller.push_back(k);
-      const std::size_t used = total(K);
-      const std::size_t extra = std::min(fuller.size(), budget > used ? budget - used : 0);
-      std::vector<std::uint8_t> plus(runs.size(), 0);
-      for (std::size_t i = 0; i < extra; ++i) {
-        const std::size_t j = i + static_cast<std::size_t>(rng.Below(fuller.size() - i));
-        std::swap(fuller[i], fuller[j]);
-        plus[fuller[i]] = 1;
-      }
-      src.clear();
-      std::vector<int> in_cell;
-      for (std::size_t k = 0; k < runs.size(); ++k) {
-        in_cell.assign(g.order().begin() + runs[k].begin, g.order().begin() + runs[k].end);
-        const std::size_t m = in_cell.size(), take = std::min(K + plus[k], m);
-        for (std::size_t i = 0; i < take; ++i) {
-          const std::size_t j = i + static_cast<std::size_t>(rng.Below(m - i));
-          std::swap(in_cell[i], in_cell[j]);
-          stands_for[in_cell[i]] = static_cast<float>(m) / static_cast<float>(take);
-        }
-        src.insert(src.end(), in_cell.begin(), in_cell.begin() + static_cast<std::ptrdiff_t>(take));
-      }
-    }
+    EvenSubsample(P, budget, rng, &src, &stands_for);
     std::sort(src.begin(), src.end());
   }
   w->source = src;
@@ -845,11 +859,12 @@ void Complete(const Points3& P, const WorkingSet& w, const std::vector<Proposal>
   // A plane's last refit leaves out its points that lie within epsilon of another region's
   // primitive too (and within that region's bounding box grown by epsilon). Along the edge
   // where two faces meet, the other face's samples nearest the edge lie within epsilon of
-  // this plane, all on one side of it, and some are labelled here (the other face's working
-  // points there, their normals blended across the edge, joined no region): on the casting
-  // splice at 45 degrees and 0.05 mm noise, 63-135 samples of the large face on small faces
-  // of 2,000-14,000 points tilted their normals 0.010-0.023 degrees, 6-9 times the normal's
-  // Cramer-Rao bound (a total least-squares plane of their true points: 0.5-1.8 times).
+  // this plane, all on one side of it, and some are labelled here (presumably where the other
+  // face's working points, their normals blended across the edge, joined no region): on the
+  // casting splice at 45 degrees and 0.05 mm noise (seeds 1, 2), 63-135 samples of the large
+  // face on small faces of 2,000-14,000 points tilted their normals 0.010-0.023 degrees,
+  // 5.6-8.6 times the normal's Cramer-Rao bound (a total least-squares plane of their true
+  // points: 0.45-1.8 times).
   // Leaving out both sides of the edge alike keeps the fit unbiased.
   {
     std::vector<Eigen::AlignedBox3d> box(out.size());
