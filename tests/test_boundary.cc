@@ -6,6 +6,7 @@
 
 #include "algorithms/boundary/boundary.h"
 #include "algorithms/core/rng.h"
+#include "algorithms/spatial/grid.h"
 #include "benchmarks/holes_accuracy.h"
 #include "tests/plate_sampler.h"
 
@@ -228,6 +229,42 @@ TEST(SweepRollingBand, BandFollowsTheLocalGap) {
     more += local[i] == 2;
   }
   EXPECT_GT(more, 0u);
+}
+
+// The band's clearance follows the local spacing: a plate sampled at 0.15 mm with a hole has
+// the same marks whether or not the cloud also holds a larger plate sampled at 0.3 mm, which
+// holds most of the points and so sets the cloud's spacing (a curved body's sides seen at a
+// slant, beside a face seen head-on). With the cloud's spacing for the clearance, the dense
+// plate's rim would be marked deeper in its own spacings than on the dense plate alone.
+TEST(SweepRollingBand, ClearanceFollowsTheLocalSpacing) {
+  const auto& band = boundary::Detectors().Get("sweep_rolling_band");
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const auto dense = SamplePlate(5, 0.15, 2.0, 0.01, 0.3, 0, seed);
+    const auto sparse = SamplePlate(12, 0.3, 0, 0.01, 0.3, 0, seed + 10);
+    Points3 both = dense.points;
+    for (const auto& p : sparse.points) both.push_back(p + Vec3(100, 0, 0));
+    ASSERT_GT(sparse.points.size(), dense.points.size());
+    // The cloud's spacing is the sparse plate's.
+    ASSERT_GT(spatial::EstimateSpacing(both), 1.5 * spatial::EstimateSpacing(dense.points));
+    const auto alone = band.Detect(dense.points, UpNormals(dense.points.size()), {});
+    const auto mixed = band.Detect(both, UpNormals(both.size()), {});
+    // The clearance of the cloud's spacing, as the band had before it followed the local one.
+    boundary::Options global;
+    global.band = 0.75 * spatial::EstimateSpacing(both);
+    const auto wide = band.Detect(both, UpNormals(both.size()), global);
+    std::size_t marked = 0, differ = 0, marked_wide = 0;
+
+    for (std::size_t i = 0; i < dense.points.size(); ++i) {
+      marked += alone.boundary[i] != 0;
+      differ += (mixed.boundary[i] != 0) != (alone.boundary[i] != 0);
+      marked_wide += wide.boundary[i] != 0;
+    }
+    EXPECT_GT(marked, 50u);
+    // The local spacing is a median over the cells about a point, and the cells lie where the
+    // cloud's extent puts them: a few marks may flip, no more.
+    EXPECT_LE(differ, marked / 100) << "seed " << seed;
+    EXPECT_GT(marked_wide, marked + marked / 10) << "seed " << seed;
+  }
 }
 
 // Against a brute force: for each point, 3600 centre directions at distance alpha and at

@@ -29,19 +29,23 @@ struct Options {
   int pcl_k = 30;                                   // pcl_angle: neighbours
   double tile = 10;                                 // cgal_alpha_shape: tile edge, mm
   double tile_normal_deg = 30;  // cgal_alpha_shape: normal cone of one projection
-  // sweep_rolling_band: clearance, mm; <= 0: band_spacings x the cloud's spacing h, and per
-  // point also band_spacings x the local gap across the sampling's rows where that exceeds
-  // 1.25 h (in the tangent plane, the nearest neighbour more than 60 degrees off the direction
-  // of the nearest, within min(alpha, 4 h); the median of three points per alpha/2 cell;
-  // marks 2). A lattice seen head-on has gap h; a steep view or a line scanner spreads its
-  // rows apart, and rim samples sit back from the edge by up to that gap.
+  // sweep_rolling_band: clearance, mm; <= 0: band_spacings x the local spacing h (the median
+  // nearest-neighbour distance over about 1.5 mm about the point: a scene's faces may be
+  // sampled unevenly, and a rim's depth behind its edge, in its face's spacings, is then the
+  // same on every face), and per point also band_spacings x the local gap across the
+  // sampling's rows where that exceeds 1.25 h (in the tangent plane, the nearest neighbour
+  // more than 60 degrees off the direction of the nearest, within min(alpha, 4 h); the median
+  // of three points per alpha/2 cell; marks 2). A lattice seen head-on has gap h; a steep view
+  // or a line scanner spreads its rows apart, and rim samples sit back from the edge by up to
+  // that gap.
   double band = 0;
   // sweep_rolling_band: clearance in point spacings. 0.75 maximised the mean F1 (part, away
   // from the image edge) over the specimen and nine sweep plates of seed 1 among 0.5, 0.6,
   // 0.75, 0.9, 1 (0.927 0.943 0.955 0.906 0.828; pcl_angle 0.926), and again on seed 7.
   double band_spacings = 0.75;
-  // sweep_rolling_band: the cloud's point spacing h, mm, when the caller has it (the hole
-  // pipeline estimates it once); <= 0: spatial::EstimateSpacing of the points.
+  // sweep_rolling_band: the cloud's point spacing, mm, when the caller has it (the hole
+  // pipeline estimates it once); <= 0: spatial::EstimateSpacing of the points. It starts the
+  // local spacing's search, and stands in where no neighbour lies within 12 times it.
   double spacing = 0;
   // Same-surface test (paper_rolling_circle, sweep_rolling_circle, sweep_rolling_band): a
   // neighbour q of p counts only if it lies near p's tangent plane, |n.(q - p)| <=

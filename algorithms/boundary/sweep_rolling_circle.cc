@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "algorithms/boundary/local_frame.h"
@@ -166,16 +167,82 @@ double AcrossGap(const Points3& P, const Normals3& N, const spatial::Grid& grid,
   return std::sqrt(best);
 }
 
+// The local spacing about every point for sweep_rolling_band: the median nearest-neighbour
+// distance (3D, the statistic spatial::EstimateSpacing takes over the whole cloud) of up to
+// three points of each cell of `grid`, pooled over the cells in the box of half-edge alpha / 2
+// about the cell's first point (about 27 cells, some 80 distances); h where none is measured.
+// The band's clearance is band_spacings x this spacing, so a rim's samples lie as deep behind
+// its edge, in spacings, wherever it is: a scene whose faces are sampled unevenly (a curved
+// body's sides seen at a slant, the far end of a tilted plate) has a cloud spacing between
+// theirs, and a clearance of band_spacings x that set a denser face's rims deeper, in its own
+// spacings, than the rim-bias calibration (holes.cc, on plates sampled evenly) assumes.
+std::vector<double> LocalSpacings(const Points3& P, const spatial::Grid& grid,
+                                  const Options& options, double h) {
+  const auto& runs = grid.runs();
+  const auto& order = grid.order();
+  constexpr int kPerCell = 3;
+  std::vector<double> nn(runs.size() * kPerCell, -1.0);  // -1: not measured
+  spatial::ParallelFor(runs.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t k = lo; k < hi; ++k) {
+      const auto& run = runs[k];
+      const std::uint32_t count = run.end - run.begin;
+      for (std::uint32_t s = 0; s < std::min<std::uint32_t>(count, kPerCell); ++s) {
+        const std::size_t i = static_cast<std::size_t>(order[run.begin + s * count / kPerCell]);
+        const Vec3& p = P[i];
+        double best = std::numeric_limits<double>::infinity();
+        // Boxes of half-edge 1.5 h doubling to 12 h: a nearest neighbour beyond the box's
+        // half-edge may not be the nearest, so the next box is searched.
+        for (double r = 1.5 * h; r <= 12 * h && !(best <= r); r *= 2) {
+          best = std::numeric_limits<double>::infinity();
+          grid.ForEachInBox(p, r, [&](int j) {
+            const double d2 = (P[j] - p).squaredNorm();
+            if (static_cast<std::size_t>(j) != i && d2 > 0 && d2 < best * best)
+              best = std::sqrt(d2);
+            return true;
+          });
+        }
+        if (best <= 12 * h) nn[k * kPerCell + s] = best;
+      }
+    }
+  });
+  std::vector<double> spacing(P.size(), h);
+  spatial::ParallelFor(runs.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
+    std::vector<double> pool;
+    for (std::size_t k = lo; k < hi; ++k) {
+      const auto& run = runs[k];
+      if (options.decide) {  // only where a point is tested
+        bool any = false;
+        for (std::uint32_t t = run.begin; t < run.end && !any; ++t)
+          any = (*options.decide)[order[t]] != 0;
+        if (!any) continue;
+      }
+      pool.clear();
+      grid.ForEachRunInBox(P[order[run.begin]], options.alpha / 2, [&](const auto& near) {
+        const std::size_t m = static_cast<std::size_t>(&near - runs.data());
+        for (int s = 0; s < kPerCell; ++s)
+          if (nn[m * kPerCell + s] > 0) pool.push_back(nn[m * kPerCell + s]);
+        return true;
+      });
+      if (pool.empty()) continue;
+      // The median (the lower middle of an even count).
+      const auto mid = pool.begin() + static_cast<long>((pool.size() - 1) / 2);
+      std::nth_element(pool.begin(), mid, pool.end());
+      for (std::uint32_t t = run.begin; t < run.end; ++t) spacing[order[t]] = *mid;
+    }
+  });
+  return spacing;
+}
+
 // The local band of every point for sweep_rolling_band: band_spacings x the local gap, the
 // median of AcrossGap (within min(alpha, 4 h): rows up to 4 spacings apart, a view 75 degrees
 // off) over up to three points of each cell of `grid`, where that gap exceeds 1.25 h; 0
-// elsewhere (the global band applies: a lattice seen head-on has gap h, and smaller excesses
-// are the estimate's scatter over noise and perspective, not the sampling's rows).
+// elsewhere (the band of the local spacing applies: a lattice seen head-on has gap h, and
+// smaller excesses are the estimate's scatter over noise and perspective, not the sampling's
+// rows). h is the cell's local spacing (LocalSpacings).
 std::vector<double> LocalBands(const Points3& P, const Normals3& N, const spatial::Grid& grid,
                                const internal::SameSurface& same, const Options& options,
-                               double h) {
+                               const std::vector<double>& spacing) {
   std::vector<double> band(P.size(), 0.0);
-  const double reach = std::min(options.alpha, 4 * h);
   const auto& runs = grid.runs();
   const auto& order = grid.order();
   spatial::ParallelFor(runs.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
@@ -190,7 +257,8 @@ std::vector<double> LocalBands(const Points3& P, const Normals3& N, const spatia
       }
       double g[3];
       int n = 0;
-      const double cut = 1.25 * h;
+      const double h = spacing[order[run.begin]];
+      const double cut = 1.25 * h, reach = std::min(options.alpha, 4 * h);
       for (std::uint32_t t = run.begin; t < run.end && n < 3; ++t) {
         const double gap = AcrossGap(P, N, grid, same, reach, order[t], &scratch);
         if (gap > 0) g[n++] = gap;
@@ -224,11 +292,14 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
   const double pre_r = a / 2;  // prefilter box: every point in it is within 0.87 alpha
   const spatial::Grid grid(P, a / 2);
   const internal::SameSurface same(options.same_surface_deg, options.same_surface_tolerance);
-  // Circles of centres per point: alpha; alpha + the global band (options.band, else
-  // band_spacings x h); alpha + the point's local band where that is wider (marks 2).
-  const double global_band = options.band > 0 ? options.band : options.band_spacings * h;
-  std::vector<double> bands;
-  if (with_band && !(options.band > 0)) bands = LocalBands(P, N, grid, same, options, h);
+  // Circles of centres per point: alpha; alpha + the band (options.band, else band_spacings x
+  // the local spacing, LocalSpacings); alpha + the point's band across the sampling's rows
+  // where that is wider (LocalBands, marks 2).
+  std::vector<double> spacings, bands;
+  if (with_band && !(options.band > 0)) {
+    spacings = LocalSpacings(P, grid, options, h);
+    bands = LocalBands(P, N, grid, same, options, spacings);
+  }
   // Prefilter witnesses on a dense cloud (more than 8 samples per alpha/2 cell on average, 2
   // per alpha/4 cell): the first sample of each alpha/4 cell first. Any sample is a valid
   // witness, so a point they cover is interior as before; one they leave uncovered is tried
@@ -246,8 +317,11 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
     for (std::size_t i = lo; i < hi; ++i) {
       if (N[i].squaredNorm() == 0 || (options.decide && !(*options.decide)[i])) continue;
       const double local = bands.empty() ? 0.0 : bands[i];
-      const double rhos[3] = {a, a + global_band, a + local};
-      const std::size_t m = !with_band ? 1 : local > global_band ? 3 : 2;
+      const double clearance = options.band > 0
+                                   ? options.band
+                                   : options.band_spacings * (spacings.empty() ? h : spacings[i]);
+      const double rhos[3] = {a, a + clearance, a + local};
+      const std::size_t m = !with_band ? 1 : local > clearance ? 3 : 2;
       double k[3];
       for (std::size_t t = 0; t < 3; ++t) k[t] = rhos[t] * rhos[t] - a * a;
       const double reach = rhos[m - 1] + a;  // farthest neighbour that can block (3D)
