@@ -13,9 +13,11 @@
 #include "algorithms/holes/holes.h"
 #include "algorithms/spatial/grid.h"
 #include "benchmarks/holes_accuracy.h"
+#include "datasets/fit4cad.h"
 #include "generators/depth_camera.h"
 #include "generators/scenes.h"
 #include "tests/plate_sampler.h"
+#include "tests/test_util.h"
 
 namespace castbench {
 namespace {
@@ -31,6 +33,69 @@ TEST(Holes, HandMadePlateOneHole) {
   EXPECT_NEAR(r.holes[0].center.z(), 5.0, 0.01);
   EXPECT_NEAR(r.holes[0].diameter, 6.0, 0.03);
   EXPECT_GT(std::abs(r.holes[0].axis.z()), 0.99999);
+}
+
+// A sampling with samples on the edge itself (a CAD model's mesh vertices, as in Fit4CAD's
+// clouds): rings of radius R + k h about the hole, a sample every h along each, turned by a
+// random phase per ring. The rim is the ring on the edge, which fits its circle exactly: no
+// bias to remove (the calibrated correction alone took 2 f h = 0.21 mm off the diameter). On
+// the plate sampled as a jittered lattice the full correction stays.
+TEST(Holes, NoRimBiasWhereTheSamplesLieOnTheEdge) {
+  const double R = 3.5, h = 0.2;
+  Rng rng(23);
+  Points3 P;
+  for (int k = 0; k * h <= 12; ++k) {
+    const double rho = R + k * h;
+    const int n = static_cast<int>(std::ceil(2 * 3.141592653589793 * rho / h));
+    const double phase = rng.Uniform(0, 1);
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * 3.141592653589793 * (i + phase) / n;
+      P.emplace_back(rho * std::cos(t), rho * std::sin(t), 5.0);
+    }
+  }
+  const auto r = holes::DetectHoles(P);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  ASSERT_EQ(r.holes.size(), 1u) << r.summary.message;
+  EXPECT_NEAR(r.holes[0].diameter, 2 * R, 0.01);
+  EXPECT_LT(r.holes[0].center.head<2>().norm(), 0.01);
+  const auto s = SamplePlate(10, h, R, 0.01, 0.5, 0, 5);
+  const auto j = holes::DetectHoles(s.points);
+  ASSERT_EQ(j.holes.size(), 1u) << j.summary.message;
+  const double removed = (j.holes[0].diameter_uncorrected - j.holes[0].diameter) / 2;
+  EXPECT_GT(removed, holes::DefaultBiasFraction() * j.holes[0].spacing);
+  EXPECT_NEAR(j.holes[0].diameter, 2 * R, 0.03);
+}
+
+// Fit4CAD's clouds (data this project did not make) list the points on the edges between faces
+// under each face, so a hole's rim samples lie on its edge. On the five clouds whose holes the
+// pipeline finds there (PC2, PC8, PC18, PC22, PC32: 10 holes, 3 of them sized from the rim),
+// every hole matches a cylinder of the cloud's truth (its axis within 0.2 of the centre and
+// 5 degrees) and its radius to 0.01. Without the cap on the rim-bias correction, the rim-sized
+// holes of PC8 and PC18 came out 0.46 and 0.25 short in radius.
+TEST(Holes, Fit4CadHolesToTheirCylinders) {
+  const std::string dir = testing::DataDir() + "/fit4cad/training";
+  std::size_t holes_found = 0, from_rim = 0;
+  for (const char* name : {"PC2", "PC8", "PC18", "PC22", "PC32"}) {
+    const datasets::Fit4CadCloud c = datasets::ReadFit4Cad(dir, name);
+    const auto r = holes::DetectHoles(c.points);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << name << ": " << r.summary.message;
+    EXPECT_GE(r.holes.size(), 1u) << name;
+    for (const auto& h : r.holes) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& p : c.primitives) {
+        if (p.type != "Cylinder") continue;
+        const double off = (h.center - p.point).cross(p.axis).norm();
+        const double deg = std::acos(std::min(1.0, std::abs(h.axis.dot(p.axis)))) * 57.29577951;
+        if (off <= 0.2 && deg <= 5) best = std::min(best, std::abs(h.diameter / 2 - p.radius));
+      }
+      EXPECT_LE(best, 0.01) << name << ": hole of diameter " << h.diameter << " at "
+                            << h.center.transpose() << " (" << h.axis_source << ")";
+      ++holes_found;
+      from_rim += h.axis_source == "face";
+    }
+  }
+  EXPECT_EQ(holes_found, 10u);
+  EXPECT_EQ(from_rim, 3u);
 }
 
 // A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart

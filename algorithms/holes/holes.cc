@@ -164,6 +164,20 @@ double ArcDegrees(const Points3& pts, const Vec3& c, const Vec3& axis) {
   return 360.0 * (nb - best) / nb;
 }
 
+// The rim bias is capped by the rim's own scatter: samples spread evenly outward from the edge
+// over [0, w] lie w / 2 off on average with an RMS of w / sqrt(12), so about sqrt(3) times their
+// RMS about the circle. Over the holes_anywhere scenes (tilted plates 0-70 degrees and curved
+// faces; lattice, jittered and line sampling; 0.2 mm, 0.03 mm noise; 166 holes) the plain fit's
+// radius excess was 1.2-1.7 times the rim's RMS by configuration, and the calibrated f x h at
+// least 2.2 times below 3 RMS on every hole, so the cap does not bind there. A sampling with
+// samples on the edge itself (a CAD model's mesh vertices, as in Fit4CAD's clouds) has a rim
+// that fits its circle to a few micrometres and no bias to remove: without the cap its
+// diameter came out short by 2 f h (0.5-0.9 mm on Fit4CAD PC8 and PC18).
+constexpr double kBiasSpreadCap = 3;
+double RimBias(const Options& options, double f, double h, double rms) {
+  return options.correct_bias ? std::min(f * h, kBiasSpreadCap * rms) : 0.0;
+}
+
 double BiasFraction(const Options& options, double h_alpha) {
   if (options.bias_fraction >= 0) return options.bias_fraction;
   if (options.boundary == "pcl_angle") return kBiasPclAngle;
@@ -828,7 +842,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.alpha = options.boundary_options.alpha;
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
-    const double r_rim = cut.radius - (options.correct_bias ? f * hole.spacing : 0);
+    const double r_rim = cut.radius - RimBias(options, f, hole.spacing, cut.rms);
     Vec3 axis = cut.axis, center = cut.center;
     // The radius from the sampling itself, no calibration: every face sample stands for the
     // same area 1 / rho on the face, so the material between the hole's edge and R_in holds
@@ -1071,7 +1085,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         elliptic = el.major - el.minor >= ab_floor;
       }
       if (elliptic) {
-        const double r_minor = el.minor - (options.correct_bias ? f * hole.spacing : 0);
+        const double r_minor = el.minor - RimBias(options, f, hole.spacing, mouth_rms);
         struct Candidate {
           internal::Wall w;
           Split sp;

@@ -35,7 +35,10 @@
 // spacing), f = bias_fraction if set, else the calibration measured on generated plates
 // (holes.cc): f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default), 0.19 +
 // 0.52 h / alpha for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for
-// pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the plain fit.
+// pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the plain fit. The correction is
+// at most 3 times the rim samples' RMS about their circle (samples spread evenly outward from
+// the edge lie about sqrt(3) RMS off on average): a sampling with samples on the edge itself,
+// as a CAD model's mesh vertices, has a rim that fits its circle closely and no bias.
 //
 // Coarse sampling (Options::coarse_levels): alpha is the user's, but where the sampling is too
 // sparse for it (a disc of radius alpha holds fewer than min_disc_samples samples, as at a
