@@ -1,14 +1,17 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "algorithms/boundary/boundary.h"
 #include "algorithms/handeye/handeye.h"
+#include "algorithms/holes/holes.h"
 #include "algorithms/normals/normals.h"
 #include "algorithms/registration/registration.h"
 #include "algorithms/segment/segment.h"
 #include "apps/cli.h"
 #include "benchmarks/calibration_accuracy.h"
 #include "benchmarks/cylinder_accuracy.h"
+#include "benchmarks/fit4cad_holes.h"
 #include "benchmarks/holes_accuracy.h"
 #include "benchmarks/holes_anywhere.h"
 #include "benchmarks/inspect_accuracy.h"
@@ -43,7 +46,7 @@ struct EvalArgs {
 
 const char* kSuites =
     "tour_comparison, tsplib, cylinder_arcs, holes, holes_anywhere, normals, calibration, "
-    "segmentation, fit4cad, registration, inspect";
+    "segmentation, fit4cad, fit4cad_holes, registration, inspect";
 
 // --samplings, as the generator's `sampling` parameter takes them.
 void CheckSamplings(const std::vector<int>& samplings) {
@@ -260,6 +263,14 @@ void RunEvaluate(const EvalArgs& a) {
     o.instances = a.instances_set ? a.instances : 1;
     o.seed = a.seed;
     recs = bench::RunInspectSuite(o, progress, shard);
+  } else if (a.suite == "fit4cad_holes") {
+    for (const auto& m : a.methods) holes::Pipelines().Get(m);
+    const std::string dir = SharedDataDir() + "/fit4cad/training";
+    const auto known = datasets::ListFit4Cad(dir);
+    for (const auto& d : a.datasets)
+      if (std::find(known.begin(), known.end(), d) == known.end())
+        throw UsageError("--datasets: no Fit4CAD cloud '" + d + "' in " + dir);
+    recs = bench::RunFit4CadHolesSuite(dir, a.methods, a.datasets, progress, shard);
   } else if (a.suite == "fit4cad") {
     for (const auto& m : a.methods) segment::Segmenters().Get(m);
     recs =

@@ -5,6 +5,7 @@ target_link_libraries(castbench_bench_records PUBLIC nlohmann_json::nlohmann_jso
 
 add_library(castbench_accuracy tour_accuracy.cc cylinder_accuracy.cc holes_accuracy.cc holes_anywhere.cc
   normals_accuracy.cc calibration_accuracy.cc segmentation_accuracy.cc registration_accuracy.cc
+  fit4cad_holes.cc
   inspect_accuracy.cc)
 target_link_libraries(castbench_accuracy PUBLIC castbench_bench_records castbench_tour
   castbench_cylinder castbench_datasets castbench_holes castbench_normals castbench_segment

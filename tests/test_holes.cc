@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -12,6 +13,7 @@
 #include "algorithms/holes/geometry.h"
 #include "algorithms/holes/holes.h"
 #include "algorithms/spatial/grid.h"
+#include "benchmarks/fit4cad_holes.h"
 #include "benchmarks/holes_accuracy.h"
 #include "datasets/fit4cad.h"
 #include "generators/depth_camera.h"
@@ -96,6 +98,37 @@ TEST(Holes, Fit4CadHolesToTheirCylinders) {
   }
   EXPECT_EQ(holes_found, 10u);
   EXPECT_EQ(from_rim, 3u);
+}
+
+// The suite on two of those clouds: the through holes the truth derives (a cylinder sampled all
+// round with nothing within 0.9 of its radius along it) are PC2's two of radius 1.5 and PC32's
+// of 4, 6 and 4; the pipeline finds each to its radius, and PCL's angle criterion finds none
+// (the bore wall is sampled, so the rim is a crease, not a gap in the cloud).
+TEST(Holes, Fit4CadHolesSuite) {
+  const std::string dir = testing::DataDir() + "/fit4cad/training";
+  const auto pc32 = bench::Fit4CadThroughHoles(datasets::ReadFit4Cad(dir, "PC32"));
+  ASSERT_EQ(pc32.size(), 3u);
+  std::vector<double> radii;
+  for (const auto& h : pc32) radii.push_back(h.radius);
+  std::sort(radii.begin(), radii.end());
+  EXPECT_NEAR(radii[0], 4, 1e-6);
+  EXPECT_NEAR(radii[1], 4, 1e-6);
+  EXPECT_NEAR(radii[2], 6, 1e-6);
+  const auto recs = bench::RunFit4CadHolesSuite(dir, {}, {"PC2", "PC32"}, nullptr);
+  ASSERT_EQ(recs.size(), 4u);
+  for (const auto& r : recs) {
+    EXPECT_EQ(r.Metric("expected"), r.dataset == "fit4cad_PC2" ? 2 : 3) << r.dataset;
+    if (r.method == "castbench") {
+      EXPECT_EQ(r.Metric("found"), r.Metric("expected")) << r.dataset;
+      EXPECT_EQ(r.Metric("precision"), 1.0) << r.dataset;
+      EXPECT_LT(r.Metric("radius_err_max"), 1e-3) << r.dataset;
+      EXPECT_LT(r.Metric("axis_deg_max"), 0.1) << r.dataset;
+    } else {
+      EXPECT_EQ(r.method, "pcl_peer");
+      EXPECT_EQ(r.Metric("found"), 0) << r.dataset;
+    }
+  }
+  EXPECT_THROW(bench::RunFit4CadHolesSuite(dir, {"no_such"}, {"PC2"}, nullptr), UnknownNameError);
 }
 
 // A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart

@@ -168,8 +168,8 @@ double ArcDegrees(const Points3& pts, const Vec3& c, const Vec3& axis) {
 // over [0, w] lie w / 2 off on average with an RMS of w / sqrt(12), so about sqrt(3) times their
 // RMS about the circle. Over the holes_anywhere scenes (tilted plates 0-70 degrees and curved
 // faces; lattice, jittered and line sampling; 0.2 mm, 0.03 mm noise; 166 holes) the plain fit's
-// radius excess was 1.2-1.7 times the rim's RMS by configuration, and the calibrated f x h at
-// least 2.2 times below 3 RMS on every hole, so the cap does not bind there. A sampling with
+// radius excess was 1.2-1.8 times the rim's RMS by configuration, and 3 RMS was at least 1.17
+// times the calibrated f x h on every hole, so the cap does not bind there. A sampling with
 // samples on the edge itself (a CAD model's mesh vertices, as in Fit4CAD's clouds) has a rim
 // that fits its circle to a few micrometres and no bias to remove: without the cap its
 // diameter came out short by 2 f h (0.5-0.9 mm on Fit4CAD PC8 and PC18).
