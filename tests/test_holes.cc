@@ -131,6 +131,49 @@ TEST(Holes, Fit4CadHolesSuite) {
   EXPECT_THROW(bench::RunFit4CadHolesSuite(dir, {"no_such"}, {"PC2"}, nullptr), UnknownNameError);
 }
 
+// A gap of a few missing samples in a sparse sampling is rimmed like a small hole: on a tilted
+// plate seen at 60 degrees by the line scanner (0.3 mm, 0.05 mm noise; the holes_anywhere case
+// of catalogue seed 12), a "hole" of 2.6 mm in a face sampled at 0.66 mm, far from every true
+// hole. A hole spans at least min_diameter_spacings (5) of its face's spacings; the true holes
+// are all still found.
+TEST(Holes, NoHoleFromAGapInASparseSampling) {
+  const auto* info = generators::FindScene("tilted-plate");
+  const auto params = generators::ResolveParams(*info, {{"spacing", "0.3"},
+                                                        {"noise", "0.05"},
+                                                        {"outliers", "0.003"},
+                                                        {"view_angle", "60"},
+                                                        {"sampling", "2"}});
+  const std::uint64_t seed = DeriveSeed(12, "holes_anywhere/tilted-plate", 0);
+  const auto scans =
+      generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
+  const Points3 P = generators::Splice(scans).points;
+  const auto& truth = scans.setup.part.holes();
+  auto count = [&](const holes::Options& o, std::size_t* matched) {
+    const auto r = holes::DetectHoles(P, o);
+    EXPECT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    std::size_t unmatched = 0;
+    *matched = 0;
+    for (const auto& h : r.holes) {
+      bool near = false;
+      for (const auto& t : truth) near = near || (h.center - t.center).norm() < t.diameter / 4;
+      (near ? *matched : unmatched) += 1;
+    }
+    return unmatched;
+  };
+  std::size_t expected = 0;
+  for (const auto& t : truth)
+    expected += generators::RimVisibility(scans.setup.part, scans.setup.camera,
+                                          scans.setup.views.at(0).T_base_camera, t) >= 0.98;
+  holes::Options o;
+  std::size_t matched = 0;
+  EXPECT_EQ(count(o, &matched), 0u);
+  EXPECT_GE(matched, expected);
+  o.min_diameter_spacings = 0;
+  std::size_t matched0 = 0;
+  EXPECT_GE(count(o, &matched0), 1u) << "the gap should be rimmed without the gate";
+  EXPECT_EQ(matched0, matched);
+}
+
 // A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart
 // and 30 % dropouts, as a steep view gives, beside a face at 0.15 mm that sets the cloud's
 // spacing): the filter keeps the sparse face, the band closes its rim, and the material test

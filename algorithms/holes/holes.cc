@@ -107,6 +107,8 @@ bool Options::IsValid(std::string* why) const {
   if (!(link_factor > 0)) return fail("link_factor must be > 0");
   if (min_rim_points < 3) return fail("min_rim_points must be >= 3");
   if (!(min_diameter > 0 && max_diameter > min_diameter)) return fail("bad diameter range");
+  if (!(min_diameter_spacings >= 0 && min_diameter_spacings < 1e3))
+    return fail("min_diameter_spacings must be in [0, 1000)");
   if (!(max_rms_spacings > 0)) return fail("max_rms_spacings must be > 0");
   if (!(min_coverage > 0 && min_coverage <= 1)) return fail("min_coverage in (0, 1]");
   if (!(link_normal_deg > 0 && link_normal_deg <= 90)) return fail("link_normal_deg in (0, 90]");
@@ -843,6 +845,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
     const double r_rim = cut.radius - RimBias(options, f, hole.spacing, cut.rms);
+    if (2 * r_rim < options.min_diameter_spacings * hole.spacing) {
+      ++summary->rejected_small;
+      continue;
+    }
     Vec3 axis = cut.axis, center = cut.center;
     // The radius from the sampling itself, no calibration: every face sample stands for the
     // same area 1 / rho on the face, so the material between the hole's edge and R_in holds

@@ -84,6 +84,11 @@ struct Options {
   double link_factor = 2.5;       // rim linking distance, spacings
   int min_rim_points = 24;
   double min_diameter = 1.0, max_diameter = 60.0;  // mm
+  // A hole spans at least this many of its face's spacings (h_local, Hole::spacing): a gap of
+  // a few missing samples in a sparse sampling (a line scanner's profiles at a steep view,
+  // dropouts) is rimmed like a hole of 3-4 spacings; the true holes found over the
+  // holes_anywhere scenes spanned at least 7.9.
+  double min_diameter_spacings = 5;
   double max_rms_spacings = 1.5;
   double min_coverage = 0.9;  // the closed fraction of the turn, (3) above
   bool correct_bias = true;
