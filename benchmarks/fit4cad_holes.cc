@@ -25,7 +25,7 @@ std::vector<Fit4CadHole> Fit4CadThroughHoles(const datasets::Fit4CadCloud& cloud
   for (const auto& p : cloud.primitives) {
     if (p.type != "Cylinder" || p.indices.size() < 20 || !(p.radius > 0)) continue;
     const Vec3 a = p.axis.normalized();
-    Vec3 u = a.unitOrthogonal(), v = a.cross(u);
+    const Vec3 u = a.unitOrthogonal(), v = a.cross(u);
     double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
     bool sector[36] = {};
     for (int i : p.indices) {
@@ -77,13 +77,15 @@ std::vector<Record> RunFit4CadHolesSuite(const std::string& dir, const std::vect
       const Stopwatch watch;
       const holes::Result r = holes::Pipelines().Get(pipeline).Detect(c.points, holes::Options{});
       const double seconds = watch.Seconds();
-      const bool usable = IsUsable(r.summary.termination);
+      const std::vector<holes::Hole> none;
+      const std::vector<holes::Hole>& reported_holes =
+          IsUsable(r.summary.termination) ? r.holes : none;
       std::size_t found = 0, real = 0, from_rim = 0;
       double err_sum = 0, err_max = 0, off_max = 0, axis_max = 0;
       for (const auto& t : truth) {
         const holes::Hole* best = nullptr;
         double best_off = std::numeric_limits<double>::infinity();
-        for (const auto& h : usable ? r.holes : std::vector<holes::Hole>{}) {
+        for (const auto& h : reported_holes) {
           const double off = (h.center - t.point).cross(t.axis).norm();
           if (AxisDeg(h.axis, t.axis) <= 5 && off <= 0.25 * t.radius && off < best_off) {
             best = &h;
@@ -99,9 +101,8 @@ std::vector<Record> RunFit4CadHolesSuite(const std::string& dir, const std::vect
         axis_max = std::max(axis_max, AxisDeg(best->axis, t.axis));
         from_rim += best->axis_source == "face";
       }
-      const std::size_t reported = usable ? r.holes.size() : 0;
-      for (std::size_t k = 0; k < reported; ++k) {
-        const holes::Hole& h = r.holes[k];
+      const std::size_t reported = reported_holes.size();
+      for (const auto& h : reported_holes) {
         const double rh = h.diameter / 2;
         real += std::any_of(c.primitives.begin(), c.primitives.end(), [&](const auto& p) {
           return p.type == "Cylinder" && AxisDeg(h.axis, p.axis) <= 5 &&
