@@ -7,18 +7,9 @@
 
 #include "algorithms/core/timer.h"
 #include "algorithms/holes/holes.h"
+#include "algorithms/normals/normals.h"
 
 namespace castbench::bench {
-
-namespace {
-
-constexpr double kDeg = 57.29577951308232;
-
-double AxisDeg(const Vec3& a, const Vec3& b) {
-  return std::acos(std::min(1.0, std::abs(a.dot(b)))) * kDeg;
-}
-
-}  // namespace
 
 std::vector<Fit4CadHole> Fit4CadThroughHoles(const datasets::Fit4CadCloud& cloud) {
   std::vector<Fit4CadHole> out;
@@ -87,7 +78,8 @@ std::vector<Record> RunFit4CadHolesSuite(const std::string& dir, const std::vect
         double best_off = std::numeric_limits<double>::infinity();
         for (const auto& h : reported_holes) {
           const double off = (h.center - t.point).cross(t.axis).norm();
-          if (AxisDeg(h.axis, t.axis) <= 5 && off <= 0.25 * t.radius && off < best_off) {
+          if (normals::AngleDeg(h.axis, t.axis, true) <= 5 && off <= 0.25 * t.radius &&
+              off < best_off) {
             best = &h;
             best_off = off;
           }
@@ -98,14 +90,14 @@ std::vector<Record> RunFit4CadHolesSuite(const std::string& dir, const std::vect
         err_sum += e;
         err_max = std::max(err_max, e);
         off_max = std::max(off_max, best_off);
-        axis_max = std::max(axis_max, AxisDeg(best->axis, t.axis));
+        axis_max = std::max(axis_max, normals::AngleDeg(best->axis, t.axis, true));
         from_rim += best->axis_source == "face";
       }
       const std::size_t reported = reported_holes.size();
       for (const auto& h : reported_holes) {
         const double rh = h.diameter / 2;
         real += std::any_of(c.primitives.begin(), c.primitives.end(), [&](const auto& p) {
-          return p.type == "Cylinder" && AxisDeg(h.axis, p.axis) <= 5 &&
+          return p.type == "Cylinder" && normals::AngleDeg(h.axis, p.axis, true) <= 5 &&
                  (h.center - p.point).cross(p.axis.normalized()).norm() <= 0.25 * rh &&
                  std::abs(p.radius - rh) <= 0.25 * rh;
         });

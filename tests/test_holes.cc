@@ -12,6 +12,7 @@
 #include "algorithms/core/rng.h"
 #include "algorithms/holes/geometry.h"
 #include "algorithms/holes/holes.h"
+#include "algorithms/normals/normals.h"
 #include "algorithms/spatial/grid.h"
 #include "benchmarks/fit4cad_holes.h"
 #include "benchmarks/holes_accuracy.h"
@@ -87,7 +88,7 @@ TEST(Holes, Fit4CadHolesToTheirCylinders) {
       for (const auto& p : c.primitives) {
         if (p.type != "Cylinder") continue;
         const double off = (h.center - p.point).cross(p.axis).norm();
-        const double deg = std::acos(std::min(1.0, std::abs(h.axis.dot(p.axis)))) * 57.29577951;
+        const double deg = normals::AngleDeg(h.axis, p.axis, true);
         if (off <= 0.2 && deg <= 5) best = std::min(best, std::abs(h.diameter / 2 - p.radius));
       }
       EXPECT_LE(best, 0.01) << name << ": hole of diameter " << h.diameter << " at "
