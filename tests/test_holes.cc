@@ -70,15 +70,21 @@ TEST(Holes, NoRimBiasWhereTheSamplesLieOnTheEdge) {
 }
 
 // Fit4CAD's clouds (data this project did not make) list the points on the edges between faces
-// under each face, so a hole's rim samples lie on its edge. On the five clouds whose holes the
-// pipeline finds there (PC2, PC8, PC18, PC22, PC32: 10 holes, 3 of them sized from the rim),
-// every hole matches a cylinder of the cloud's truth (its axis within 0.2 of the centre and
-// 5 degrees) and its radius to 0.01. Without the cap on the rim-bias correction, the rim-sized
-// holes of PC8 and PC18 came out 0.46 and 0.25 short in radius.
+// under each face, so a hole's rim samples lie on its edge. On the six clouds whose holes the
+// pipeline finds there (PC2, PC8, PC18, PC22, PC32, PC38: 13 holes, 3 of them sized from the
+// rim), every hole matches a cylinder of the cloud's truth (its axis within 0.2 of the centre
+// and 5 degrees) and its radius to 0.01. Without the cap on the rim-bias correction, the
+// rim-sized holes of PC8 and PC18 came out 0.46 and 0.25 short in radius. PC32's bore through
+// a 20 mm block and PC38's four through an L-bracket's 4.8 mm plates are seen from both
+// mouths: each was reported twice, and PC38's from the rim at up to 0.55 mm off in diameter
+// (the plate's far face within the face fit's slab; the walls, sampled whole, carry normals
+// blended with the faces' and were not found); now once each, sized from the wall between the
+// mouths. A fillet's crease 0.8 mm beyond PC18's 6.4 mm hole joined its rim (RMS 0.58 mm):
+// the robust refit of the cutter's circle drops it.
 TEST(Holes, Fit4CadHolesToTheirCylinders) {
   const std::string dir = testing::DataDir() + "/fit4cad/training";
   std::size_t holes_found = 0, from_rim = 0;
-  for (const char* name : {"PC2", "PC8", "PC18", "PC22", "PC32"}) {
+  for (const char* name : {"PC2", "PC8", "PC18", "PC22", "PC32", "PC38"}) {
     const datasets::Fit4CadCloud c = datasets::ReadFit4Cad(dir, name);
     const auto r = holes::DetectHoles(c.points);
     ASSERT_TRUE(IsUsable(r.summary.termination)) << name << ": " << r.summary.message;
@@ -97,7 +103,7 @@ TEST(Holes, Fit4CadHolesToTheirCylinders) {
       from_rim += h.axis_source == "face";
     }
   }
-  EXPECT_EQ(holes_found, 10u);
+  EXPECT_EQ(holes_found, 13u);
   EXPECT_EQ(from_rim, 3u);
 }
 
@@ -130,6 +136,72 @@ TEST(Holes, Fit4CadHolesSuite) {
     }
   }
   EXPECT_THROW(bench::RunFit4CadHolesSuite(dir, {"no_such"}, {"PC2"}, nullptr), UnknownNameError);
+}
+
+// A drilled plate sampled on both faces and all down its bore, as a CAD model's mesh or a
+// merged scan samples it: faces z = z0 and z0 - T on [-10, 10] x [-10, y_max] (a lattice of h)
+// less the hole of radius R about the z axis, and the bore wall between them (rings h apart in
+// depth, a sample every h along each). With `flange`, a face y = y_max hangs 40 mm from the
+// bottom face beside the hole, its normals across the hole's axis like the bore wall's.
+Points3 DrilledPlate(double z0, double T, double R, double h, double y_max, bool flange) {
+  Points3 P;
+  const int n = static_cast<int>(std::floor(20 / h));
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double x = -10 + i * h, y = -10 + j * h;
+      if (y > y_max || std::hypot(x, y) < R) continue;
+      P.emplace_back(x, y, z0);
+      P.emplace_back(x, y, z0 - T);
+    }
+  const int around = static_cast<int>(std::ceil(2 * 3.141592653589793 * R / h));
+  for (int k = 1; k * h < T; ++k)
+    for (int i = 0; i < around; ++i) {
+      const double t = 2 * 3.141592653589793 * (i + 0.5 * (k % 2)) / around;
+      P.emplace_back(R * std::cos(t), R * std::sin(t), z0 - k * h);
+    }
+  if (flange)
+    for (int i = 0; i <= n; ++i)
+      for (int k = 1; k * h <= 40; ++k) P.emplace_back(-10 + i * h, y_max, z0 - T - k * h);
+  return P;
+}
+
+// Both mouths of a bore sampled whole give one hole, through, its axis and diameter from the
+// wall between them (their normals blend with the faces' over the normal estimator's
+// neighbourhood, so the wall is taken by its distance from the axis). The flange beside it,
+// whose normals also lie across the axis, used to count as wall above the top face and turned
+// the axis into the material: the wall was then looked for in the air and not found.
+TEST(Holes, BothMouthsOfABoreSampledWholeAreOneHole) {
+  const double R = 3, h = 0.25;
+  for (const bool flange : {false, true}) {
+    const Points3 P = DrilledPlate(0, 3, R, h, flange ? 6 : 10, flange);
+    const auto r = holes::DetectHoles(P);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    ASSERT_EQ(r.holes.size(), 1u) << "flange " << flange << ": " << r.summary.message;
+    const auto& hole = r.holes[0];
+    EXPECT_EQ(hole.kind, holes::HoleKind::kThrough);
+    EXPECT_EQ(hole.axis_source, "wall");
+    EXPECT_NEAR(hole.diameter, 2 * R, 0.01) << "flange " << flange;
+    EXPECT_LT(hole.center.head<2>().norm(), 0.01);
+    // At either mouth, the axis out of the material.
+    const bool top = std::abs(hole.center.z()) < 0.01;
+    EXPECT_TRUE(top || std::abs(hole.center.z() + 3) < 0.01) << hole.center.transpose();
+    EXPECT_GT(top ? hole.axis.z() : -hole.axis.z(), 0.99999) << hole.axis.transpose();
+  }
+}
+
+// Two plates drilled in line, 7 mm apart (a clevis): their mouths are coaxial and of one size,
+// and the outer two are back to back, but no wall joins them across the gap: two holes.
+TEST(Holes, TwoPlatesDrilledInLineAreTwoHoles) {
+  const double R = 3, h = 0.25;
+  Points3 P = DrilledPlate(0, 3, R, h, 10, false);
+  const Points3 Q = DrilledPlate(-10, 3, R, h, 10, false);
+  P.insert(P.end(), Q.begin(), Q.end());
+  const auto r = holes::DetectHoles(P);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  ASSERT_EQ(r.holes.size(), 2u) << r.summary.message;
+  const double z0 = r.holes[0].center.z(), z1 = r.holes[1].center.z();
+  EXPECT_GT(std::abs(z0 - z1), 6.9) << z0 << " " << z1;
+  for (const auto& hole : r.holes) EXPECT_NEAR(hole.diameter, 2 * R, 0.02);
 }
 
 // A gap of a few missing samples in a sparse sampling is rimmed like a small hole: on a tilted
@@ -254,6 +326,34 @@ TEST(Holes, CoarseSamplingRunsAtTheAlphaItNeeds) {
       }
       EXPECT_GE(coarse, 1) << what;
     }
+}
+
+// A whole cloud sampled as coarsely as the rolling circle is wide (a jittered 1.2 mm lattice:
+// about 2 samples per disc of alpha = 1 mm, as in Fit4CAD's PC33 and PC39) has every cell
+// below the coarse passes' stray floor of 3 per disc: none ran, and its 16 mm hole was not
+// found (three seeds). The floor follows the cloud's own spacing there.
+TEST(Holes, CoarsePassesRunOnACloudSampledCoarselyThroughout) {
+  const double h = 1.2, R = 8;
+  for (std::uint64_t seed : {3u, 5u, 7u}) {
+    Rng rng(seed);
+    Points3 P;
+    for (int i = 0; i <= 41; ++i)
+      for (int j = 0; j <= 41; ++j) {
+        const double x = -25 + (i + rng.Uniform(-0.5, 0.5)) * h;
+        const double y = -25 + (j + rng.Uniform(-0.5, 0.5)) * h;
+        if (std::hypot(x, y) >= R) P.emplace_back(x, y, 5.0);
+      }
+    const auto r = holes::DetectHoles(P);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    EXPECT_GT(r.summary.coarse_passes, 0) << "seed " << seed;
+    ASSERT_EQ(r.holes.size(), 1u) << "seed " << seed << ": " << r.summary.message;
+    // As in CoarseSamplingRunsAtTheAlphaItNeeds: the centre within half a step; the diameter
+    // within a step (a jittered lattice's rim samples sit back from the edge by up to 1.5
+    // steps, by each its own amount).
+    EXPECT_LT(r.holes[0].center.head<2>().norm(), 0.5 * h) << "seed " << seed;
+    EXPECT_NEAR(r.holes[0].diameter, 2 * R, h) << "seed " << seed;
+    EXPECT_GT(r.holes[0].alpha, 1.0);
+  }
 }
 
 // Points on a wall of radius R about the z axis over the angles [a0, a1] and depths [0, L].

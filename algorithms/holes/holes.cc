@@ -282,6 +282,111 @@ void ClassifyKind(const std::vector<SeenInside>& seen, const BottomTests& t, Hol
   if (far >= 10) hole->kind = HoleKind::kThrough;
 }
 
+// Whether holes a and b are the two mouths of one bore: coaxial (5 degrees, a quarter of the
+// diameter), of one size (within a quarter), back to back (each axis, out of the material,
+// points away from the other mouth), with the bore's wall at every depth between them (a
+// sample at 0.8 .. 1.2 of the radius in each slice of max(2 h, a sixteenth of the length))
+// and nothing inside it (within half the radius): two plates drilled in line, a gap between
+// them, are two holes.
+bool OneBore(const Hole& a, const Hole& b, const Points3& P, const spatial::Grid& grid, double h) {
+  const double D = std::min(a.diameter, b.diameter), R = 0.5 * D;
+  if (!(D > 0) || std::abs(a.diameter - b.diameter) >= 0.25 * D) return false;
+  if (std::abs(a.axis.dot(b.axis)) < std::cos(5 * kDegToRad)) return false;
+  const Vec3 d = b.center - a.center;
+  const double L = -a.axis.dot(d);  // b's mouth below a's
+  if (!(L > 0) || !(b.axis.dot(d) > 0) || (d + L * a.axis).norm() >= 0.25 * D) return false;
+  const int slices = std::clamp(static_cast<int>(std::floor(L / (2 * h))), 1, 16);
+  const double step = L / slices;
+  std::size_t inside = 0, wall = 0;
+  for (int k = 0; k < slices; ++k) {
+    const Vec3 mid = a.center - a.axis * ((k + 0.5) * step);
+    std::size_t here = 0;
+    grid.ForEachInBox(mid, std::max(1.2 * R, 0.5 * step), [&](int j) {
+      const Vec3 q = P[j] - mid;
+      const double t = a.axis.dot(q);
+      if (std::abs(t) > 0.5 * step) return true;
+      const double rho = (q - t * a.axis).norm();
+      if (rho < 0.5 * R)
+        ++inside;
+      else if (rho >= 0.8 * R && rho <= 1.2 * R)
+        ++here;
+      return true;
+    });
+    if (here == 0) return false;
+    wall += here;
+  }
+  return inside <= std::max<std::size_t>(2, wall / 20);
+}
+
+// The bore of `kept` and `far`, two mouths of one bore (OneBore), from its samples between
+// them (0.8 .. 1.2 of the radius, a spacing clear of either face; their normals are not
+// asked: a wall seen whole, as densely as its faces, has normals blended with theirs over a
+// normal estimator's neighbourhood): a free cylinder, taken for kept's axis, centre (where it
+// pierces kept's plane face) and diameter where it passes the gates a mouth's own wall fit
+// passes (radius within max(0.1 r, 5 h), axis within max_wall_tilt_deg). The covariance
+// across the axis and the axis's sd are the wall's (WallCenterBound at its RMS, inflated for
+// the residuals' correlation around it); along the axis, the face's as before.
+void RefitBore(const Hole& far, const Points3& P, const spatial::Grid& grid, double h,
+               const Options& options, Hole* kept) {
+  if (kept->face != FaceKind::kPlane) return;
+  const double R = 0.5 * kept->diameter;
+  const Vec3 a = kept->axis;
+  const double L = a.dot(kept->center - far.center);
+  const double clear = std::min(h, 0.25 * L);
+  Points3 wall;
+  const int slices = std::max(1, static_cast<int>(std::ceil(L / (1.2 * R))));
+  const double step = L / slices;
+  for (int k = 0; k < slices; ++k) {
+    const Vec3 mid = kept->center - a * ((k + 0.5) * step);
+    grid.ForEachInBox(mid, std::max(1.2 * R, 0.5 * step), [&](int j) {
+      const Vec3 q = P[j] - mid;
+      const double t = a.dot(q);
+      const double depth = (k + 0.5) * step - t;
+      if (std::abs(t) > 0.5 * step || depth < clear || depth > L - clear) return true;
+      const double rho = (q - t * a).norm();
+      if (rho >= 0.8 * R && rho <= 1.2 * R) wall.push_back(P[j]);
+      return true;
+    });
+  }
+  if (static_cast<int>(wall.size()) < std::min(options.min_wall_points, 20)) return;
+  const internal::Wall w = internal::FitWall(wall, kept->center - a * (0.5 * L), a, R);
+  const double tilt = std::acos(std::clamp(std::abs(w.axis.dot(a)), 0.0, 1.0)) / kDegToRad;
+  if (!w.ok || tilt > options.max_wall_tilt_deg ||
+      std::abs(w.radius - R) > std::max(0.1 * R, 5 * h))
+    return;
+  const Vec3 axis = w.axis.dot(a) < 0 ? Vec3(-w.axis) : w.axis;
+  const double den = kept->face_normal.dot(axis);
+  if (std::abs(den) < 1e-9) return;
+  const Vec3 center = w.point + axis * (kept->face_normal.dot(kept->face_point - w.point) / den);
+  if ((center - kept->center).norm() > 0.25 * R) return;
+  Vec3 u, v;
+  circle::PlaneBasis(axis, &u, &v);
+  Points2 q2;
+  for (const auto& p : w.inliers) {
+    const Vec3 d = p - center;
+    const Vec3 x = d - d.dot(axis) * axis;
+    q2.emplace_back(u.dot(x), v.dot(x));
+  }
+  const internal::WallBound wb = internal::WallCenterBound(w.inliers, center, axis, u, v);
+  if (!wb.valid) return;
+  const double rms = std::max(w.rms, 1e-6);
+  const double s2 = rms * rms * RimCorrelation(q2, w.radius);
+  const double along = kept->axis.dot(kept->center_covariance * kept->axis);
+  Eigen::Matrix<double, 3, 2> uv;
+  uv.col(0) = u;
+  uv.col(1) = v;
+  kept->center_covariance =
+      uv * (s2 * wb.across) * uv.transpose() + along * axis * axis.transpose();
+  kept->axis_sd_deg = std::sqrt(s2 * 0.5 * wb.tilt.trace()) / kDegToRad;
+  kept->axis = axis;
+  kept->center = center;
+  kept->diameter = 2 * w.radius;
+  kept->axis_source = "wall";
+  kept->wall_points = w.used;
+  kept->wall_rms = w.rms;
+  kept->wall_arc_deg = ArcDegrees(w.inliers, center, axis);
+}
+
 }  // namespace
 
 const char* ToString(HoleKind k) {
@@ -724,6 +829,41 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       ++summary->rejected_material;
       continue;
     }
+    // A second layer in the slab inflates the fit's RMS, and the tolerance below with it: the
+    // plate's far face where the rim's circle leans (a thin plate sampled on both sides, as
+    // CAD samplings and merged scans are; the bore wall's points in the rim tilt the circle).
+    // Concentration steps (refit on the half nearest the fit, three times) find the layer
+    // that holds most of the annulus; it is taken if its points within the tolerance below
+    // are at least half the annulus and it fits them to under half the first RMS.
+    if (face.rms > std::max(2 * sigma, 1e-3)) {
+      internal::Face lf = face;
+      bool ok = true;
+      std::vector<std::pair<double, int>> off(annulus.size());
+      for (int step = 0; step < 3 && ok; ++step) {
+        for (std::size_t t = 0; t < annulus.size(); ++t)
+          off[t] = {std::abs(lf.Offset(annulus[t])), static_cast<int>(t)};
+        std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
+        Points3 half;
+        for (std::size_t t = 0; t < off.size() / 2; ++t) half.push_back(annulus[off[t].second]);
+        ok = half.size() >= 10 &&
+             internal::FitFace(half, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
+                               &lf);
+      }
+      if (ok) {
+        const double ltol = std::max({4 * lf.rms, 4 * sigma, 0.05});
+        Points3 layer;
+        for (const auto& q : annulus)
+          if (std::abs(lf.Offset(q)) <= ltol) layer.push_back(q);
+        internal::Face f2;
+        if (2 * layer.size() >= annulus.size() &&
+            internal::FitFace(layer, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
+                              &f2) &&
+            f2.rms < 0.5 * face.rms) {
+          face = f2;
+          annulus.swap(layer);
+        }
+      }
+    }
     // Refine the face on the points near it (drops the slab's strays), once.
     {
       const double tol = std::max({4 * face.rms, 4 * sigma, 0.05});
@@ -808,8 +948,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         if (std::abs(face.Offset(p)) <= on_face) out.push_back(p);
       return static_cast<int>(out.size()) >= options.min_rim_points ? out : in;
     };
-    const Points3 sized =
-        face_only(static_cast<int>(core.size()) >= options.min_rim_points ? core : pts);
+    Points3 sized = face_only(static_cast<int>(core.size()) >= options.min_rim_points ? core : pts);
     internal::Cutter cut;
     if (face.type == internal::FaceType::kPlane) {
       Vec3 fu, fv;
@@ -817,7 +956,36 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       const Vec3 o = face.point;
       Points2 q2;
       for (const auto& p : sized) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
-      const circle::Result f2 = fitter2.Fit(q2, circle::Options{});
+      circle::Result f2 = fitter2.Fit(q2, circle::Options{});
+      // Robustly: samples more than 5 robust sds (1.4826 MAD about the median residual, at
+      // least 3 sigma) off the circle are dropped and it is refitted, twice. The rim band
+      // takes in stretches of other edges of the face near the hole: a fillet's crease 0.8 mm
+      // beyond the edge held a Fit4CAD hole's rim (PC18) at an RMS of 0.58 mm on noise-free
+      // samples, most of them on the edge. A rim's own samples, spread over a step outward of
+      // the edge and by the noise, lie within that (a uniform spread within 1.9 of its width
+      // of the median). With 3 robust sds the skewed outward spread of steep views lost its
+      // tail: diameters moved by up to 0.07 mm on holes_anywhere's steep cases.
+      for (int round = 0; round < 2 && IsUsable(f2.summary.termination); ++round) {
+        std::vector<double> e;
+        for (const auto& q : q2) e.push_back((q - f2.circle.center).norm() - f2.circle.radius);
+        const double med = internal::Median(e);
+        std::vector<double> dev;
+        for (double x : e) dev.push_back(std::abs(x - med));
+        const double tol = std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma);
+        Points2 kq;
+        Points3 kp;
+        for (std::size_t t = 0; t < q2.size(); ++t)
+          if (std::abs(e[t] - med) <= tol) {
+            kq.push_back(q2[t]);
+            kp.push_back(sized[t]);
+          }
+        if (kq.size() == q2.size() || static_cast<int>(kq.size()) < options.min_rim_points) break;
+        const circle::Result k2 = fitter2.Fit(kq, circle::Options{});
+        if (!IsUsable(k2.summary.termination)) break;
+        f2 = k2;
+        q2.swap(kq);
+        sized.swap(kp);
+      }
       if (IsUsable(f2.summary.termination)) {
         cut.center = o + fu * f2.circle.center.x() + fv * f2.circle.center.y();
         cut.axis = face.normal;
@@ -916,10 +1084,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     };
     const std::vector<Behind> behind = gather_behind(center, axis);
     // Out of the material: away from the wall; else away from what is seen through; else
-    // toward the viewpoint; else, on a cylinder, away from its axis (an outer face).
+    // toward the viewpoint; else, on a cylinder, away from its axis (an outer face). The wall
+    // is what `split` takes as wall, at the cutter's radius: faces beyond it whose normals
+    // also lie across the axis (a flange rising beside the hole, a fillet) are not the bore.
     std::size_t wall_pos = 0, wall_neg = 0, any_pos = 0, any_neg = 0;
     for (const auto& b : behind) {
-      if (b.kind == 0) (b.t > 0 ? wall_pos : wall_neg) += 1;
+      if (b.kind == 0 && b.rho <= cut.radius + margin) (b.t > 0 ? wall_pos : wall_neg) += 1;
       if (b.rho < 0.8 * cut.radius) (b.t > 0 ? any_pos : any_neg) += 1;
     }
     double s = 0;  // +1: axis as is points out of the material
@@ -1412,6 +1582,26 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                  std::abs(o.diameter - hole.diameter) < 0.25 * std::min(o.diameter, hole.diameter);
         }))
       continue;
+    // Both mouths of one bore (a plate sampled on both sides, as CAD samplings and merged
+    // scans are): one through hole, reported from the mouth whose wall gave the axis (else the
+    // one found first).
+    {
+      const auto other = std::find_if(holes.begin(), holes.end(),
+                                      [&](const Hole& o) { return OneBore(o, hole, P, grid, h); });
+      if (other != holes.end()) {
+        const bool walled = hole.axis_source.rfind("wall", 0) == 0;
+        const bool other_walled = other->axis_source.rfind("wall", 0) == 0;
+        Hole& kept = walled && !other_walled ? hole : *other;
+        const Hole& far = &kept == &hole ? *other : hole;
+        RefitBore(far, P, grid, h, options, &kept);
+        kept.kind = HoleKind::kThrough;
+        kept.depth = -1;
+        kept.bottom.clear();
+        kept.point_angle_deg = -1;
+        if (&kept == &hole) *other = std::move(hole);
+        continue;
+      }
+    }
     for (int i : rim) {
       hole.rim.push_back(static_cast<std::size_t>(i));
       done[rim_index[i]] = 2;
@@ -1474,11 +1664,15 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
   // Samples within 2 alpha of the first point of each marked 3 h cell (counted up to 4 M:
   // m / 4 per disc of radius alpha, four times the samples of that disc alone, so that the
   // level does not scatter from cell to cell), for all the cell's points. A cell of fewer than
-  // 3 per disc is an outlier or a stray, not a surface.
+  // 3 per disc is an outlier or a stray, not a surface, unless the whole cloud is that sparse:
+  // then the floor is a quarter of what its spacing h gives a disc (pi alpha^2 / h^2; a CAD
+  // model sampled at h = 1.2 mm holds about 2 samples per disc of 1 mm, and every cell of it
+  // is a surface's).
   const auto& runs = grid3h.runs();
   const auto& order = grid3h.order();
   std::vector<std::int8_t> level(runs.size(), 0);
   const double reach = 2 * a0, reach2 = reach * reach, cap = 4 * M;
+  const double stray = std::min(3.0, 0.25 * kPi * a0 * a0 / (h * h));
   bool any = false;
   // The rims of the holes found (input indices).
   std::vector<std::uint8_t> on_rim(r->boundary.size(), 0);
@@ -1500,7 +1694,7 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
       return m < cap;
     });
     m /= 4;
-    if (m >= M || m < 3) continue;
+    if (m >= M || m < stray) continue;
     level[k] = static_cast<std::int8_t>(std::min<double>(K, std::ceil(std::log2(M / m))));
     any = true;
   }
