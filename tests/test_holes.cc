@@ -204,21 +204,27 @@ TEST(Holes, TwoPlatesDrilledInLineAreTwoHoles) {
   for (const auto& hole : r.holes) EXPECT_NEAR(hole.diameter, 2 * R, 0.02);
 }
 
+// holes_anywhere's tilted plate at 0.3 mm with 0.3 % outliers, its first instance of
+// catalogue seed `catalogue`, seen at `tilt` degrees with `noise` mm and `sampling`.
+generators::SceneScans SteepTiltedPlate(const char* tilt, const char* noise, const char* sampling,
+                                        std::uint64_t catalogue) {
+  const auto* info = generators::FindScene("tilted-plate");
+  const auto params = generators::ResolveParams(*info, {{"spacing", "0.3"},
+                                                        {"noise", noise},
+                                                        {"outliers", "0.003"},
+                                                        {"view_angle", tilt},
+                                                        {"sampling", sampling}});
+  const std::uint64_t seed = DeriveSeed(catalogue, "holes_anywhere/tilted-plate", 0);
+  return generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
+}
+
 // A gap of a few missing samples in a sparse sampling is rimmed like a small hole: on a tilted
 // plate seen at 60 degrees by the line scanner (0.3 mm, 0.05 mm noise; the holes_anywhere case
 // of catalogue seed 12), a "hole" of 2.6 mm in a face sampled at 0.66 mm, far from every true
 // hole. A hole spans at least min_diameter_spacings (5) of its face's spacings; the true holes
 // are all still found.
 TEST(Holes, NoHoleFromAGapInASparseSampling) {
-  const auto* info = generators::FindScene("tilted-plate");
-  const auto params = generators::ResolveParams(*info, {{"spacing", "0.3"},
-                                                        {"noise", "0.05"},
-                                                        {"outliers", "0.003"},
-                                                        {"view_angle", "60"},
-                                                        {"sampling", "2"}});
-  const std::uint64_t seed = DeriveSeed(12, "holes_anywhere/tilted-plate", 0);
-  const auto scans =
-      generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
+  const auto scans = SteepTiltedPlate("60", "0.05", "2", 12);
   const Points3 P = generators::Splice(scans).points;
   const auto& truth = scans.setup.part.holes();
   auto count = [&](const holes::Options& o, std::size_t* matched) {
@@ -245,6 +251,37 @@ TEST(Holes, NoHoleFromAGapInASparseSampling) {
   std::size_t matched0 = 0;
   EXPECT_GE(count(o, &matched0), 1u) << "the gap should be rimmed without the gate";
   EXPECT_EQ(matched0, matched);
+}
+
+// The other side of that gate: a true hole as narrow. On the tilted plate seen at 70 degrees
+// (0.3 mm lattice, 0.01 mm noise; the holes_anywhere case of catalogue seed 11), the 6 mm
+// hole's face is sampled at 1.3 mm, so it spans under 5 of its spacings; its far wall shows
+// just below the edge (about 80 samples down to 2 mm), and that keeps it. A gap in a face has
+// nothing under its edge.
+TEST(Holes, NarrowHoleKeptWhereItsWallShows) {
+  const auto scans = SteepTiltedPlate("70", "0.01", "0", 11);
+  const Points3 P = generators::Splice(scans).points;
+  holes::Options o;
+  o.viewpoint = scans.setup.views.at(0).T_base_camera.translation();
+  const auto r = holes::DetectHoles(P, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  std::size_t matched = 0, narrow = 0;
+  for (const auto& t : scans.setup.part.holes()) {
+    for (const auto& h : r.holes) {
+      if ((h.center - t.center).norm() >= t.diameter / 4) continue;
+      ++matched;
+      if (h.diameter < o.min_diameter_spacings * h.spacing) {
+        ++narrow;
+        EXPECT_NEAR(t.diameter, 6.0, 0.01);
+        // Sized from a rim of samples 1.3 mm apart: to within 0.4 of a spacing.
+        EXPECT_NEAR(h.diameter, t.diameter, 0.4 * h.spacing);
+        EXPECT_GT(h.axis.dot(Vec3(*o.viewpoint - h.center)), 0);
+      }
+    }
+  }
+  EXPECT_EQ(matched, r.holes.size()) << "no false hole";
+  EXPECT_EQ(matched, scans.setup.part.holes().size());
+  EXPECT_EQ(narrow, 1u);
 }
 
 // A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart

@@ -59,6 +59,10 @@ struct UnionFind {
   }
 };
 
+// The samples under a mouth's edge that show a hole narrower than
+// Options::min_diameter_spacings to be one, not a gap in a sparse sampling.
+constexpr std::size_t kNarrowWallPoints = 10;
+
 // The variance inflation of a fit to the rim points for the correlation of their residuals
 // along the rim (neighbouring rim samples come from the same few rows of the sampling, so
 // they err alike): tau = 1 + 2 sum_k rho_k over the radial residuals ordered by angle, the
@@ -1013,10 +1017,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
     const double r_rim = cut.radius - RimBias(options, f, hole.spacing, cut.rms);
-    if (2 * r_rim < options.min_diameter_spacings * hole.spacing) {
-      ++summary->rejected_small;
-      continue;
-    }
+    // Under min_diameter_spacings, a hole only where something is seen behind its mouth (the
+    // test is below, once that is gathered).
+    const bool narrow = 2 * r_rim < options.min_diameter_spacings * hole.spacing;
     Vec3 axis = cut.axis, center = cut.center;
     // The radius from the sampling itself, no calibration: every face sample stands for the
     // same area 1 / rho on the face, so the material between the hole's edge and R_in holds
@@ -1147,6 +1150,29 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     Points3& wall = sp.wall;
     std::vector<double>& wall_depth = sp.wall_depth;
     std::vector<SeenInside>& seen = sp.seen;
+    // A gap of a few missing samples in a face has nothing under its edge: the scan sees the
+    // material's surface only. A narrow hole seen at a steep view shows its far wall just below
+    // the edge (a 6 mm hole at 70 degrees, its face sampled at 1.3 mm: about 80 wall samples
+    // down to 2 mm, 20 of them below the gathering's min_depth, their normals blended with
+    // the face's). Counted by position alone, on either side of the face (the axis's sense is
+    // a guess where nothing is seen behind): from the face's tolerance to the radius away from
+    // it, at 0.8 .. 1 of the cutter's radius plus the margin from the axis.
+    if (narrow) {
+      const double lo = face_tol, hi = std::max(min_depth, cut.radius);
+      std::size_t under = 0;
+      grid.ForEachInBox(center, cut.radius + margin + hi, [&](int j) {
+        const Vec3 d = P[j] - center;
+        const double t = axis.dot(d);
+        if (std::abs(t) < lo || std::abs(t) > hi) return true;
+        const double rho = (d - t * axis).norm();
+        under += rho >= 0.8 * cut.radius && rho <= cut.radius + margin;
+        return under < kNarrowWallPoints;
+      });
+      if (under < kNarrowWallPoints) {
+        ++summary->rejected_small;
+        continue;
+      }
+    }
     hole.wall_points = wall.size();
     double wall_depth_mean = 0, wall_depth_sd = 0;
     Points3 wall_used;             // the wall fit's inliers, when the axis comes from the wall
