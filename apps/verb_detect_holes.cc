@@ -64,6 +64,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
     j["coarse_points"] = r.summary.coarse_points;
     j["coarse_passes"] = r.summary.coarse_passes;
     if (r.holes.empty()) j["reason"] = r.summary.message;
+    if (!r.summary.warning.empty()) j["warning"] = r.summary.warning;
     j["rims"] = r.summary.rims;
     j["rejected"] = {{"small", r.summary.rejected_small},
                      {"not_circular", r.summary.rejected_fit},
@@ -80,7 +81,10 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   }
   std::cout << "holes: " << r.holes.size() << "  boundary points: " << r.summary.boundary_points
             << " of " << cloud.points.size() << "  seconds: " << seconds << "\n";
-  if (r.holes.empty()) std::cout << "reason: " << r.summary.message << "\n";
+  if (r.holes.empty())
+    std::cout << "reason: " << r.summary.message << "\n";
+  else if (!r.summary.warning.empty())
+    std::cerr << "castbench: warning: " << r.summary.warning << "\n";
   for (const auto& h : r.holes)
     std::cout << "center " << h.center.transpose() << "  axis " << h.axis.transpose()
               << "  diameter " << h.diameter << "  " << holes::ToString(h.kind) << "  axis from "

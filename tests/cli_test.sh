@@ -172,6 +172,9 @@ expect 0 '"boundary_points": [1-9]' -- "$BIN" detect-holes --input "$TMP/dh/spli
 expect 0 'holes: 1 ' -- "$BIN" detect-holes --input "$TMP/dh/spliced.ply" --method pcl_angle --filter pcl_radius
 awk 'BEGIN{for(i=0;i<150;i++)for(j=0;j<150;j++)printf "%.3f %.3f 0\n",i*0.1,j*0.1}' >"$TMP/plane.xyz"
 expect 0 '"reason": "no hole' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --json
+# The same plane in metres: refused with the reason, not run for minutes.
+awk 'BEGIN{for(i=0;i<150;i++)for(j=0;j<150;j++)printf "%.6f %.6f 0\n",i*0.0001,j*0.0001}' >"$TMP/plane_m.xyz"
+expect 2 'castbench: error: .*refused: .*metres' -- "$BIN" detect-holes --input "$TMP/plane_m.xyz"
 expect 2 'castbench: error: .*no points' -- "$BIN" detect-holes --input "$TMP/empty.xyz"
 printf '0 0 0\n1 1 1\n2 2 2\n3 3 3\n4 4 4\n' >"$TMP/line5.xyz"
 expect 2 'castbench: error: .*degenerate' -- "$BIN" detect-holes --input "$TMP/line5.xyz" --json

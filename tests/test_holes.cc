@@ -918,6 +918,28 @@ TEST(HolesGeometry, OpenGapsFollowTheLinkNotTheBins) {
   EXPECT_NEAR(OpenDegrees({}, c, z, 2.0), 360, 1e-9);
 }
 
+// A cloud out of scale with the rolling circle says so: in metres (a plate at 0.1 mm spacing
+// scaled by 1 / 1000, its 6 mm hole 0.006 across) it is refused before the boundary stage,
+// whose cost grows as (alpha / h)^2 per point; sampled coarser than the largest circle the
+// coarse passes try (2.5 mm), it runs and warns; a plate at 0.1 mm has no warning.
+TEST(Holes, SpacingOutOfScaleIsNamed) {
+  const auto s = SamplePlate(10, 0.1, 3, 0.0, 0.0, 0, 4);
+  const auto ok = holes::DetectHoles(s.points);
+  ASSERT_EQ(ok.holes.size(), 1u);
+  EXPECT_TRUE(ok.summary.warning.empty()) << ok.summary.warning;
+  Points3 metres;
+  for (const auto& p : s.points) metres.push_back(p / 1000);
+  const auto m = holes::DetectHoles(metres);
+  EXPECT_EQ(m.summary.termination, Termination::kRefused) << m.summary.message;
+  EXPECT_TRUE(m.holes.empty());
+  EXPECT_NE(m.summary.warning.find("metres"), std::string::npos) << m.summary.warning;
+  EXPECT_EQ(m.summary.message, m.summary.warning);
+  const auto coarse = SamplePlate(100, 2.5, 20, 0.0, 0.0, 0, 4);
+  const auto c = holes::DetectHoles(coarse.points);
+  ASSERT_TRUE(IsUsable(c.summary.termination)) << c.summary.message;
+  EXPECT_NE(c.summary.warning.find("falls through"), std::string::npos) << c.summary.warning;
+}
+
 TEST(Holes, EmptyCloudIsDegenerate) {
   const auto r = holes::DetectHoles({});
   EXPECT_EQ(r.summary.termination, Termination::kDegenerate);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "algorithms/circle/fit3d.h"
@@ -1849,6 +1850,29 @@ Result DetectHoles(const Points3& points, const Options& options) {
                         std::to_string(F.size()) + " of " + std::to_string(points.size()) + ")";
     return r;
   }
+  {
+    const double alpha = options.boundary_options.alpha;
+    const double alpha_max = alpha * std::pow(2.0, 0.5 * std::max(options.coarse_levels, 0));
+    std::ostringstream warn;
+    if (h < alpha / 100) {
+      // Refused, not run: a disc of radius alpha would hold pi (alpha / h)^2 > 31,000 samples
+      // for every point (a 0.46 M-point scan in metres ran past 5 minutes).
+      warn << "the cloud's spacing " << h << " is under alpha / 100 (alpha " << alpha
+           << "): alpha and the diameter limits are in the cloud's units, millimetres; a cloud in "
+              "metres needs scaling by 1000 (or a smaller --alpha)";
+      r.summary.warning = warn.str();
+      r.summary.termination = Termination::kRefused;
+      r.summary.message = r.summary.warning;
+      return r;
+    }
+    if (h > 0.5 * alpha_max)
+      warn << "the cloud's spacing " << h << " is over half the largest rolling circle tried ("
+           << alpha_max
+           << "): the circle falls through the sampling; the defaults (alpha, the diameter limits) "
+              "are for a cloud in millimetres sampled under about 2 mm, and a larger --alpha may "
+              "help";
+    r.summary.warning = warn.str();
+  }
   w = Stopwatch();
   normals::Options no = options.normals_options;
   no.threads = options.threads;
@@ -1903,6 +1927,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
                           std::to_string(r.summary.rejected_fit) + " not circular, " +
                           std::to_string(r.summary.rejected_open) + " open, " +
                           std::to_string(r.summary.rejected_material) + " without material around";
+    if (!r.summary.warning.empty()) r.summary.message += "; " + r.summary.warning;
   }
   return r;
 }

@@ -188,6 +188,12 @@ struct Summary {
   std::size_t coarse_points = 0;
   int coarse_passes = 0;
   double noise = 0;  // estimated noise sigma normal to the surface (mm)
+  // Set when the cloud's spacing is out of scale with the rolling circle: under alpha / 100
+  // (coordinates in metres, say: alpha and the diameter limits are in the cloud's units, mm;
+  // the run is then refused, kRefused, before its cost grows as (alpha / h)^2 per point), or
+  // over half the largest alpha the coarse passes try (the circle falls through the sampling
+  // everywhere). Empty otherwise.
+  std::string warning;
 };
 
 struct Result {
