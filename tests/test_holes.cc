@@ -169,22 +169,25 @@ Points3 DrilledPlate(double z0, double T, double R, double h, double y_max, bool
 // wall between them (their normals blend with the faces' over the normal estimator's
 // neighbourhood, so the wall is taken by its distance from the axis). The flange beside it,
 // whose normals also lie across the axis, used to count as wall above the top face and turned
-// the axis into the material: the wall was then looked for in the air and not found.
+// the axis into the material: the wall was then looked for in the air and not found. On a
+// 1.5 mm sheet the far mouth's edge samples are not marked (the normals' neighbourhood spans
+// the sheet), its rim comes out 1.5 mm wide, and it used to stand as a second hole.
 TEST(Holes, BothMouthsOfABoreSampledWholeAreOneHole) {
   const double R = 3, h = 0.25;
-  for (const bool flange : {false, true}) {
-    const Points3 P = DrilledPlate(0, 3, R, h, flange ? 6 : 10, flange);
+  // (A flange beside the 1.5 mm sheet's far mouth keeps that mouth from closing at all.)
+  for (const auto& [T, flange] : {std::pair{3.0, false}, {3.0, true}, {1.5, false}}) {
+    const Points3 P = DrilledPlate(0, T, R, h, flange ? 6 : 10, flange);
     const auto r = holes::DetectHoles(P);
     ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-    ASSERT_EQ(r.holes.size(), 1u) << "flange " << flange << ": " << r.summary.message;
+    ASSERT_EQ(r.holes.size(), 1u) << "T " << T << " flange " << flange << ": " << r.summary.message;
     const auto& hole = r.holes[0];
     EXPECT_EQ(hole.kind, holes::HoleKind::kThrough);
     EXPECT_EQ(hole.axis_source, "wall");
-    EXPECT_NEAR(hole.diameter, 2 * R, 0.01) << "flange " << flange;
+    EXPECT_NEAR(hole.diameter, 2 * R, 0.01) << "T " << T << " flange " << flange;
     EXPECT_LT(hole.center.head<2>().norm(), 0.01);
     // At either mouth, the axis out of the material.
     const bool top = std::abs(hole.center.z()) < 0.01;
-    EXPECT_TRUE(top || std::abs(hole.center.z() + 3) < 0.01) << hole.center.transpose();
+    EXPECT_TRUE(top || std::abs(hole.center.z() + T) < 0.01) << hole.center.transpose();
     EXPECT_GT(top ? hole.axis.z() : -hole.axis.z(), 0.99999) << hole.axis.transpose();
   }
 }

@@ -288,73 +288,63 @@ void ClassifyKind(const std::vector<SeenInside>& seen, const BottomTests& t, Hol
 }
 
 // Whether holes a and b are the two mouths of one bore: coaxial (5 degrees, a quarter of the
-// diameter), of one size (within a quarter), back to back (each axis, out of the material,
-// points away from the other mouth), with the bore's wall at every depth between them (a
-// sample at 0.8 .. 1.2 of the radius in each slice of max(2 h, a sixteenth of the length))
-// and nothing inside it (within half the radius): two plates drilled in line, a gap between
-// them, are two holes.
-bool OneBore(const Hole& a, const Hole& b, const Points3& P, const spatial::Grid& grid, double h) {
+// diameter), of about one size (within half the smaller diameter: on a 1.5 mm sheet sampled
+// on both faces the far mouth's rim came out 1.5 mm wide of its 6 mm bore), back to back (each
+// axis, out of the material, points away from the other mouth), with the bore's wall at every
+// depth between them and nothing inside it. The wall: samples at 0.8 .. 1.2 of the smaller
+// radius, min(h, L / 4) clear of either face (whose own samples about the edge lie there too),
+// one at least in each slice of max(2 h, L / 16) of the length L between; inside: within half
+// that radius, at most a twentieth of the wall's count. Two plates drilled in line, a gap
+// between them, are two holes, and so are the steps of a counterbore or a countersink (no wall
+// at the smaller radius along the wider step). *wall: the wall samples, when true.
+bool OneBore(const Hole& a, const Hole& b, const Points3& P, const spatial::Grid& grid, double h,
+             Points3* wall) {
   const double D = std::min(a.diameter, b.diameter), R = 0.5 * D;
-  if (!(D > 0) || std::abs(a.diameter - b.diameter) >= 0.25 * D) return false;
+  if (!(D > 0) || std::abs(a.diameter - b.diameter) >= 0.5 * D) return false;
   if (std::abs(a.axis.dot(b.axis)) < std::cos(5 * kDegToRad)) return false;
   const Vec3 d = b.center - a.center;
   const double L = -a.axis.dot(d);  // b's mouth below a's
   if (!(L > 0) || !(b.axis.dot(d) > 0) || (d + L * a.axis).norm() >= 0.25 * D) return false;
-  const int slices = std::clamp(static_cast<int>(std::floor(L / (2 * h))), 1, 16);
-  const double step = L / slices;
-  std::size_t inside = 0, wall = 0;
+  const double clear = std::min(h, 0.25 * L), span = L - 2 * clear;
+  const int slices = std::clamp(static_cast<int>(std::floor(span / (2 * h))), 1, 16);
+  const double step = span / slices;
+  std::size_t inside = 0;
+  wall->clear();
   for (int k = 0; k < slices; ++k) {
-    const Vec3 mid = a.center - a.axis * ((k + 0.5) * step);
+    const Vec3 mid = a.center - a.axis * (clear + (k + 0.5) * step);
     std::size_t here = 0;
     grid.ForEachInBox(mid, std::max(1.2 * R, 0.5 * step), [&](int j) {
       const Vec3 q = P[j] - mid;
       const double t = a.axis.dot(q);
       if (std::abs(t) > 0.5 * step) return true;
       const double rho = (q - t * a.axis).norm();
-      if (rho < 0.5 * R)
+      if (rho < 0.5 * R) {
         ++inside;
-      else if (rho >= 0.8 * R && rho <= 1.2 * R)
+      } else if (rho >= 0.8 * R && rho <= 1.2 * R) {
         ++here;
+        wall->push_back(P[j]);
+      }
       return true;
     });
     if (here == 0) return false;
-    wall += here;
   }
-  return inside <= std::max<std::size_t>(2, wall / 20);
+  return inside <= std::max<std::size_t>(2, wall->size() / 20);
 }
 
-// The bore of `kept` and `far`, two mouths of one bore (OneBore), from its samples between
-// them (0.8 .. 1.2 of the radius, a spacing clear of either face; their normals are not
-// asked: a wall seen whole, as densely as its faces, has normals blended with theirs over a
-// normal estimator's neighbourhood): a free cylinder, taken for kept's axis, centre (where it
-// pierces kept's plane face) and diameter where it passes the gates a mouth's own wall fit
-// passes (radius within max(0.1 r, 5 h), axis within max_wall_tilt_deg). The covariance
-// across the axis and the axis's sd are the wall's (WallCenterBound at its RMS, inflated for
-// the residuals' correlation around it); along the axis, the face's as before.
-void RefitBore(const Hole& far, const Points3& P, const spatial::Grid& grid, double h,
-               const Options& options, Hole* kept) {
+// The bore of `kept` and `far`, two mouths of one bore, from its `wall` samples between them
+// (OneBore's: taken by their distance from the axis, not by their normals, since a wall seen
+// whole, as densely as its faces, has normals blended with theirs over a normal estimator's
+// neighbourhood): a free cylinder, taken for kept's axis, centre (where it pierces kept's
+// plane face) and diameter where it passes the gates a mouth's own wall fit passes (radius
+// within max(0.1 r, 5 h) of the smaller mouth's, axis within max_wall_tilt_deg). The
+// covariance across the axis and the axis's sd are the wall's (WallCenterBound at its RMS,
+// inflated for the residuals' correlation around it); along the axis, the face's as before.
+void RefitBore(const Hole& far, const Points3& wall, double h, const Options& options, Hole* kept) {
   if (kept->face != FaceKind::kPlane) return;
-  const double R = 0.5 * kept->diameter;
+  const double R = 0.5 * std::min(kept->diameter, far.diameter);
   const Vec3 a = kept->axis;
-  const double L = a.dot(kept->center - far.center);
-  const double clear = std::min(h, 0.25 * L);
-  Points3 wall;
-  const int slices = std::max(1, static_cast<int>(std::ceil(L / (1.2 * R))));
-  const double step = L / slices;
-  for (int k = 0; k < slices; ++k) {
-    const Vec3 mid = kept->center - a * ((k + 0.5) * step);
-    grid.ForEachInBox(mid, std::max(1.2 * R, 0.5 * step), [&](int j) {
-      const Vec3 q = P[j] - mid;
-      const double t = a.dot(q);
-      const double depth = (k + 0.5) * step - t;
-      if (std::abs(t) > 0.5 * step || depth < clear || depth > L - clear) return true;
-      const double rho = (q - t * a).norm();
-      if (rho >= 0.8 * R && rho <= 1.2 * R) wall.push_back(P[j]);
-      return true;
-    });
-  }
   if (static_cast<int>(wall.size()) < std::min(options.min_wall_points, 20)) return;
-  const internal::Wall w = internal::FitWall(wall, kept->center - a * (0.5 * L), a, R);
+  const internal::Wall w = internal::FitWall(wall, 0.5 * (kept->center + far.center), a, R);
   const double tilt = std::acos(std::clamp(std::abs(w.axis.dot(a)), 0.0, 1.0)) / kDegToRad;
   if (!w.ok || tilt > options.max_wall_tilt_deg ||
       std::abs(w.radius - R) > std::max(0.1 * R, 5 * h))
@@ -1613,14 +1603,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // scans are): one through hole, reported from the mouth whose wall gave the axis (else the
     // one found first).
     {
-      const auto other = std::find_if(holes.begin(), holes.end(),
-                                      [&](const Hole& o) { return OneBore(o, hole, P, grid, h); });
+      Points3 bore;
+      const auto other = std::find_if(holes.begin(), holes.end(), [&](const Hole& o) {
+        return OneBore(o, hole, P, grid, h, &bore);
+      });
       if (other != holes.end()) {
         const bool walled = hole.axis_source.rfind("wall", 0) == 0;
         const bool other_walled = other->axis_source.rfind("wall", 0) == 0;
         Hole& kept = walled && !other_walled ? hole : *other;
         const Hole& far = &kept == &hole ? *other : hole;
-        RefitBore(far, P, grid, h, options, &kept);
+        RefitBore(far, bore, h, options, &kept);
         kept.kind = HoleKind::kThrough;
         kept.depth = -1;
         kept.bottom.clear();
