@@ -99,6 +99,8 @@ TEST(Holes, Fit4CadHolesToTheirCylinders) {
       }
       EXPECT_LE(best, 0.01) << name << ": hole of diameter " << h.diameter << " at "
                             << h.center.transpose() << " (" << h.axis_source << ")";
+      // Its rim, also where the mouth kept for a bore is the one found second.
+      EXPECT_GE(h.rim.size(), 24u) << name << ": hole at " << h.center.transpose();
       ++holes_found;
       from_rim += h.axis_source == "face";
     }
@@ -183,6 +185,7 @@ TEST(Holes, BothMouthsOfABoreSampledWholeAreOneHole) {
     const auto& hole = r.holes[0];
     EXPECT_EQ(hole.kind, holes::HoleKind::kThrough);
     EXPECT_EQ(hole.axis_source, "wall");
+    EXPECT_GE(hole.rim.size(), 24u) << "the kept mouth's rim";
     EXPECT_NEAR(hole.diameter, 2 * R, 0.01) << "T " << T << " flange " << flange;
     EXPECT_LT(hole.center.head<2>().norm(), 0.01);
     // At either mouth, the axis out of the material.

@@ -1599,9 +1599,14 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                  std::abs(o.diameter - hole.diameter) < 0.25 * std::min(o.diameter, hole.diameter);
         }))
       continue;
+    for (int i : rim) {
+      hole.rim.push_back(static_cast<std::size_t>(i));
+      done[rim_index[i]] = 2;
+    }
+    done[ri] = 2;
     // Both mouths of one bore (a plate sampled on both sides, as CAD samplings and merged
     // scans are): one through hole, reported from the mouth whose wall gave the axis (else the
-    // one found first).
+    // one found first), with that mouth's rim; both rims are used up.
     {
       Points3 bore;
       const auto other = std::find_if(holes.begin(), holes.end(), [&](const Hole& o) {
@@ -1621,11 +1626,6 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         continue;
       }
     }
-    for (int i : rim) {
-      hole.rim.push_back(static_cast<std::size_t>(i));
-      done[rim_index[i]] = 2;
-    }
-    done[ri] = 2;
     holes.push_back(std::move(hole));
   }
   return holes;
