@@ -271,6 +271,33 @@ TEST(CircleRansac, IgnoresOutliers) {
   EXPECT_GT((g.circle.center - truth.center).norm(), 0.05);
 }
 
+// A rim seen with a narrower bore's wall below it (a counterbore's step, a blind hole's
+// cone seen at a tilt): the wall's samples, off the rim's plane, project inside the rim. A
+// circle in space takes as inliers only samples within the threshold of its plane, so the
+// wall's samples, though more, do not make the circle; projected with the rest, they do.
+TEST(CircleRansac, In3DTakesOnlyItsPlanesInliers) {
+  Rng rng(DeriveSeed(7, "circle_ransac_3d_wall"));
+  Points3 pts;
+  for (int i = 0; i < 60; ++i) {
+    const double phi = rng.Uniform(0, 2 * M_PI);
+    pts.push_back(Vec3(5 * std::cos(phi), 5 * std::sin(phi), 0.01 * rng.Normal()));
+  }
+  for (int i = 0; i < 200; ++i) {
+    const double phi = rng.Uniform(0, 2 * M_PI);
+    pts.push_back(Vec3(4 * std::cos(phi), 4 * std::sin(phi), rng.Uniform(-6, -2)));
+  }
+  Options o;
+  o.ransac_threshold = 0.1;
+  const Result3 r = Fit3D("ransac", pts, o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  EXPECT_NEAR(r.circle.radius, 5.0, 0.01);
+  EXPECT_LT(r.circle.center.norm(), 0.01);
+  EXPECT_NEAR(std::abs(r.circle.normal.z()), 1.0, 1e-4);
+  const Result3 all = Fit3D(Fitters().Get("ransac"), plane::Fitters().Get("ransac"), pts, o);
+  ASSERT_TRUE(IsUsable(all.summary.termination)) << all.summary.message;
+  EXPECT_NEAR(all.circle.radius, 4.0, 0.05) << "projected with the wall, the wall's circle wins";
+}
+
 TEST(CircleKcr, MatchesClosedFormForEvenlySpacedFullCircle) {
   // n evenly spaced points on a full circle: JᵀJ = diag(n/2, n/2, n), so the bound on the
   // centre is 2σ²/n per coordinate (4σ²/n in total) and σ²/n on the radius.

@@ -259,6 +259,12 @@ TEST(Holes, NoHoleFromAGapInASparseSampling) {
   EXPECT_EQ(matched0, matched);
 }
 
+// DetectHoles on a scene's one view, its camera the viewpoint (set in *o).
+holes::Result DetectFromItsCamera(const generators::SceneScans& scans, holes::Options* o) {
+  o->viewpoint = scans.setup.views.at(0).T_base_camera.translation();
+  return holes::DetectHoles(generators::Splice(scans).points, *o);
+}
+
 // The other side of that gate: a true hole as narrow. On the tilted plate seen at 70 degrees
 // (0.3 mm lattice, 0.01 mm noise; the holes_anywhere case of catalogue seed 11), the 6 mm
 // hole's face is sampled at 1.3 mm, so it spans under 5 of its spacings; its far wall shows
@@ -266,10 +272,8 @@ TEST(Holes, NoHoleFromAGapInASparseSampling) {
 // nothing under its edge.
 TEST(Holes, NarrowHoleKeptWhereItsWallShows) {
   const auto scans = SteepTiltedPlate("70", "0.01", "0", 11);
-  const Points3 P = generators::Splice(scans).points;
   holes::Options o;
-  o.viewpoint = scans.setup.views.at(0).T_base_camera.translation();
-  const auto r = holes::DetectHoles(P, o);
+  const auto r = DetectFromItsCamera(scans, &o);
   ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
   std::size_t matched = 0, narrow = 0;
   for (const auto& t : scans.setup.part.holes()) {
@@ -288,6 +292,48 @@ TEST(Holes, NarrowHoleKeptWhereItsWallShows) {
   EXPECT_EQ(matched, r.holes.size()) << "no false hole";
   EXPECT_EQ(matched, scans.setup.part.holes().size());
   EXPECT_EQ(narrow, 1u);
+}
+
+// Every hole of a steep scan whose rim is seen but `missed`, matched and sized to `tol_mm`,
+// with no false hole: the cases below are holes_anywhere's, of catalogue seed 12.
+void ExpectHolesSized(const generators::SceneScans& scans, double tol_mm, std::size_t missed) {
+  holes::Options o;
+  const auto r = DetectFromItsCamera(scans, &o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  std::size_t matched = 0, expected = 0;
+  for (const auto& t : scans.setup.part.holes()) {
+    const bool seen = generators::RimVisibility(scans.setup.part, scans.setup.camera,
+                                                scans.setup.views.at(0).T_base_camera, t) >= 0.98;
+    expected += seen;
+    for (const auto& h : r.holes) {
+      if ((h.center - t.center).norm() >= t.diameter / 4) continue;
+      ++matched;
+      EXPECT_NEAR(h.diameter, t.diameter, tol_mm) << "hole of " << t.diameter << " mm";
+    }
+  }
+  EXPECT_EQ(matched, r.holes.size()) << "no false hole";
+  EXPECT_EQ(matched + missed, expected);
+}
+
+// Seen at 60 degrees by the line scanner (0.3 mm, 0.01 mm noise), grazing dropouts thin the
+// face, and a 16.6 mm hole's rim component also holds the lower edge of its wall's lit part,
+// 3 to 5 mm below the face (about 250 samples). Projected into the rim's plane with the rest,
+// they drew the rim's RANSAC circle 1 mm off and its rim stayed open (closure 0.74): a circle
+// in space now takes only its plane's inliers. Its cutter fit then held 16 samples of a
+// neighbour's rim 2.5 to 3 mm outward (RMS 0.77 mm against a gate of 0.61): the RANSAC circle
+// of the samples gives the fit a second chance. Before, 7 of 8 holes were found.
+TEST(Holes, SteepLineScanRimTakesItsFaceAlone) {
+  ExpectHolesSized(SteepTiltedPlate("60", "0.01", "2", 12), 0.05, 0);
+}
+
+// Seen at 70 degrees (0.3 mm lattice, 0.01 mm noise), the first coarse pass found a 14.5 mm
+// hole from a rim a step off in the sparse face, too far to gather the wall (centre 0.78 mm
+// and diameter 1.1 mm off); the next pass found it again from its wall, exactly, and was
+// dropped as known. A hole found again with its axis from the wall now replaces the one
+// found from its rim alone. The 3.2 mm hole stays missed: grazing dropouts leave its face
+// about 1 mm apart there, so it spans 3 spacings and its rim is a few scattered samples.
+TEST(Holes, HoleFoundAgainFromItsWallReplacesTheRimsFind) {
+  ExpectHolesSized(SteepTiltedPlate("70", "0.01", "0", 12), 0.05, 1);
 }
 
 // A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart

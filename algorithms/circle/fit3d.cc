@@ -27,7 +27,7 @@ double RmsDistance3(const Points3& points, const Circle3& c) {
 }
 
 Result3 Fit3D(const Fitter& fitter, const plane::Fitter& plane_fitter, const Points3& points,
-              const Options& options) {
+              const Options& options, bool plane_inliers_only) {
   Result3 out;
   std::string why;
   if (!options.IsValid(&why)) {
@@ -52,6 +52,8 @@ Result3 Fit3D(const Fitter& fitter, const plane::Fitter& plane_fitter, const Poi
   flat.reserve(points.size());
   for (const auto& p : points) {
     const Vec3 d = p - pr.plane.point;
+    if (plane_inliers_only && !(std::abs(d.dot(pr.plane.normal)) <= options.ransac_threshold))
+      continue;
     flat.emplace_back(d.dot(u), d.dot(v));
   }
   const Result r2 = fitter.Fit(flat, options);
@@ -66,7 +68,8 @@ Result3 Fit3D(const Fitter& fitter, const plane::Fitter& plane_fitter, const Poi
 
 Result3 Fit3D(const std::string& method, const Points3& points, const Options& options) {
   const std::string plane_method = method == "ransac" ? "ransac" : "least_squares";
-  return Fit3D(Fitters().Get(method), plane::Fitters().Get(plane_method), points, options);
+  return Fit3D(Fitters().Get(method), plane::Fitters().Get(plane_method), points, options,
+               method == "ransac");
 }
 
 }  // namespace castbench::circle

@@ -287,6 +287,16 @@ void ClassifyKind(const std::vector<SeenInside>& seen, const BottomTests& t, Hol
   if (far >= 10) hole->kind = HoleKind::kThrough;
 }
 
+// One hole found twice (two rims of one hole, or two passes): centres and diameters within a
+// quarter of the smaller diameter.
+bool SameHole(const Hole& a, const Hole& b) {
+  const double d = std::min(a.diameter, b.diameter);
+  return (a.center - b.center).norm() < 0.25 * d && std::abs(a.diameter - b.diameter) < 0.25 * d;
+}
+
+// Whether the axis and size came from a wall fit ("wall", "wall+face"), not the rim alone.
+bool Walled(const Hole& h) { return h.axis_source.rfind("wall", 0) == 0; }
+
 // Whether holes a and b are the two mouths of one bore: coaxial (5 degrees, a quarter of the
 // diameter), of about one size (within half the smaller diameter: on a 1.5 mm sheet sampled
 // on both faces the far mouth's rim came out 1.5 mm wide of its 6 mm bore), back to back (each
@@ -952,6 +962,31 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       Points2 q2;
       for (const auto& p : sized) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
       circle::Result f2 = fitter2.Fit(q2, circle::Options{});
+      // A rim that fails the RMS gate may hold stretches of other edges far enough off to
+      // pull the fit, and the robust sd below with it (a steep view's dropouts link the rims
+      // of neighbouring holes): the samples within the rim band of their RANSAC circle, and
+      // their fit, get a second chance.
+      if (IsUsable(f2.summary.termination) &&
+          !(f2.summary.rms <= options.max_rms_spacings * h + 3 * sigma)) {
+        circle::Options rr;
+        rr.ransac_threshold = band;
+        const circle::Result g = circle::Fitters().Get("ransac").Fit(q2, rr);
+        Points2 kq;
+        Points3 kp;
+        for (std::size_t t = 0; t < q2.size() && IsUsable(g.summary.termination); ++t)
+          if (std::abs((q2[t] - g.circle.center).norm() - g.circle.radius) <= band) {
+            kq.push_back(q2[t]);
+            kp.push_back(sized[t]);
+          }
+        if (static_cast<int>(kq.size()) >= options.min_rim_points) {
+          const circle::Result k2 = fitter2.Fit(kq, circle::Options{});
+          if (IsUsable(k2.summary.termination)) {
+            f2 = k2;
+            q2.swap(kq);
+            sized.swap(kp);
+          }
+        }
+      }
       // Robustly: samples more than 5 robust sds (1.4826 MAD about the median residual, at
       // least 3 sigma) off the circle are dropped and it is refitted, twice. The rim band
       // takes in stretches of other edges of the face near the hole: a fillet's crease 0.8 mm
@@ -1594,10 +1629,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     }
     // The same hole twice (two rims of one hole, each closed by gathering the other's
     // points): the first stands.
-    if (std::any_of(holes.begin(), holes.end(), [&](const Hole& o) {
-          return (o.center - hole.center).norm() < 0.25 * std::min(o.diameter, hole.diameter) &&
-                 std::abs(o.diameter - hole.diameter) < 0.25 * std::min(o.diameter, hole.diameter);
-        }))
+    if (std::any_of(holes.begin(), holes.end(), [&](const Hole& o) { return SameHole(o, hole); }))
       continue;
     for (int i : rim) {
       hole.rim.push_back(static_cast<std::size_t>(i));
@@ -1613,9 +1645,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         return OneBore(o, hole, P, grid, h, &bore);
       });
       if (other != holes.end()) {
-        const bool walled = hole.axis_source.rfind("wall", 0) == 0;
-        const bool other_walled = other->axis_source.rfind("wall", 0) == 0;
-        Hole& kept = walled && !other_walled ? hole : *other;
+        Hole& kept = Walled(hole) && !Walled(*other) ? hole : *other;
         const Hole& far = &kept == &hole ? *other : hole;
         RefitBore(far, bore, h, options, &kept);
         kept.kind = HoleKind::kThrough;
@@ -1792,13 +1822,23 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
       // rim at this alpha has a sample at least every alpha of its turn.
       if (static_cast<double>(hole.rim.size()) < kPi * hole.diameter / ak) continue;
       // Found already, or crossing a hole found (two mouths on a face do not overlap: a circle
-      // that does spans several holes' rims at this alpha).
-      bool known = false;
-      for (const auto& old : r->holes)
-        if ((old.center - hole.center).norm() < 0.5 * (old.diameter + hole.diameter)) known = true;
-      if (known) continue;
+      // that does spans several holes' rims at this alpha). A hole found again with its axis
+      // from the wall replaces one found by an earlier pass from its rim alone (at a finer
+      // alpha a steep view's sparse face leaves the rim's circle a step or two off, and the
+      // wall gathered about it too thin to fit).
+      Hole* known = nullptr;
+      bool crossing = false;
+      for (auto& old : r->holes)
+        if ((old.center - hole.center).norm() < 0.5 * (old.diameter + hole.diameter)) {
+          crossing = true;
+          if (!known && SameHole(old, hole)) known = &old;
+        }
+      if (crossing && !(known && Walled(hole) && !Walled(*known))) continue;
       for (auto& i : hole.rim) i = index[sub[i]];
-      r->holes.push_back(std::move(hole));
+      if (known)
+        *known = std::move(hole);
+      else
+        r->holes.push_back(std::move(hole));
     }
   }
 }
