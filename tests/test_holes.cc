@@ -212,16 +212,21 @@ TEST(Holes, TwoPlatesDrilledInLineAreTwoHoles) {
 
 // holes_anywhere's tilted plate at 0.3 mm with 0.3 % outliers, its first instance of
 // catalogue seed `catalogue`, seen at `tilt` degrees with `noise` mm and `sampling`.
-generators::SceneScans SteepTiltedPlate(const char* tilt, const char* noise, const char* sampling,
-                                        std::uint64_t catalogue) {
-  const auto* info = generators::FindScene("tilted-plate");
+generators::SceneScans AnywhereScene(const std::string& scene, const char* tilt, const char* noise,
+                                     const char* sampling, std::uint64_t catalogue) {
+  const auto* info = generators::FindScene(scene);
   const auto params = generators::ResolveParams(*info, {{"spacing", "0.3"},
                                                         {"noise", noise},
                                                         {"outliers", "0.003"},
                                                         {"view_angle", tilt},
                                                         {"sampling", sampling}});
-  const std::uint64_t seed = DeriveSeed(catalogue, "holes_anywhere/tilted-plate", 0);
-  return generators::GenerateScene(generators::BuildScene("tilted-plate", params, seed), seed);
+  const std::uint64_t seed = DeriveSeed(catalogue, "holes_anywhere/" + scene, 0);
+  return generators::GenerateScene(generators::BuildScene(scene, params, seed), seed);
+}
+
+generators::SceneScans SteepTiltedPlate(const char* tilt, const char* noise, const char* sampling,
+                                        std::uint64_t catalogue) {
+  return AnywhereScene("tilted-plate", tilt, noise, sampling, catalogue);
 }
 
 // A gap of a few missing samples in a sparse sampling is rimmed like a small hole: on a tilted
@@ -334,6 +339,35 @@ TEST(Holes, SteepLineScanRimTakesItsFaceAlone) {
 // about 1 mm apart there, so it spans 3 spacings and its rim is a few scattered samples.
 TEST(Holes, HoleFoundAgainFromItsWallReplacesTheRimsFind) {
   ExpectHolesSized(SteepTiltedPlate("70", "0.01", "0", 12), 0.05, 1);
+}
+
+// A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
+// radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
+// case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit
+// cylinders to 0.023 - 0.048 mm, and a gate at twice the estimate kept half of them planes:
+// their centres lay 0.11 - 0.18 mm inside the body, one axis 2.5 degrees off. Seen by the
+// line scanner, a 10.3 mm hole's rim closes only when gathered, and the gathered circle's
+// refit to its inner samples now runs on a curved face too (it ran on planes only, and the
+// rim, 0.5 mm too wide, failed the material test).
+TEST(Holes, CurvedFaceFittedWhateverTheNoiseEstimate) {
+  for (const char* sampling : {"0", "2"}) {
+    SCOPED_TRACE(std::string("sampling ") + sampling);
+    const auto scans = AnywhereScene("curved-holes", "30", "0.05", sampling, 12);
+    holes::Options o;
+    const auto r = DetectFromItsCamera(scans, &o);
+    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+    std::size_t matched = 0;
+    for (const auto& t : scans.setup.part.holes())
+      for (const auto& h : r.holes) {
+        if ((h.center - t.center).norm() >= t.diameter / 4) continue;
+        ++matched;
+        EXPECT_EQ(h.face, holes::FaceKind::kCylinder);
+        EXPECT_LT((h.center - t.center).norm(), 0.05) << "hole of " << t.diameter << " mm";
+        EXPECT_LT(normals::AngleDeg(h.axis, t.axis), 0.2);
+      }
+    EXPECT_EQ(matched, r.holes.size()) << "no false hole";
+    EXPECT_EQ(matched, scans.setup.part.holes().size());
+  }
 }
 
 // A hole in a face sampled far more sparsely than the rest of the cloud (rows 0.55 mm apart

@@ -106,8 +106,8 @@ bool Face::Pierce(const Vec3& o, const Vec3& d, Vec3* x) const {
   return true;
 }
 
-bool FitFace(const Points3& pts, const Vec3& reference, double noise, double min_radius,
-             double max_radius, Face* face, double cylinder_gain) {
+bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, double max_radius,
+             Face* face, double cylinder_gain) {
   if (pts.size() < 10) return false;
   const plane::Result pl = plane::Fitters().Get("least_squares").Fit(pts, plane::Options{});
   if (!IsUsable(pl.summary.termination)) return false;
@@ -118,7 +118,37 @@ bool FitFace(const Points3& pts, const Vec3& reference, double noise, double min
   f.rms = pl.summary.rms;
   f.points = pts.size();
   *face = f;
-  if (pts.size() < 30 || !(pl.summary.rms > 2 * noise)) return true;
+  if (pts.size() < 30 || !(pl.summary.rms > 0)) return true;
+  // The cylinder only where curvature shows: the quadric height field over the plane,
+  // w = a u^2 + b uv + c v^2 + d u + e v + f (linear least squares, the plane's frame about the
+  // centroid), must fit below cylinder_gain times the plane's RMS, as the cylinder must (a
+  // cylinder of radius over the annulus's is a quadric to second order). The robust cylinder
+  // fit costs far more, and most faces about holes are flat.
+  {
+    Vec3 u, v;
+    circle::PlaneBasis(pl.plane.normal, &u, &v);
+    Vec3 m = Vec3::Zero();
+    for (const auto& p : pts) m += p;
+    m /= static_cast<double>(pts.size());
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+    double ww = 0;
+    for (const auto& p : pts) {
+      const Vec3 d = p - m;
+      const double x = d.dot(u), y = d.dot(v), w = d.dot(pl.plane.normal);
+      Eigen::Matrix<double, 6, 1> row;
+      row << x * x, x * y, y * y, x, y, 1;
+      A.selfadjointView<Eigen::Lower>().rankUpdate(row);
+      b += row * w;
+      ww += w * w;
+    }
+    const Eigen::Matrix<double, 6, 6> full = A.selfadjointView<Eigen::Lower>();
+    const Eigen::Matrix<double, 6, 1> coef = full.ldlt().solve(b);
+    // Residual sum of squares of the normal equations' solution: w.w - 2 c.b + c.A c.
+    const double sse = ww - 2 * coef.dot(b) + coef.dot(full * coef);
+    const double quad_rms = std::sqrt(std::max(0.0, sse) / static_cast<double>(pts.size()));
+    if (coef.allFinite() && !(quad_rms < cylinder_gain * pl.summary.rms)) return true;
+  }
   cylinder::Options co;
   co.max_radius = max_radius;
   const cylinder::Result cr = cylinder::Fitters().Get("robust_least_squares").Fit(pts, nullptr, co);

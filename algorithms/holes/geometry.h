@@ -51,13 +51,19 @@ struct Face {
   bool Pierce(const Vec3& o, const Vec3& d, Vec3* x) const;
 };
 
-// Plane (least squares) and, when the plane's RMS exceeds 2 `noise` sigmas (a flat face's
-// is about one), a cylinder (robust_least_squares) through `points`; the cylinder is taken when
-// its RMS is below `cylinder_gain` times the plane's and its radius is within
-// [min_radius, max_radius]. The normal is oriented to agree with `reference`. False if no
-// plane fits.
-bool FitFace(const Points3& points, const Vec3& reference, double noise, double min_radius,
-             double max_radius, Face* face, double cylinder_gain = 0.7);
+// Plane (least squares) and, from 30 points on and where a quadric height field over the
+// plane fits below `cylinder_gain` times the plane's RMS (curvature shows), a cylinder
+// (robust_least_squares) through `points`; the cylinder is taken when its RMS is below
+// `cylinder_gain` times the plane's and its radius is within [min_radius, max_radius]. The
+// quadric test is linear least squares, a small part of the cylinder fit's cost (the holes
+// stage of the 1.3 M-point specimen: 0.37 s with the cylinder tried on every face, 0.14 s with
+// the test). Not gated on a noise estimate: the cloud's (holes' sigma) is one for the whole
+// scan, and on a body of radius 72 mm seen at 30 degrees with 0.05 mm depth noise it was
+// 0.075 mm where the faces about the holes fit cylinders to 0.023 - 0.048 mm; a gate at twice
+// it kept half of them flat, their centres 0.1 - 0.18 mm deep. The normal is oriented to agree
+// with `reference`. False if no plane fits.
+bool FitFace(const Points3& points, const Vec3& reference, double min_radius, double max_radius,
+             Face* face, double cylinder_gain = 0.7);
 
 // Dense Levenberg-Marquardt with forward-difference Jacobian: minimises |r(x)|^2,
 // residuals(x, r) fills r (size m). Returns the iterations used, -1 on failure.

@@ -702,8 +702,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           // The circle of the inner samples in the face's plane decides: the near edge
           // scatters its samples up to a row or two outward, while the far edge (a crease into
           // the wall seen beyond it) and the wall's first samples below it lie on the circle
-          // seen along the axis. The face from the annulus about the circle; on a plane, the
-          // gathered samples in its plane, refitted five times to those at most
+          // seen along the axis. The face from the annulus about the circle; the gathered
+          // samples seen along its normal at the circle's centre (a curved face's rim is a
+          // saddle, a circle seen so), refitted five times to those at most
           // max(3 sigma, band / 2) outside the circle (and inward within the gathering band).
           {
             const Vec3 gc = fit.circle.center, gn = fit.circle.normal;
@@ -721,11 +722,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
               return true;
             });
             internal::Face gf;
-            if (internal::FitFace(ann, gn, sigma, std::max(2 * gr, options.min_face_radius / 2),
-                                  1e4, &gf) &&
-                gf.type == internal::FaceType::kPlane) {
+            if (internal::FitFace(ann, gn, std::max(2 * gr, options.min_face_radius / 2), 1e4,
+                                  &gf)) {
+              const Vec3 fn = gf.NormalAt(gc);
               Vec3 fu, fv;
-              circle::PlaneBasis(gf.normal, &fu, &fv);
+              circle::PlaneBasis(fn, &fu, &fv);
               Points2 q2;
               for (const auto& p : pts) q2.emplace_back(fu.dot(p - gc), fv.dot(p - gc));
               circle::Circle2 ci{Vec2::Zero(), gr};
@@ -744,8 +745,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
               }
               if (ok) {
                 const Vec3 c3 = gc + fu * ci.center.x() + fv * ci.center.y();
-                fit.circle.center = c3 - gf.Offset(c3) * gf.normal;
-                fit.circle.normal = gf.normal;
+                fit.circle.center = c3 - gf.Offset(c3) * fn;
+                fit.circle.normal = fn;
                 fit.circle.radius = ci.radius;
               }
             }
@@ -829,8 +830,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     for_each_in_ring(ann_in, ann_out, [&](int j) { annulus.push_back(P[j]); });
     internal::Face face;
     if (annulus.size() < 10 ||
-        !internal::FitFace(annulus, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
-                           &face)) {
+        !internal::FitFace(annulus, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &face)) {
       ++summary->rejected_material;
       continue;
     }
@@ -851,8 +851,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         Points3 half;
         for (std::size_t t = 0; t < off.size() / 2; ++t) half.push_back(annulus[off[t].second]);
         ok = half.size() >= 10 &&
-             internal::FitFace(half, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
-                               &lf);
+             internal::FitFace(half, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &lf);
       }
       if (ok) {
         const double ltol = std::max({4 * lf.rms, 4 * sigma, 0.05});
@@ -861,8 +860,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           if (std::abs(lf.Offset(q)) <= ltol) layer.push_back(q);
         internal::Face f2;
         if (2 * layer.size() >= annulus.size() &&
-            internal::FitFace(layer, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
-                              &f2) &&
+            internal::FitFace(layer, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &f2) &&
             f2.rms < 0.5 * face.rms) {
           face = f2;
           annulus.swap(layer);
@@ -877,8 +875,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         if (std::abs(face.Offset(q)) <= tol) near.push_back(q);
       if (near.size() >= 10 && near.size() < annulus.size()) {
         internal::Face f2;
-        if (internal::FitFace(near, n, sigma, std::max(2 * r, options.min_face_radius / 2), 1e4,
-                              &f2)) {
+        if (internal::FitFace(near, n, std::max(2 * r, options.min_face_radius / 2), 1e4, &f2)) {
           face = f2;
           annulus.swap(near);
         }
