@@ -80,11 +80,13 @@ TEST(Holes, NoRimBiasWhereTheSamplesLieOnTheEdge) {
 // (the plate's far face within the face fit's slab; the walls, sampled whole, carry normals
 // blended with the faces' and were not found); now once each, sized from the wall between the
 // mouths. A fillet's crease 0.8 mm beyond PC18's 6.4 mm hole joined its rim (RMS 0.58 mm):
-// the robust refit of the cutter's circle drops it.
+// the robust refit of the cutter's circle drops it. PC1's 7.9 mm bore, sampled at 0.65 mm, has
+// wall normals blended across it by pca_cells' 5.8 mm block: sized from its rim it came out
+// 0.56 mm wide; its wall samples, their normals taken again from their neighbours, size it.
 TEST(Holes, Fit4CadHolesToTheirCylinders) {
   const std::string dir = testing::DataDir() + "/fit4cad/training";
   std::size_t holes_found = 0, from_rim = 0;
-  for (const char* name : {"PC2", "PC8", "PC18", "PC22", "PC32", "PC38"}) {
+  for (const char* name : {"PC1", "PC2", "PC8", "PC18", "PC22", "PC32", "PC38"}) {
     const datasets::Fit4CadCloud c = datasets::ReadFit4Cad(dir, name);
     const auto r = holes::DetectHoles(c.points);
     ASSERT_TRUE(IsUsable(r.summary.termination)) << name << ": " << r.summary.message;
@@ -105,8 +107,8 @@ TEST(Holes, Fit4CadHolesToTheirCylinders) {
       from_rim += h.axis_source == "face";
     }
   }
-  EXPECT_EQ(holes_found, 13u);
-  EXPECT_EQ(from_rim, 3u);
+  EXPECT_EQ(holes_found, 14u);
+  EXPECT_EQ(from_rim, 2u);
 }
 
 // The suite on two of those clouds: the through holes the truth derives (a cylinder sampled all

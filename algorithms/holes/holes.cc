@@ -1084,6 +1084,31 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double depth_reach = std::max(options.max_depth, 0.0);
     // Along the axis ga through gc in slices of length `reach`, each from a box that holds its
     // cylinder slice; a point is taken by the slice its axial coordinate falls in.
+    // A sample's normal is blended over the estimator's neighbourhood, and where that is as
+    // wide as the bore the wall's normals mix both sides and the face (pca_cells' block of
+    // 3 x 3 x 3 cells of 3 h spans 5.8 mm on a CAD model sampled at 0.65 mm, whose 7.9 mm bore
+    // then showed no wall). A sample at the wall's radius that its normal does not make wall
+    // is looked at again: wall if the PCA normal of its neighbours within 2 h (at least 6)
+    // lies across the axis. A bottom or a layer seen through keeps its normal along the axis.
+    const double kCosWall = std::cos(70 * kDegToRad);
+    auto local_across = [&](int j, const Vec3& ga) {
+      const double rad = 2 * h;
+      double m = 0;
+      Vec3 sum = Vec3::Zero();
+      Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+      grid.ForEachInBox(P[j], rad, [&](int k) {
+        const Vec3 d = P[k] - P[j];
+        if (d.squaredNorm() > rad * rad) return true;
+        m += 1;
+        sum += d;
+        ss += d * d.transpose();
+        return true;
+      });
+      if (m < 6) return false;
+      const Vec3 mean = sum / m;
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(ss / m - mean * mean.transpose());
+      return std::abs(es.eigenvectors().col(0).dot(ga)) <= kCosWall;
+    };
     auto gather_behind = [&](const Vec3& gc, const Vec3& ga) {
       std::vector<Behind> out;
       const int slices = static_cast<int>(std::ceil(depth_reach / reach));
@@ -1098,7 +1123,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           if (rho > reach) return true;
           const double na = N[j].squaredNorm() > 0 ? std::abs(N[j].dot(ga)) : 0.5;
           int kind = 2;
-          if (na <= std::cos(70 * kDegToRad) && rho >= 0.8 * cut.radius)
+          if (na <= kCosWall && rho >= 0.8 * cut.radius)
+            kind = 0;
+          else if (rho >= 0.8 * cut.radius && rho <= cut.radius + margin && local_across(j, ga))
             kind = 0;
           else if (na >= 0.9)
             kind = 1;
