@@ -287,6 +287,25 @@ void ClassifyKind(const std::vector<SeenInside>& seen, const BottomTests& t, Hol
   if (far >= 10) hole->kind = HoleKind::kThrough;
 }
 
+// The samples of `grid` within `rad` of p: their count (*m) and covariance about their mean.
+Eigen::Matrix3d LocalCovariance(const spatial::Grid& grid, const Vec3& p, double rad, double* m) {
+  const Points3& P = grid.points();
+  *m = 0;
+  Vec3 sum = Vec3::Zero();
+  Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  grid.ForEachInBox(p, rad, [&](int j) {
+    const Vec3 d = P[j] - p;
+    if (d.squaredNorm() > rad * rad) return true;
+    *m += 1;
+    sum += d;
+    ss += d * d.transpose();
+    return true;
+  });
+  if (*m == 0) return ss;
+  const Vec3 mean = sum / *m;
+  return ss / *m - mean * mean.transpose();
+}
+
 // One hole found twice (two rims of one hole, or two passes): centres and diameters within a
 // quarter of the smaller diameter.
 bool SameHole(const Hole& a, const Hole& b) {
@@ -1082,8 +1101,6 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     };
     const double reach = 2 * cut.radius + margin;  // the background beyond the cutter too
     const double depth_reach = std::max(options.max_depth, 0.0);
-    // Along the axis ga through gc in slices of length `reach`, each from a box that holds its
-    // cylinder slice; a point is taken by the slice its axial coordinate falls in.
     // A sample's normal is blended over the estimator's neighbourhood, and where that is as
     // wide as the bore the wall's normals mix both sides and the face (pca_cells' block of
     // 3 x 3 x 3 cells of 3 h spans 5.8 mm on a CAD model sampled at 0.65 mm, whose 7.9 mm bore
@@ -1092,23 +1109,14 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // lies across the axis. A bottom or a layer seen through keeps its normal along the axis.
     const double kCosWall = std::cos(70 * kDegToRad);
     auto local_across = [&](int j, const Vec3& ga) {
-      const double rad = 2 * h;
       double m = 0;
-      Vec3 sum = Vec3::Zero();
-      Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-      grid.ForEachInBox(P[j], rad, [&](int k) {
-        const Vec3 d = P[k] - P[j];
-        if (d.squaredNorm() > rad * rad) return true;
-        m += 1;
-        sum += d;
-        ss += d * d.transpose();
-        return true;
-      });
+      const Eigen::Matrix3d C = LocalCovariance(grid, P[j], 2 * h, &m);
       if (m < 6) return false;
-      const Vec3 mean = sum / m;
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(ss / m - mean * mean.transpose());
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
       return std::abs(es.eigenvectors().col(0).dot(ga)) <= kCosWall;
     };
+    // Along the axis ga through gc in slices of length `reach`, each from a box that holds its
+    // cylinder slice; a point is taken by the slice its axial coordinate falls in.
     auto gather_behind = [&](const Vec3& gc, const Vec3& ga) {
       std::vector<Behind> out;
       const int slices = static_cast<int>(std::ceil(depth_reach / reach));
@@ -1701,19 +1709,8 @@ double EstimateNoise(const spatial::Grid& grid, double h, int samples) {
     const Vec3& p = P[i];
     if (!p.allFinite()) continue;
     double m = 0;
-    Vec3 sum = Vec3::Zero();
-    Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-    grid.ForEachInBox(p, rad, [&](int j) {
-      const Vec3 d = P[j] - p;
-      if (d.squaredNorm() > rad * rad) return true;
-      m += 1;
-      sum += d;
-      ss += d * d.transpose();
-      return true;
-    });
+    const Eigen::Matrix3d C = LocalCovariance(grid, p, rad, &m);
     if (m < 8) continue;
-    const Vec3 mean = sum / m;
-    const Eigen::Matrix3d C = ss / m - mean * mean.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
     // lambda_min is the mean squared distance from the plane: sigma^2 (m - 3) / m for a
     // least-squares plane of m points.
