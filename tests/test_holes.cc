@@ -346,8 +346,8 @@ TEST(Holes, HoleFoundAgainFromItsWallReplacesTheRimsFind) {
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit
-// cylinders to 0.023 - 0.048 mm, and a gate at twice the estimate kept half of them planes:
-// their centres lay 0.11 - 0.18 mm inside the body, one axis 2.5 degrees off. Seen by the
+// cylinders to 0.023 - 0.048 mm, and a gate at twice the estimate kept all six planes: five
+// centres lay 0.11 - 0.18 mm inside the body, the sixth's axis 2.5 degrees off. Seen by the
 // line scanner, a 10.3 mm hole's rim closes only when gathered, and the gathered circle's
 // refit to its inner samples now runs on a curved face too (it ran on planes only, and the
 // rim, 0.5 mm too wide, failed the material test).

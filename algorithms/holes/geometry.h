@@ -60,8 +60,8 @@ struct Face {
 // the test). Not gated on a noise estimate: the cloud's (holes' sigma) is one for the whole
 // scan, and on a body of radius 72 mm seen at 30 degrees with 0.05 mm depth noise it was
 // 0.075 mm where the faces about the holes fit cylinders to 0.023 - 0.048 mm; a gate at twice
-// it kept half of them flat, their centres 0.1 - 0.18 mm deep. The normal is oriented to agree
-// with `reference`. False if no plane fits.
+// it kept all six flat, five of their centres 0.11 - 0.18 mm deep. The normal is oriented to
+// agree with `reference`. False if no plane fits.
 bool FitFace(const Points3& points, const Vec3& reference, double min_radius, double max_radius,
              Face* face, double cylinder_gain = 0.7);
 
