@@ -212,8 +212,8 @@ TEST(Holes, TwoPlatesDrilledInLineAreTwoHoles) {
   for (const auto& hole : r.holes) EXPECT_NEAR(hole.diameter, 2 * R, 0.02);
 }
 
-// holes_anywhere's tilted plate at 0.3 mm with 0.3 % outliers, its first instance of
-// catalogue seed `catalogue`, seen at `tilt` degrees with `noise` mm and `sampling`.
+// holes_anywhere's `scene` at 0.3 mm with 0.3 % outliers, its first instance of catalogue
+// seed `catalogue`, seen at `tilt` degrees with `noise` mm and `sampling`.
 generators::SceneScans AnywhereScene(const std::string& scene, const char* tilt, const char* noise,
                                      const char* sampling, std::uint64_t catalogue) {
   const auto* info = generators::FindScene(scene);

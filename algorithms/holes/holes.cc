@@ -978,6 +978,25 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       Points2 q2;
       for (const auto& p : sized) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
       circle::Result f2 = fitter2.Fit(q2, circle::Options{});
+      // Keeps the samples within tol of ci's radius plus offset and refits them, where that
+      // drops some and leaves at least min_rim_points; false if nothing changed.
+      auto refit_near = [&](const circle::Circle2& ci, double offset, double tol) {
+        Points2 kq;
+        Points3 kp;
+        for (std::size_t t = 0; t < q2.size(); ++t)
+          if (std::abs((q2[t] - ci.center).norm() - ci.radius - offset) <= tol) {
+            kq.push_back(q2[t]);
+            kp.push_back(sized[t]);
+          }
+        if (kq.size() == q2.size() || static_cast<int>(kq.size()) < options.min_rim_points)
+          return false;
+        const circle::Result k2 = fitter2.Fit(kq, circle::Options{});
+        if (!IsUsable(k2.summary.termination)) return false;
+        f2 = k2;
+        q2.swap(kq);
+        sized.swap(kp);
+        return true;
+      };
       // A rim that fails the RMS gate may hold stretches of other edges far enough off to
       // pull the fit, and the robust sd below with it (a steep view's dropouts link the rims
       // of neighbouring holes): the samples within the rim band of their RANSAC circle, and
@@ -987,21 +1006,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         circle::Options rr;
         rr.ransac_threshold = band;
         const circle::Result g = circle::Fitters().Get("ransac").Fit(q2, rr);
-        Points2 kq;
-        Points3 kp;
-        for (std::size_t t = 0; t < q2.size() && IsUsable(g.summary.termination); ++t)
-          if (std::abs((q2[t] - g.circle.center).norm() - g.circle.radius) <= band) {
-            kq.push_back(q2[t]);
-            kp.push_back(sized[t]);
-          }
-        if (static_cast<int>(kq.size()) >= options.min_rim_points) {
-          const circle::Result k2 = fitter2.Fit(kq, circle::Options{});
-          if (IsUsable(k2.summary.termination)) {
-            f2 = k2;
-            q2.swap(kq);
-            sized.swap(kp);
-          }
-        }
+        if (IsUsable(g.summary.termination)) refit_near(g.circle, 0, band);
       }
       // Robustly: samples more than 5 robust sds (1.4826 MAD about the median residual, at
       // least 3 sigma) off the circle are dropped and it is refitted, twice. The rim band
@@ -1018,19 +1023,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         std::vector<double> dev;
         for (double x : e) dev.push_back(std::abs(x - med));
         const double tol = std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma);
-        Points2 kq;
-        Points3 kp;
-        for (std::size_t t = 0; t < q2.size(); ++t)
-          if (std::abs(e[t] - med) <= tol) {
-            kq.push_back(q2[t]);
-            kp.push_back(sized[t]);
-          }
-        if (kq.size() == q2.size() || static_cast<int>(kq.size()) < options.min_rim_points) break;
-        const circle::Result k2 = fitter2.Fit(kq, circle::Options{});
-        if (!IsUsable(k2.summary.termination)) break;
-        f2 = k2;
-        q2.swap(kq);
-        sized.swap(kp);
+        if (!refit_near(f2.circle, med, tol)) break;
       }
       if (IsUsable(f2.summary.termination)) {
         cut.center = o + fu * f2.circle.center.x() + fv * f2.circle.center.y();
