@@ -343,6 +343,28 @@ TEST(Holes, HoleFoundAgainFromItsWallReplacesTheRimsFind) {
   ExpectHolesSized(SteepTiltedPlate("70", "0.01", "0", 12), 0.05, 1);
 }
 
+// Seen at 70 degrees (0.3 mm jittered samples, 0.01 mm noise; catalogue seed 11), the 6 mm
+// and 8.7 mm holes' faces are sampled about 1 mm apart. Their rim components are the outline
+// of the far wall seen through the mouth (its top crease and the lower edge of what the near
+// rim lets be seen, 2 mm down), whose circle leans 53 degrees into the bore, 1.4 mm off, and
+// stays open; the near edge shows no boundary point on the true circle over half the turn.
+// The wall below the face places each hole (its cylinder 0.02 mm off on the 6 mm one), and
+// the face beyond the circle, sector by sector, closes its rim. Before, 6 of 8 were found.
+TEST(Holes, OpenArcPlacedByItsWall) {
+  ExpectHolesSized(SteepTiltedPlate("70", "0.01", "1", 11), 0.05, 0);
+}
+
+// Seen at 70 degrees (0.3 mm jittered samples, 0.01 mm noise; catalogue seed 13), a 3.7 mm
+// hole shows about 12 wall samples, too few to place it. Its rim component joins the far
+// edge's crease to the lower edge of that wall: the circle leans 55 degrees from the face and
+// lies 0.8 mm deep, and its samples see no face outward. Its samples on the face give the
+// circle again, in the face, and the boundary points on that circle close the rim. The hole
+// is sized from a rim of samples about 1 mm apart, to within a tenth of a millimetre; before,
+// it was missed.
+TEST(Holes, LeaningRimCircleRefittedInItsFace) {
+  ExpectHolesSized(SteepTiltedPlate("70", "0.01", "1", 13), 0.1, 0);
+}
+
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit

@@ -63,6 +63,9 @@ struct UnionFind {
 // The samples under a mouth's edge that show a hole narrower than
 // Options::min_diameter_spacings to be one, not a gap in a sparse sampling.
 constexpr std::size_t kNarrowWallPoints = 10;
+// Wall samples that may place an open arc's hole (the wall's fit, wall_led_circle): a 6 mm
+// hole at 70 degrees shows about 60 down to 2 mm.
+constexpr std::size_t kWallLedPoints = 30;
 
 // The variance inflation of a fit to the rim points for the correlation of their residuals
 // along the rim (neighbouring rim samples come from the same few rows of the sampling, so
@@ -435,6 +438,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   const double cos_link = std::cos(options.link_normal_deg * kDegToRad);
   const double cos_face = std::cos(options.face_normal_deg * kDegToRad);
   const double cos_rim = std::cos(options.rim_normal_deg * kDegToRad);
+  // A wall sample's normal lies across the axis: within 20 degrees of square to it.
+  const double kCosWall = std::cos(70 * kDegToRad);
   std::vector<std::uint8_t> usable(P.size(), 0);
   std::vector<int> B;
   for (std::size_t i = 0; i < P.size(); ++i)
@@ -558,6 +563,61 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double r = residual(p, ci, band, &height);
     return height * height + r * r <= band * band;
   };
+  // The face about a rim's circle (c, n, r) of a diameter in range, from its samples
+  // r .. 2 r + 1 from c (every k-th, at most about kLocalFaceSamples): their normal that most
+  // of them agree with (every k-th tried; a steep view's rim circle may lean past 30 degrees
+  // from its face), its mean over those within 30 degrees of it, three times, and the face
+  // fitted to those within cos_face of that. False if too few.
+  constexpr std::size_t kLocalFaceSamples = 2048;
+  auto local_face = [&](const circle::Circle3& arc, internal::Face* lf) {
+    const Vec3 c0 = arc.center;
+    const double r0 = arc.radius, ring_out = 2 * r0 + 1;
+    if (!(2 * r0 >= options.min_diameter && 2 * r0 <= options.max_diameter)) return false;
+    std::vector<int> ring;
+    grid.ForEachInBox(c0, ring_out, [&](int j) {
+      const double d = (P[j] - c0).norm();
+      if (d >= r0 && d <= ring_out && N[j].squaredNorm() > 0) ring.push_back(j);
+      return true;
+    });
+    if (ring.size() > kLocalFaceSamples) {
+      const std::size_t step = ring.size() / kLocalFaceSamples + 1;
+      std::size_t k = 0;
+      for (std::size_t t = 0; t < ring.size(); t += step) ring[k++] = ring[t];
+      ring.resize(k);
+    }
+    const double cos30 = std::cos(30 * kDegToRad);
+    Vec3 nf = arc.normal;
+    {
+      const std::size_t stride = ring.size() / 64 + 1;
+      std::size_t best = 0;
+      for (std::size_t t = 0; t < ring.size(); t += stride) {
+        std::size_t agree = 0;
+        for (int j : ring) agree += std::abs(N[j].dot(N[ring[t]])) >= cos30;
+        if (agree > best) {
+          best = agree;
+          nf = N[ring[t]];
+        }
+      }
+    }
+    for (int round = 0; round < 3; ++round) {
+      Vec3 sum = Vec3::Zero();
+      std::size_t m = 0;
+      for (int j : ring) {
+        const double a = N[j].dot(nf);
+        if (std::abs(a) < cos30) continue;
+        sum += a < 0 ? Vec3(-N[j]) : N[j];
+        ++m;
+      }
+      if (m < 10 || !(sum.norm() > 0)) return false;
+      nf = sum.normalized();
+    }
+    if (nf.dot(arc.normal) < 0) nf = -nf;
+    Points3 fp;
+    for (int j : ring)
+      if (std::abs(N[j].dot(nf)) >= cos_face) fp.push_back(P[j]);
+    return fp.size() >= 10 &&
+           internal::FitFace(fp, nf, std::max(2 * r0, options.min_face_radius / 2), 1e4, lf);
+  };
   std::vector<std::uint8_t> in_rim(P.size(), 0);  // scratch: the points of the current rim
   std::size_t peeled = 0;                         // points of rims split off others
   for (std::size_t ri = 0; ri < rims.size(); ++ri) {
@@ -605,8 +665,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // 1 - min_coverage of the turn. A gap counts as closed where the face shows no opening
     // across it: face samples beyond the rim and none within it, in the gap's sector (an
     // outlier or a dropout at the jump edge leaves no empty disc for the rolling circle there),
-    // if it is at most one step more than a link.
-    auto closed = [&]() {
+    // if it is at most one step more than a link. With `bridge_any` (a circle its wall
+    // placed, wall_led_circle: the wall says a bore is there, and a steep view's sparse near
+    // edge may show no boundary point on the circle over half the turn) a longer gap is
+    // bridged sector by sector, each at most 30 degrees, on the same test.
+    auto closed = [&](bool bridge_any = false) {
       const Vec3& cc = fit.circle.center;
       const Vec3& cn = fit.circle.normal;
       const double cr = fit.circle.radius;
@@ -637,7 +700,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         // of the turn: on a circle hardly wider than the link, two links span any gap) with
         // the face around it.
         const double chord = 2 * cr * std::sin(std::min(to - from, kPi) / 2);
-        if (chord > 2 * link || to - from > kPi / 2) {
+        const bool one_step = chord <= 2 * link && to - from <= kPi / 2;
+        if (!one_step && !bridge_any) {
           open += to - from;
           continue;
         }
@@ -655,14 +719,19 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
             return true;
           });
         }
-        std::size_t inside = 0, beyond = 0;
-        for (const auto& [angle, within] : face) {
-          const double ang = angle < from ? angle + 2 * kPi : angle;
-          if (ang <= to) ++(within ? inside : beyond);
+        const int sectors = one_step ? 1 : static_cast<int>(std::ceil((to - from) / (kPi / 6)));
+        const double width = (to - from) / sectors;
+        for (int k = 0; k < sectors; ++k) {
+          const double lo = from + k * width, hi = lo + width;
+          std::size_t inside = 0, beyond = 0;
+          for (const auto& [angle, within] : face) {
+            const double ang = angle < from ? angle + 2 * kPi : angle;
+            if (ang >= lo && ang <= hi) ++(within ? inside : beyond);
+          }
+          if (beyond < 3 ||
+              static_cast<double>(inside) > std::max(1.0, 0.05 * static_cast<double>(beyond)))
+            open += width;
         }
-        if (beyond < 3 ||
-            static_cast<double>(inside) > std::max(1.0, 0.05 * static_cast<double>(beyond)))
-          open += to - from;
       }
       return 1 - open / (2 * kPi);
     };
@@ -686,11 +755,109 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         done.push_back(0);
       }
     }
+    // A rim's circle that leans past face_normal_deg from the face about it is not that
+    // face's rim: in a steep view the far edge's crease and the lower edge of the wall seen
+    // below it make one component (a 3.7 mm hole at 70 degrees: the circle 55 degrees off
+    // and 0.8 mm deep, and its samples then see no face outward). Its samples on the face
+    // (within the band of it), seen along the face normal, give the circle again; the
+    // boundary points on that circle and on the face (from rims that gave no hole) are the
+    // rim, and their circle is taken if they are enough.
+    {
+      internal::Face lf;
+      if (local_face(fit.circle, &lf)) {
+        const Vec3 o = lf.Project(fit.circle.center), fn = lf.NormalAt(o);
+        if (std::abs(fn.dot(fit.circle.normal)) < cos_face) {
+          Vec3 fu, fv;
+          circle::PlaneBasis(fn, &fu, &fv);
+          auto in_face = [&](const Points3& in) {
+            Points2 q2;
+            for (const auto& p : in) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
+            return q2;
+          };
+          auto to_space = [&](const circle::Circle2& ci) {
+            return circle::Circle3{lf.Project(o + fu * ci.center.x() + fv * ci.center.y()), fn,
+                                   ci.radius};
+          };
+          Points3 kp;
+          for (const auto& p : pts)
+            if (std::abs(lf.Offset(p)) <= band) kp.push_back(p);
+          const circle::Result f2 =
+              kp.size() >= 8 ? geometric.Fit(in_face(kp), circle::Options{}) : circle::Result{};
+          if (IsUsable(f2.summary.termination)) {
+            const circle::Circle3 fc = to_space(f2.circle);
+            std::vector<int> on;
+            Points3 op;
+            gb.ForEachInBox(fc.center, fc.radius + band + gap_reach, [&](int j) {
+              if (done[rim_index[j]] != 2 && std::abs(lf.Offset(P[j])) <= band &&
+                  on_circle(P[j], fc, band)) {
+                on.push_back(j);
+                op.push_back(P[j]);
+              }
+              return true;
+            });
+            const circle::Result f3 = static_cast<int>(on.size()) >= options.min_rim_points
+                                          ? geometric.Fit(in_face(op), circle::Options{})
+                                          : circle::Result{};
+            if (IsUsable(f3.summary.termination)) {
+              fit.circle = to_space(f3.circle);
+              rim.swap(on);
+              pts.swap(op);
+            }
+          }
+        }
+      }
+    }
     if (static_cast<int>(rim.size()) < options.min_rim_points) {
       ++summary->rejected_small;
       continue;
     }
     double closure = closed();
+    bool wall_led = false;        // placed by its wall (wall_led_circle)
+    Vec3 led_out = Vec3::Zero();  // then the face normal out of the material
+    // An open arc in a steep view may be the outline of the wall seen through the mouth (its
+    // top crease and the lower edge of what the near rim lets be seen: 2 mm down a 6 mm hole
+    // at 70 degrees, its face sampled about 1 mm apart), not the rim: the circle through it
+    // leans into the bore (53 degrees there), 1.4 mm off. The wall then places the hole: the
+    // face about the arc (local_face); the samples below it (2 h .. 2 r + 1 deep, on the side
+    // holding three times more) at 0.5 .. 1.5 r from the face normal's line through the arc's
+    // centre, their normals across it; their cylinder (FitWall), seen over min_wall_arc_deg
+    // within max_wall_tilt_deg of the face normal, pierced into the face. False where any of
+    // it fails.
+    auto wall_led_circle = [&](const circle::Circle3& arc, circle::Circle3* out, Vec3* out_of) {
+      const Vec3 c0 = arc.center;
+      const double r0 = arc.radius;
+      internal::Face lf;
+      if (!local_face(arc, &lf)) return false;
+      const Vec3 c1 = lf.Project(c0), a1 = lf.NormalAt(c1);
+      const double lo = std::max({2 * h, 4 * sigma, 6 * lf.rms, 0.25}), hi = 2 * r0 + 1;
+      Points3 side[2];
+      grid.ForEachInBox(c1, 1.5 * r0 + hi, [&](int j) {
+        if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(a1)) > kCosWall) return true;
+        const double off = lf.Offset(P[j]);
+        if (std::abs(off) < lo || std::abs(off) > hi) return true;
+        const Vec3 d = P[j] - c1;
+        const double rho = (d - a1.dot(d) * a1).norm();
+        if (rho >= 0.5 * r0 && rho <= 1.5 * r0 + band) side[off < 0].push_back(P[j]);
+        return true;
+      });
+      const int k = side[1].size() >= side[0].size() ? 1 : 0;
+      if (side[k].size() < kWallLedPoints || side[k].size() < 3 * side[1 - k].size()) return false;
+      const internal::Wall w = internal::FitWall(side[k], c1, a1, r0);
+      Vec3 pierce;
+      if (!w.ok || w.used < kWallLedPoints || !(w.rms <= std::max(2 * h, 4 * sigma)) ||
+          !(2 * w.radius >= options.min_diameter && 2 * w.radius <= options.max_diameter) ||
+          std::acos(std::min(1.0, std::abs(w.axis.dot(a1)))) >
+              options.max_wall_tilt_deg * kDegToRad ||
+          ArcDegrees(w.inliers, w.point, w.axis) < options.min_wall_arc_deg ||
+          !lf.Pierce(w.point, w.axis, &pierce) || (pierce - c0).norm() > r0)
+        return false;
+      out->center = pierce;
+      const Vec3 fn = lf.NormalAt(pierce);
+      out->normal = fn.dot(arc.normal) < 0 ? Vec3(-fn) : fn;
+      out->radius = w.radius;
+      *out_of = k == 1 ? fn : Vec3(-fn);  // the wall lies at negative offsets for k = 1
+      return true;
+    };
     // An open arc may be part of a rim that linking split: in a steep view the far edge's
     // samples carry the wall's normals (or ones blended with them) and the near edge's the
     // face's. Take in every boundary point near the arc's circle from rims that gave no hole,
@@ -774,17 +941,53 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           refine();
         }
       }
-      if (static_cast<int>(rim.size()) >= options.min_rim_points &&
-          closure2 >= options.min_coverage) {
-        closure = closure2;
+      // take_in: the rims that `from` holds half or more of are taken in (not looked at
+      // again); back_to_arc: the arc's rim, points and circle as they were.
+      auto take_in = [&](const std::vector<int>& from) {
         std::map<int, std::size_t> taken;
-        for (int i : gathered) ++taken[rim_index[i]];
+        for (int i : from) ++taken[rim_index[i]];
         for (const auto& [k, count] : taken)
           if (k != static_cast<int>(ri) && 2 * count >= rims[k].size()) done[k] = 1;
-      } else {
+      };
+      auto back_to_arc = [&]() {
         rim = rim0;
         pts = pts0;
         fit = fit0;
+      };
+      if (static_cast<int>(rim.size()) >= options.min_rim_points &&
+          closure2 >= options.min_coverage) {
+        closure = closure2;
+        take_in(gathered);
+      } else {
+        back_to_arc();
+        // Placed by the wall: the boundary points on the wall's circle, if they close it.
+        circle::Circle3 wc;
+        Vec3 wo;
+        if (wall_led_circle(fit.circle, &wc, &wo)) {
+          std::vector<int> on;
+          Points3 op;
+          gb.ForEachInBox(wc.center, wc.radius + band + gap_reach, [&](int j) {
+            if (done[rim_index[j]] != 2 && on_circle(P[j], wc, band)) {
+              on.push_back(j);
+              op.push_back(P[j]);
+            }
+            return true;
+          });
+          if (static_cast<int>(on.size()) >= options.min_rim_points) {
+            rim.swap(on);
+            pts.swap(op);
+            fit.circle = wc;
+            const double closure3 = closed(true);
+            if (closure3 >= options.min_coverage) {
+              closure = closure3;
+              wall_led = true;
+              led_out = wo;
+              take_in(rim);
+            } else {
+              back_to_arc();
+            }
+          }
+        }
       }
     }
     const double r = fit.circle.radius;
@@ -971,7 +1174,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     };
     Points3 sized = face_only(static_cast<int>(core.size()) >= options.min_rim_points ? core : pts);
     internal::Cutter cut;
-    if (face.type == internal::FaceType::kPlane) {
+    if (wall_led) {
+      // The wall's circle, pierced into this face: the rim samples of a steep view's sparse
+      // near edge lie up to a row outward and would pull a fit of their own (0.36 mm off on
+      // a 6 mm hole at 70 degrees, where the wall's circle was 0.02 mm off).
+      cut.center = face.Project(c);
+      cut.axis = face.NormalAt(cut.center);
+      cut.radius = r;
+      cut.rms = radial_rms;
+      cut.ok = true;
+    } else if (face.type == internal::FaceType::kPlane) {
       Vec3 fu, fv;
       circle::PlaneBasis(face.normal, &fu, &fv);
       const Vec3 o = face.point;
@@ -1051,7 +1263,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.alpha = options.boundary_options.alpha;
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
-    const double r_rim = cut.radius - RimBias(options, f, hole.spacing, cut.rms);
+    const double r_rim =
+        wall_led ? cut.radius : cut.radius - RimBias(options, f, hole.spacing, cut.rms);
     // Under min_diameter_spacings, a hole only where something is seen behind its mouth (the
     // test is below, once that is gathered).
     const bool narrow = 2 * r_rim < options.min_diameter_spacings * hole.spacing;
@@ -1086,7 +1299,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // Behind the face within the cutter: the bore wall (normals across the axis, at the
     // radius), the bottom (normals along it) or what is seen through the hole.
     const double margin = std::max(3 * h, 0.1 * cut.radius);
-    const double min_depth = std::max(3 * h, 4 * sigma) + face_tol;
+    // A hole its wall placed is gathered from as shallow as the wall that placed it.
+    const double min_depth =
+        wall_led ? std::max({2 * h, 4 * sigma, face_tol}) : std::max(3 * h, 4 * sigma) + face_tol;
     struct Behind {
       Vec3 p;
       double t, rho;
@@ -1100,7 +1315,6 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // then showed no wall). A sample at the wall's radius that its normal does not make wall
     // is looked at again: wall if the PCA normal of its neighbours within 2 h (at least 6)
     // lies across the axis. A bottom or a layer seen through keeps its normal along the axis.
-    const double kCosWall = std::cos(70 * kDegToRad);
     auto local_across = [&](int j, const Vec3& ga) {
       double m = 0;
       const Eigen::Matrix3d C = LocalCovariance(grid, P[j], 2 * h, &m);
@@ -1147,7 +1361,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       if (b.rho < 0.8 * cut.radius) (b.t > 0 ? any_pos : any_neg) += 1;
     }
     double s = 0;  // +1: axis as is points out of the material
-    if (wall_pos + wall_neg >= 20 && (wall_pos > 3 * wall_neg || wall_neg > 3 * wall_pos))
+    if (wall_led)
+      s = axis.dot(led_out) >= 0 ? 1 : -1;
+    else if (wall_pos + wall_neg >= 20 && (wall_pos > 3 * wall_neg || wall_neg > 3 * wall_pos))
       s = wall_neg > wall_pos ? 1 : -1;
     else if (any_pos + any_neg >= 10 && (any_pos > 3 * any_neg || any_neg > 3 * any_pos))
       s = any_neg > any_pos ? 1 : -1;
@@ -1268,7 +1484,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     double rim_rms = 0, rim_axis_sd = 0;  // axis_source "rim": the oblique cutter's fit
     {
       double arc = 0;
-      if (wall_seen(sp, center, axis, &arc, static_cast<std::size_t>(options.min_wall_points))) {
+      // A hole its wall placed takes its axis and diameter from it on the count that placed it.
+      const std::size_t min_points =
+          wall_led ? kWallLedPoints : static_cast<std::size_t>(options.min_wall_points);
+      if (wall_seen(sp, center, axis, &arc, min_points)) {
         const internal::Wall w = internal::FitWall(wall, center, axis, r_rim);
         const double ang = std::acos(std::clamp(std::abs(w.axis.dot(axis)), 0.0, 1.0)) / kDegToRad;
         Vec3 pierce;

@@ -14,7 +14,13 @@
 // at most two links counting as closed where the face has samples beyond it and none within
 // it (a dropout or an outlier at the jump edge); an open arc first gathers the boundary points
 // of the other rims near its circle (a steep view splits a rim: the far edge's samples carry
-// the wall's normals, the near edge's the face's) and takes the union if that closes; and (4) has
+// the wall's normals, the near edge's the face's) and takes the union if that closes, else
+// the wall below the face places it (the cylinder of the samples there whose normals lie
+// across the face normal, seen over min_wall_arc_deg) and the boundary points on the wall's
+// circle close it, a gap of any length counting as closed sector by sector on the same face
+// test; a rim whose circle leans past face_normal_deg from the face about it is first refitted
+// in that face to its samples on it (a steep view's far crease and the lower edge of the wall
+// seen below it make one component); and (4) has
 // material outside and none inside in its plane: in a slab of +-max(4h, 0.5 mm) about the
 // rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least
 // min_density of the density of the ring beyond it and the ring at least that of the
