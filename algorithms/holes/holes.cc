@@ -759,9 +759,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // face's rim: in a steep view the far edge's crease and the lower edge of the wall seen
     // below it make one component (a 3.7 mm hole at 70 degrees: the circle 55 degrees off
     // and 0.8 mm deep, and its samples then see no face outward). Its samples on the face
-    // (within the band of it), seen along the face normal, give the circle again; the
-    // boundary points on that circle and on the face (from rims that gave no hole) are the
-    // rim, and their circle is taken if they are enough.
+    // (within the band of it, at least 8), seen along the face normal, give the circle
+    // again; the boundary points on that circle and on the face (from rims that gave no
+    // hole) are the rim, and their circle is taken if they are at least min_rim_points.
     {
       internal::Face lf;
       if (local_face(fit.circle, &lf)) {
