@@ -354,6 +354,35 @@ TEST(Holes, OpenArcPlacedByItsWall) {
   ExpectHolesSized(SteepTiltedPlate("70", "0.01", "1", 11), 0.05, 0);
 }
 
+// Seen at 70 degrees (0.3 mm lattice, 0.01 mm noise; catalogue seed 14), the 6.3 mm hole's
+// open arcs are a few stretches of its wall's outline: their circle has about half the
+// hole's radius, centred 2.5 mm off, and the wall window about it held 6 and 11 of the wall's
+// 51 samples. The wall is looked for again within 2 r + 4 mm of the arc's samples, its
+// RANSAC circle in the face the fit's start. Before, the hole was found from its rim with a
+// diameter 1.27 mm short and its centre 0.25 mm off.
+TEST(Holes, WallFoundAboutAnArcFarOffItsCircle) {
+  const auto scans = SteepTiltedPlate("70", "0.01", "0", 14);
+  holes::Options o;
+  const auto r = DetectFromItsCamera(scans, &o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  std::size_t six = 0;
+  for (const auto& t : scans.setup.part.holes()) {
+    if (std::abs(t.diameter - 6.32) > 0.01) continue;
+    ++six;
+    std::size_t matched = 0;
+    for (const auto& h : r.holes) {
+      if ((h.center - t.center).norm() >= t.diameter / 4) continue;
+      ++matched;
+      EXPECT_NEAR(h.diameter, t.diameter, 0.05);
+      EXPECT_LT((h.center - t.center).norm(), 0.05);
+      EXPECT_NE(h.axis_source.find("wall"), std::string::npos) << h.axis_source;
+      EXPECT_GT(h.axis.dot(t.axis), 0.99);
+    }
+    EXPECT_EQ(matched, 1u);
+  }
+  EXPECT_EQ(six, 1u);
+}
+
 // Seen at 70 degrees (0.3 mm jittered samples, 0.01 mm noise; catalogue seed 13), a 3.7 mm
 // hole shows about 12 wall samples, too few to place it. Its rim component joins the far
 // edge's crease to the lower edge of that wall: the circle leans 55 degrees from the face and

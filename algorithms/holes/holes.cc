@@ -819,44 +819,75 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // at 70 degrees, its face sampled about 1 mm apart), not the rim: the circle through it
     // leans into the bore (53 degrees there), 1.4 mm off. The wall then places the hole: the
     // face about the arc (local_face); the samples below it (2 h .. 2 r + 1 deep, on the side
-    // holding three times more) at 0.5 .. 1.5 r from the face normal's line through the arc's
-    // centre, their normals across it; their cylinder (FitWall), seen over min_wall_arc_deg
-    // within max_wall_tilt_deg of the face normal, pierced into the face. False where any of
-    // it fails.
-    auto wall_led_circle = [&](const circle::Circle3& arc, circle::Circle3* out, Vec3* out_of) {
+    // holding three times more, at least kWallLedPoints) at 0.5 .. 1.5 r from the face
+    // normal's line through the arc's centre (else within 2 r + 4 of its samples' centroid),
+    // their normals across it; their cylinder (FitWall), seen over min_wall_arc_deg within
+    // max_wall_tilt_deg of the face normal, pierced into the face near the arc. False where
+    // any of it fails.
+    auto wall_led_circle = [&](const circle::Circle3& arc, const Points3& arc_pts,
+                               circle::Circle3* out, Vec3* out_of) {
       const Vec3 c0 = arc.center;
       const double r0 = arc.radius;
       internal::Face lf;
       if (!local_face(arc, &lf)) return false;
       const Vec3 c1 = lf.Project(c0), a1 = lf.NormalAt(c1);
       const double lo = std::max({2 * h, 4 * sigma, 6 * lf.rms, 0.25}), hi = 2 * r0 + 1;
-      Points3 side[2];
-      grid.ForEachInBox(c1, 1.5 * r0 + hi, [&](int j) {
-        if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(a1)) > kCosWall) return true;
-        const double off = lf.Offset(P[j]);
-        if (std::abs(off) < lo || std::abs(off) > hi) return true;
-        const Vec3 d = P[j] - c1;
-        const double rho = (d - a1.dot(d) * a1).norm();
-        if (rho >= 0.5 * r0 && rho <= 1.5 * r0 + band) side[off < 0].push_back(P[j]);
+      // The wall candidates at rlo .. rhi from the face normal's line through cc, by side.
+      auto candidates = [&](const Vec3& cc, double rlo, double rhi, Points3 side[2]) {
+        grid.ForEachInBox(cc, rhi + hi, [&](int j) {
+          if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(a1)) > kCosWall) return true;
+          const double off = lf.Offset(P[j]);
+          if (std::abs(off) < lo || std::abs(off) > hi) return true;
+          const Vec3 d = P[j] - cc;
+          const double rho = (d - a1.dot(d) * a1).norm();
+          if (rho >= rlo && rho <= rhi) side[off < 0].push_back(P[j]);
+          return true;
+        });
+        const int k = side[1].size() >= side[0].size() ? 1 : 0;
+        return side[k].size() >= kWallLedPoints && side[k].size() >= 3 * side[1 - k].size() ? k
+                                                                                            : -1;
+      };
+      auto accept = [&](const internal::Wall& w, const Vec3& near, double reach, int k) {
+        Vec3 pierce;
+        if (!w.ok || w.used < kWallLedPoints || !(w.rms <= std::max(2 * h, 4 * sigma)) ||
+            !(2 * w.radius >= options.min_diameter && 2 * w.radius <= options.max_diameter) ||
+            std::acos(std::min(1.0, std::abs(w.axis.dot(a1)))) >
+                options.max_wall_tilt_deg * kDegToRad ||
+            ArcDegrees(w.inliers, w.point, w.axis) < options.min_wall_arc_deg ||
+            !lf.Pierce(w.point, w.axis, &pierce) || (pierce - near).norm() > reach)
+          return false;
+        out->center = pierce;
+        const Vec3 fn = lf.NormalAt(pierce);
+        out->normal = fn.dot(arc.normal) < 0 ? Vec3(-fn) : fn;
+        out->radius = w.radius;
+        *out_of = k == 1 ? fn : Vec3(-fn);  // the wall lies at negative offsets for k = 1
         return true;
-      });
-      const int k = side[1].size() >= side[0].size() ? 1 : 0;
-      if (side[k].size() < kWallLedPoints || side[k].size() < 3 * side[1 - k].size()) return false;
-      const internal::Wall w = internal::FitWall(side[k], c1, a1, r0);
-      Vec3 pierce;
-      if (!w.ok || w.used < kWallLedPoints || !(w.rms <= std::max(2 * h, 4 * sigma)) ||
-          !(2 * w.radius >= options.min_diameter && 2 * w.radius <= options.max_diameter) ||
-          std::acos(std::min(1.0, std::abs(w.axis.dot(a1)))) >
-              options.max_wall_tilt_deg * kDegToRad ||
-          ArcDegrees(w.inliers, w.point, w.axis) < options.min_wall_arc_deg ||
-          !lf.Pierce(w.point, w.axis, &pierce) || (pierce - c0).norm() > r0)
-        return false;
-      out->center = pierce;
-      const Vec3 fn = lf.NormalAt(pierce);
-      out->normal = fn.dot(arc.normal) < 0 ? Vec3(-fn) : fn;
-      out->radius = w.radius;
-      *out_of = k == 1 ? fn : Vec3(-fn);  // the wall lies at negative offsets for k = 1
-      return true;
+      };
+      {
+        Points3 side[2];
+        const int k = candidates(c1, 0.5 * r0, 1.5 * r0 + band, side);
+        if (k >= 0 && accept(internal::FitWall(side[k], c1, a1, r0), c0, r0, k)) return true;
+      }
+      // The arc's circle may be far off the hole's (a few stretches of the outline give a
+      // circle of half its radius, centred 2.5 mm off): the candidates within 2 r + 4 of the
+      // arc's samples' centroid, their RANSAC circle in the face the start.
+      Vec3 m = Vec3::Zero();
+      for (const auto& p : arc_pts) m += p;
+      m = lf.Project(m / static_cast<double>(std::max<std::size_t>(arc_pts.size(), 1)));
+      const double reach = 2 * r0 + 4;
+      Points3 side[2];
+      const int k = candidates(m, 0, reach, side);
+      if (k < 0) return false;
+      Vec3 fu, fv;
+      circle::PlaneBasis(a1, &fu, &fv);
+      Points2 q2;
+      for (const auto& p : side[k]) q2.emplace_back(fu.dot(p - m), fv.dot(p - m));
+      circle::Options rr;
+      rr.ransac_threshold = band;
+      const circle::Result g = circle::Fitters().Get("ransac").Fit(q2, rr);
+      if (!IsUsable(g.summary.termination)) return false;
+      const Vec3 s0 = m + fu * g.circle.center.x() + fv * g.circle.center.y();
+      return accept(internal::FitWall(side[k], s0, a1, g.circle.radius), m, reach, k);
     };
     // An open arc may be part of a rim that linking split: in a steep view the far edge's
     // samples carry the wall's normals (or ones blended with them) and the near edge's the
@@ -963,7 +994,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         // Placed by the wall: the boundary points on the wall's circle, if they close it.
         circle::Circle3 wc;
         Vec3 wo;
-        if (wall_led_circle(fit.circle, &wc, &wo)) {
+        if (wall_led_circle(fit.circle, pts, &wc, &wo)) {
           std::vector<int> on;
           Points3 op;
           gb.ForEachInBox(wc.center, wc.radius + band + gap_reach, [&](int j) {
