@@ -66,6 +66,9 @@ constexpr std::size_t kNarrowWallPoints = 10;
 // Wall samples that may place an open arc's hole (the wall's fit, wall_led_circle): a 6 mm
 // hole at 70 degrees shows about 60 down to 2 mm.
 constexpr std::size_t kWallLedPoints = 30;
+// The samples looked at for that wall, at most about (a stride over the box beyond: a small
+// hole's box holds a few thousand, a 50 mm bore's wall at 0.075 mm some 10^5).
+constexpr std::size_t kWallLedVisits = std::size_t{1} << 17;
 
 // The variance inflation of a fit to the rim points for the correlation of their residuals
 // along the rim (neighbouring rim samples come from the same few rows of the sampling, so
@@ -563,8 +566,28 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double r = residual(p, ci, band, &height);
     return height * height + r * r <= band * band;
   };
+  // fn(j) for the samples in the cells of `grid` overlapping the cube [c - r, c + r], at the
+  // stride that leaves about `budget` of them (the cells' counts first), so that the cost
+  // follows the budget, not the cube: the circle of a wrong fit, r = 25 mm, covered 0.86 M
+  // samples of the 5.15 M-point specimen, and looking at every one (the face and the wall
+  // about it, below) cost 0.3 s of a holes stage of 0.49 s.
+  auto for_each_thinned = [&](const Vec3& c, double r, std::size_t budget, auto&& fn) {
+    std::size_t total = 0;
+    grid.ForEachRunInBox(c, r, [&](const spatial::Grid::Run& run) {
+      total += run.end - run.begin;
+      return true;
+    });
+    const std::size_t stride = total / std::max<std::size_t>(budget, 1) + 1;
+    std::size_t skip = 0;  // into the next run, to keep the stride across runs
+    grid.ForEachRunInBox(c, r, [&](const spatial::Grid::Run& run) {
+      std::size_t t = run.begin + skip;
+      for (; t < run.end; t += stride) fn(grid.order()[t]);
+      skip = t - run.end;
+      return true;
+    });
+  };
   // The face about a rim's circle (c, n, r) of a diameter in range, from its samples
-  // r .. 2 r + 1 from c (every k-th, at most about kLocalFaceSamples): their normal that most
+  // r .. 2 r + 1 from c (every k-th, at most kLocalFaceSamples): their normal that most
   // of them agree with (every k-th tried; a steep view's rim circle may lean past 30 degrees
   // from its face), its mean over those within 30 degrees of it, three times, and the face
   // fitted to those within cos_face of that. False if too few.
@@ -574,10 +597,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double r0 = arc.radius, ring_out = 2 * r0 + 1;
     if (!(2 * r0 >= options.min_diameter && 2 * r0 <= options.max_diameter)) return false;
     std::vector<int> ring;
-    grid.ForEachInBox(c0, ring_out, [&](int j) {
+    for_each_thinned(c0, ring_out, 8 * kLocalFaceSamples, [&](int j) {
       const double d = (P[j] - c0).norm();
       if (d >= r0 && d <= ring_out && N[j].squaredNorm() > 0) ring.push_back(j);
-      return true;
     });
     if (ring.size() > kLocalFaceSamples) {
       const std::size_t step = ring.size() / kLocalFaceSamples + 1;
@@ -755,14 +777,30 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         done.push_back(0);
       }
     }
+    // Whether most of the rim's samples see no sample outward of its circle within reach.
+    auto bare = [&]() {
+      std::size_t far = 0;
+      for (const auto& p : pts) far += !material_outward(p, fit.circle.center, fit.circle.normal);
+      return 4 * far > pts.size();
+    };
+    // The closure of the rim as it stands; -1 until known.
+    double closure = -1;
+    bool fails = static_cast<int>(rim.size()) < options.min_rim_points;
+    if (!fails) {
+      closure = closed();
+      fails = closure < options.min_coverage || bare();
+    }
     // A rim's circle that leans past face_normal_deg from the face about it is not that
     // face's rim: in a steep view the far edge's crease and the lower edge of the wall seen
     // below it make one component (a 3.7 mm hole at 70 degrees: the circle 55 degrees off
     // and 0.8 mm deep, and its samples then see no face outward). Its samples on the face
     // (within the band of it, at least 8), seen along the face normal, give the circle
     // again; the boundary points on that circle and on the face (from rims that gave no
-    // hole) are the rim, and their circle is taken if they are at least min_rim_points.
-    {
+    // hole) are the rim, and their circle is taken if they are at least min_rim_points. Only
+    // a rim that fails as it stands (too few samples, open or bare) is looked at: the face's
+    // ring is up to 2 r + 1 mm wide, and at 0.075 mm spacing looking at every rim's cost
+    // 0.33 s of the 5.15 M-point specimen's 0.49 s holes stage.
+    if (fails) {
       internal::Face lf;
       if (local_face(fit.circle, &lf)) {
         const Vec3 o = lf.Project(fit.circle.center), fn = lf.NormalAt(o);
@@ -802,6 +840,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
               fit.circle = to_space(f3.circle);
               rim.swap(on);
               pts.swap(op);
+              closure = -1;
             }
           }
         }
@@ -811,7 +850,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       ++summary->rejected_small;
       continue;
     }
-    double closure = closed();
+    if (closure < 0) closure = closed();
     bool wall_led = false;        // placed by its wall (wall_led_circle)
     Vec3 led_out = Vec3::Zero();  // then the face normal out of the material
     // An open arc in a steep view may be the outline of the wall seen through the mouth (its
@@ -834,14 +873,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       const double lo = std::max({2 * h, 4 * sigma, 6 * lf.rms, 0.25}), hi = 2 * r0 + 1;
       // The wall candidates at rlo .. rhi from the face normal's line through cc, by side.
       auto candidates = [&](const Vec3& cc, double rlo, double rhi, Points3 side[2]) {
-        grid.ForEachInBox(cc, rhi + hi, [&](int j) {
-          if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(a1)) > kCosWall) return true;
+        for_each_thinned(cc, rhi + hi, kWallLedVisits, [&](int j) {
+          if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(a1)) > kCosWall) return;
           const double off = lf.Offset(P[j]);
-          if (std::abs(off) < lo || std::abs(off) > hi) return true;
+          if (std::abs(off) < lo || std::abs(off) > hi) return;
           const Vec3 d = P[j] - cc;
           const double rho = (d - a1.dot(d) * a1).norm();
           if (rho >= rlo && rho <= rhi) side[off < 0].push_back(P[j]);
-          return true;
         });
         const int k = side[1].size() >= side[0].size() ? 1 : 0;
         return side[k].size() >= kWallLedPoints && side[k].size() >= 3 * side[1 - k].size() ? k
@@ -1049,13 +1087,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // face sample outward within reach is the border of a face (the image's edge, the part's
     // outline, the edge of a shadow cast by what lies in front of the face), and the closure
     // above took its turn from unrelated boundary points that wide outward gaps let in.
-    {
-      std::size_t far = 0;
-      for (const auto& p : pts) far += !material_outward(p, c, n);
-      if (4 * far > pts.size()) {
-        ++summary->rejected_material;
-        continue;
-      }
+    if (bare()) {
+      ++summary->rejected_material;
+      continue;
     }
     // The face around the rim: points in the annulus r + 2h .. r + 2h + w about the rim's
     // axis whose normals agree with it, within a slab wide enough for a curved face
