@@ -354,12 +354,13 @@ TEST(Holes, OpenArcPlacedByItsWall) {
   ExpectHolesSized(SteepTiltedPlate("70", "0.01", "1", 11), 0.05, 0);
 }
 
-// Seen at 70 degrees (0.3 mm lattice, 0.01 mm noise; catalogue seed 14), the 6.3 mm hole's
-// open arcs are a few stretches of its wall's outline: their circle has about half the
-// hole's radius, centred 2.5 mm off, and the wall window about it held 6 and 11 of the wall's
-// 51 samples. The wall is looked for again within 2 r + 4 mm of the arc's samples, its
-// RANSAC circle in the face the fit's start. Before, the hole was found from its rim with a
-// diameter 1.27 mm short and its centre 0.25 mm off.
+// Seen at 70 degrees (0.3 mm lattice, 0.01 mm noise; catalogue seed 14), the 6.3 mm hole
+// was found from its rim, 1.27 mm short and its centre 0.25 mm off: no wall was fitted in the
+// window about its open arcs' circle, though 53 wall samples lie within 0.12 mm of its
+// radius (gathered about the truth). On the same hole at 0.05 mm noise the arcs' circles
+// have about half its radius, centred 2.5 - 3 mm off, and that window held 6 and 11 wall
+// samples. The wall is looked for again within 2 r + 4 mm of the arc's samples, their RANSAC
+// circle in the face the fit's start.
 TEST(Holes, WallFoundAboutAnArcFarOffItsCircle) {
   const auto scans = SteepTiltedPlate("70", "0.01", "0", 14);
   holes::Options o;
