@@ -568,9 +568,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   };
   // fn(j) for the samples in the cells of `grid` overlapping the cube [c - r, c + r], at the
   // stride that leaves about `budget` of them (the cells' counts first), so that the cost
-  // follows the budget, not the cube: the circle of a wrong fit, r = 25 mm, covered 0.86 M
-  // samples of the 5.15 M-point specimen, and looking at every one (the face and the wall
-  // about it, below) cost 0.3 s of a holes stage of 0.49 s.
+  // follows the budget, not the cube: on the 5.15 M-point specimen one circle of r > 5 mm
+  // (a wrong fit's) gave local_face 0.86 M ring samples, and the face and wall searches below
+  // added 0.33 s to a holes stage of 0.49 s before they were thinned.
   auto for_each_thinned = [&](const Vec3& c, double r, std::size_t budget, auto&& fn) {
     std::size_t total = 0;
     grid.ForEachRunInBox(c, r, [&](const spatial::Grid::Run& run) {
@@ -797,9 +797,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // (within the band of it, at least 8), seen along the face normal, give the circle
     // again; the boundary points on that circle and on the face (from rims that gave no
     // hole) are the rim, and their circle is taken if they are at least min_rim_points. Only
-    // a rim that fails as it stands (too few samples, open or bare) is looked at: the face's
-    // ring is up to 2 r + 1 mm wide, and at 0.075 mm spacing looking at every rim's cost
-    // 0.33 s of the 5.15 M-point specimen's 0.49 s holes stage.
+    // a rim that fails as it stands (too few samples, open or bare) is looked at: one that
+    // closes with material outward keeps its circle.
     if (fails) {
       internal::Face lf;
       if (local_face(fit.circle, &lf)) {
