@@ -233,5 +233,62 @@ TEST(Grid, SlabVisitsEveryCellNearThePlane) {
   EXPECT_EQ(calls, 0);
 }
 
+// A grid built on several threads (a cloud of at least Grid::kParallelPoints) is the grid
+// built on one: the same order, runs and column starts, so every query gives the same points
+// in the same order. With a mask, non-finite points, a cloud whose columns are widened, and
+// thread counts that do not divide it evenly.
+TEST(Grid, SameForAnyThreadCount) {
+  Rng rng(17);
+  Points3 P;
+  const std::size_t n = spatial::Grid::kParallelPoints + 12345;
+  for (std::size_t i = 0; i < n; ++i)
+    P.emplace_back(rng.Uniform(-40, 40), rng.Uniform(-30, 30), rng.Uniform(-2, 2));
+  P[7] = Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  P[n - 1] = Vec3(0, std::numeric_limits<double>::infinity(), 0);
+  std::vector<std::uint8_t> mask(n);
+  for (std::size_t i = 0; i < n; ++i) mask[i] = rng.Uniform(0, 1) < 0.7;
+  for (const double cell : {0.25, 1.5, 1e-3}) {
+    for (const std::vector<std::uint8_t>* m :
+         {static_cast<std::vector<std::uint8_t>*>(nullptr), &mask}) {
+      const spatial::Grid one(P, cell, m, 1);
+      ASSERT_GT(one.stored(), 0u);
+      for (const int threads : {2, 3, 7}) {
+        const spatial::Grid many(P, cell, m, threads);
+        ASSERT_EQ(many.stored(), one.stored()) << cell << " " << threads;
+        EXPECT_EQ(many.order(), one.order()) << cell << " " << threads;
+        ASSERT_EQ(many.runs().size(), one.runs().size()) << cell << " " << threads;
+        for (std::size_t k = 0; k < one.runs().size(); ++k) {
+          ASSERT_EQ(many.runs()[k].zc, one.runs()[k].zc) << k;
+          ASSERT_EQ(many.runs()[k].begin, one.runs()[k].begin) << k;
+          ASSERT_EQ(many.runs()[k].end, one.runs()[k].end) << k;
+        }
+        for (int trial = 0; trial < 20; ++trial) {
+          const Vec3 q(rng.Uniform(-40, 40), rng.Uniform(-30, 30), rng.Uniform(-2, 2));
+          const double r = rng.Uniform(0.1, 3);
+          std::vector<int> a, b;
+          one.ForEachInBox(q, r, [&](int j) {
+            a.push_back(j);
+            return true;
+          });
+          many.ForEachInBox(q, r, [&](int j) {
+            b.push_back(j);
+            return true;
+          });
+          ASSERT_EQ(a, b) << cell << " " << threads << " " << trial;
+          if (m == nullptr && cell == 0.25) {
+            // And the box holds what a scan of every point finds in it.
+            std::size_t inside = 0;
+            for (std::size_t i = 0; i < n; ++i)
+              inside += P[i].allFinite() && (P[i] - q).cwiseAbs().maxCoeff() <= r;
+            std::size_t found = 0;
+            for (int j : a) found += (P[j] - q).cwiseAbs().maxCoeff() <= r;
+            EXPECT_EQ(found, inside) << trial;
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace castbench

@@ -290,7 +290,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
   r.boundary.assign(P.size(), 0);
   const double a = options.alpha;
   const double pre_r = a / 2;  // prefilter box: every point in it is within 0.87 alpha
-  const spatial::Grid grid(P, a / 2);
+  const spatial::Grid grid(P, a / 2, nullptr, options.threads);
   const internal::SameSurface same(options.same_surface_deg, options.same_surface_tolerance);
   // Circles of centres per point: alpha; alpha + the band (options.band, else band_spacings x
   // the local spacing, LocalSpacings); alpha + the point's band across the sampling's rows
@@ -306,7 +306,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
   // with every sample, then exactly. The marks do not change, only the work: most interior
   // points are covered by a third of their neighbours.
   std::optional<spatial::Grid> thin;
-  if (grid.stored() > 8 * grid.runs().size()) thin.emplace(P, a / 4);
+  if (grid.stored() > 8 * grid.runs().size()) thin.emplace(P, a / 4, nullptr, options.threads);
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<std::pair<Vec2, double>> Far;  // projection, squared 3D distance

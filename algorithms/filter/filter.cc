@@ -1,5 +1,6 @@
 #include "algorithms/filter/filter.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace castbench::filter {
@@ -83,6 +84,13 @@ Points3 Select(const Points3& points, const std::vector<std::uint8_t>& keep,
                std::vector<std::size_t>* index) {
   Points3 out;
   if (index) index->clear();
+  // Sized first: a scan of millions grown by push_back copies itself about twice over, into
+  // fresh pages each time.
+  const std::size_t n = std::min(points.size(), keep.size());
+  const auto kept = static_cast<std::size_t>(std::count_if(
+      keep.begin(), keep.begin() + static_cast<long>(n), [](std::uint8_t k) { return k != 0; }));
+  out.reserve(kept);
+  if (index) index->reserve(kept);
   for (std::size_t i = 0; i < points.size(); ++i)
     if (i < keep.size() && keep[i]) {
       out.push_back(points[i]);

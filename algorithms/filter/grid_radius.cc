@@ -112,8 +112,9 @@ Result GridRadius::Apply(const Points3& points, const Options& options) const {
   // stays near one view's spacing. On one view it is 1 % above the median on the flat
   // specimen and about 20 % above on an oblique view of the casting (a slightly more lenient
   // filter there).
-  const double h =
-      options.spacing > 0 ? options.spacing : spatial::EstimateSpacing(points, 4096, 0.75);
+  const double h = options.spacing > 0
+                       ? options.spacing
+                       : spatial::EstimateSpacing(points, 4096, 0.75, options.threads);
   r.summary.spacing = h;
   if (!(h > 0)) {
     Finish(&r);
@@ -122,7 +123,7 @@ Result GridRadius::Apply(const Points3& points, const Options& options) const {
   }
   const double R = options.radius_factor * h, R2 = R * R;
   r.summary.radius = R;
-  const spatial::Grid grid(points, R);
+  const spatial::Grid grid(points, R, nullptr, options.threads);
   const int need = options.min_neighbors;
   std::vector<std::uint8_t> keep = r.keep;
   spatial::ParallelFor(points.size(), options.threads, [&](std::size_t lo, std::size_t hi) {

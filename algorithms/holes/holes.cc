@@ -479,7 +479,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     rims[rim_of[root]].push_back(B[k]);
   }
   summary->rims = rims.size();
-  const spatial::Grid grid(P, std::max(1.0, 4 * h));
+  const spatial::Grid grid(P, std::max(1.0, 4 * h), nullptr, options.threads);
   // For the bottom test's patch search, which links samples within 3 h: a grid of that cell
   // scans a few samples per link where `grid` scans (4 h / 3 h)^2 to (1 mm / 3 h)^2 times as
   // many. The caller's, else built when a bottom is first tested.
@@ -504,16 +504,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   // distance), up to `gap_reach`. The edge lies within it: about h across a rim seen head-on,
   // h / cos(tilt) across the rows of a steep view's near edge, where the face ends in a jump.
   const double gap_reach = std::max(8 * h, 1.5);
-  // fn(j, along) for the samples outward of p (away from the axis (c, n)) within 30 degrees of
-  // outward and the slab (height within max(4 sigma, half the distance)), up to gap_reach; fn
-  // returns false to stop. False if p lies on the axis (no outward direction).
-  auto for_each_outward = [&](const Vec3& p, const Vec3& c, const Vec3& n, auto&& fn) {
+  // fn(j, along) for the samples of `g` outward of p (away from the axis (c, n)) within 30
+  // degrees of outward and the slab (height within max(4 sigma, half the distance)), up to
+  // `reach` (at most gap_reach); fn returns false to stop. False if p lies on the axis (no
+  // outward direction).
+  auto for_each_outward = [&](const spatial::Grid& g, double reach, const Vec3& p, const Vec3& c,
+                              const Vec3& n, auto&& fn) {
     const Vec3 d = p - c;
     Vec3 u = d - n.dot(d) * n;
     const double un = u.norm();
     if (!(un > 0)) return false;
     u /= un;
-    grid.ForEachInBox(p, gap_reach, [&](int j) {
+    g.ForEachInBox(p, reach, [&](int j) {
       const Vec3 q = P[j] - p;
       const double along = q.dot(u);
       if (!(along > 0 && along < gap_reach)) return true;
@@ -525,23 +527,72 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     });
     return true;
   };
+  // Both searches below look first in the box of half-width `near_reach` on the finer grid
+  // (the caller's of cell 3 h, else `grid`), then, only if that does not decide, up to
+  // gap_reach: the answer is the same, at a few times less cost (a rim sample's gap is
+  // about h head-on, h / cos(tilt) in a steep view, while gap_reach is 8 h, at least 1.5 mm).
+  // A sample outward at `along` lies within sqrt(4/3 along^2 + up^2) <= sqrt(19/12 along^2 +
+  // 16 sigma^2) of p (lateral <= tan 30 along, up <= max(4 sigma, along / 2)), so the first box
+  // holds every sample nearer than a gap found in it that passes `within_near`.
+  const spatial::Grid& near_grid = grid3h != nullptr && &grid3h->points() == &P ? *grid3h : grid;
+  const double near_reach = std::min(gap_reach, 4 * h + 4 * sigma);
+  auto within_near = [&](double along) {
+    return std::sqrt(19.0 / 12.0 * along * along + 16 * sigma * sigma) <= near_reach;
+  };
+  // The gap from the first box alone: true if that decides it (then *g is the gap).
+  auto near_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n, double* g) {
+    *g = gap_reach;
+    const bool off_axis =
+        for_each_outward(near_grid, near_reach, p, c, n, [&](int j, double along) {
+          if (along < *g && N[j].squaredNorm() > 0 && std::abs(N[j].dot(n)) >= cos_face) *g = along;
+          return true;
+        });
+    if (!off_axis) *g = 0;
+    return !off_axis || (*g < gap_reach && within_near(*g));
+  };
   auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
     double g = gap_reach;
-    const bool off_axis = for_each_outward(p, c, n, [&](int j, double along) {
+    if (near_gap(p, c, n, &g)) return g;
+    g = gap_reach;
+    for_each_outward(grid, gap_reach, p, c, n, [&](int j, double along) {
       if (along < g && N[j].squaredNorm() > 0 && std::abs(N[j].dot(n)) >= cos_face) g = along;
       return true;
     });
-    return off_axis ? g : 0.0;
+    return g;
+  };
+  // internal::Median of the samples' outward gaps. A gap the first box does not decide is
+  // longer than every gap it does (within_near), so where those it decides are more than half
+  // the median is among them, and the others need no full search (a part's outline or a
+  // shadow's edge, with no face outward, is most of the rims' samples on a fine scan).
+  auto median_gap = [&](const Points3& pts, const Vec3& c, const Vec3& n) {
+    std::vector<double> known;
+    std::vector<std::size_t> open;
+    for (std::size_t t = 0; t < pts.size(); ++t) {
+      double g = 0;
+      if (near_gap(pts[t], c, n, &g))
+        known.push_back(g);
+      else
+        open.push_back(t);
+    }
+    if (known.size() > pts.size() / 2) {
+      std::nth_element(known.begin(), known.begin() + static_cast<long>(pts.size() / 2),
+                       known.end());
+      return known[pts.size() / 2];
+    }
+    for (std::size_t t : open) known.push_back(outward_gap(pts[t], c, n));
+    return internal::Median(known);
   };
   // Whether any sample lies outward of p within reach, whatever its normal: steep noisy views
   // scatter the face's normals past cos_face, but not its samples off the face.
   auto material_outward = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
     bool any = false;
-    const bool off_axis = for_each_outward(p, c, n, [&](int, double) {
+    auto found = [&](int, double) {
       any = true;
       return false;
-    });
-    return !off_axis || any;
+    };
+    if (!for_each_outward(near_grid, near_reach, p, c, n, found)) return true;
+    if (!any) for_each_outward(grid, gap_reach, p, c, n, found);
+    return any;
   };
   // The radial residual of p about the circle less the outward allowance (a sample may sit
   // up to its outward gap plus the noise outside the edge, `band` already allows some), and
@@ -695,9 +746,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       const Vec3& cc = fit.circle.center;
       const Vec3& cn = fit.circle.normal;
       const double cr = fit.circle.radius;
-      std::vector<double> gaps;
-      for (const auto& p : pts) gaps.push_back(outward_gap(p, cc, cn));
-      const double out = band + 2 * internal::Median(gaps);
+      const double out = band + 2 * median_gap(pts, cc, cn);
       Points3 on;
       gb.ForEachInBox(cc, cr + out, [&](int j) {
         if (done[rim_index[j]] == 2) return true;
@@ -2171,7 +2220,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   std::vector<std::size_t> index;
   const Points3 F = filter::Select(points, fr.keep, &index);
   r.summary.kept_points = F.size();
-  const double h = spatial::EstimateSpacing(F);
+  const double h = spatial::EstimateSpacing(F, 4096, 0.5, options.threads);
   r.summary.spacing = h;
   if (F.size() < 3 || !(h > 0)) {
     r.summary.termination = Termination::kDegenerate;
@@ -2208,7 +2257,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   if (!(no.cell > 0)) no.cell = 3 * h;
   // One grid of cell 3 h for the cell normals (when that is their cell), the noise estimate
   // and the bottom tests' patch search.
-  const spatial::Grid grid3h(F, 3 * h);
+  const spatial::Grid grid3h(F, 3 * h, nullptr, options.threads);
   if (no.cell == 3 * h) no.cells_grid = &grid3h;
   if (options.viewpoint) no.viewpoint = options.viewpoint;
   const normals::Result nr = est.Estimate(F, no);

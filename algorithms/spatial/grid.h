@@ -27,8 +27,13 @@ class Grid {
     std::uint32_t end;
   };
 
-  // `mask` (optional): only points with mask[i] != 0 are stored.
-  Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* mask = nullptr);
+  // Clouds of at least this many points are gridded on `threads` threads.
+  static constexpr std::size_t kParallelPoints = std::size_t{1} << 17;
+
+  // `mask` (optional): only points with mask[i] != 0 are stored. `threads` as everywhere
+  // (0: all cores; algorithms/core/threads.h); the grid is the same for any count.
+  Grid(const Points3& points, double cell, const std::vector<std::uint8_t>* mask = nullptr,
+       int threads = 1);
 
   double cell() const { return cell_; }
   double column_cell() const { return col_cell_; }
@@ -150,6 +155,8 @@ class Grid {
 
 // Median (or the `quantile`) of the nearest-neighbour distances over up to `samples` evenly
 // strided finite points (the point spacing); 0 for fewer than 2 finite points.
-double EstimateSpacing(const Points3& points, int samples = 4096, double quantile = 0.5);
+// `threads` for its grid (Grid).
+double EstimateSpacing(const Points3& points, int samples = 4096, double quantile = 0.5,
+                       int threads = 1);
 
 }  // namespace castbench::spatial
