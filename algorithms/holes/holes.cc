@@ -505,9 +505,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   // h / cos(tilt) across the rows of a steep view's near edge, where the face ends in a jump.
   const double gap_reach = std::max(8 * h, 1.5);
   // fn(j, along) for the samples of `g` outward of p (away from the axis (c, n)) within 30
-  // degrees of outward and the slab (height within max(4 sigma, half the distance)), up to
-  // `reach` (at most gap_reach); fn returns false to stop. False if p lies on the axis (no
-  // outward direction).
+  // degrees of outward and the slab (height within max(4 sigma, half the distance)), at
+  // along < `reach` (at most gap_reach) and perhaps beyond; fn returns false to stop. False if
+  // p lies on the axis (no outward direction). Only samples within the cube of half-width
+  // gap_reach about p count (as they always have). The grid is walked over the box of the
+  // wedge within that cube rather than the whole cube: the wedge lies within the hull of
+  // p +- 4 sigma n and the far rectangle p + reach u +- tan 30 reach w +- max(4 sigma,
+  // reach / 2) n, a quarter of the cube or less.
   auto for_each_outward = [&](const spatial::Grid& g, double reach, const Vec3& p, const Vec3& c,
                               const Vec3& n, auto&& fn) {
     const Vec3 d = p - c;
@@ -515,7 +519,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     const double un = u.norm();
     if (!(un > 0)) return false;
     u /= un;
-    g.ForEachInBox(p, reach, [&](int j) {
+    const Vec3 w = n.cross(u);
+    const double lift = std::max(4 * sigma, 0.5 * reach);
+    Vec3 lo = p - 4 * sigma * n.cwiseAbs(), hi = p + 4 * sigma * n.cwiseAbs();
+    for (const double sw : {-1.0, 1.0})
+      for (const double sn : {-1.0, 1.0}) {
+        const Vec3 corner = p + reach * u + sw * tan_cone * reach * w + sn * lift * n;
+        lo = lo.cwiseMin(corner);
+        hi = hi.cwiseMax(corner);
+      }
+    lo = lo.cwiseMax(p - Vec3::Constant(gap_reach));
+    hi = hi.cwiseMin(p + Vec3::Constant(gap_reach));
+    g.ForEachInAabb(lo, hi, [&](int j) {
       const Vec3 q = P[j] - p;
       const double along = q.dot(u);
       if (!(along > 0 && along < gap_reach)) return true;
@@ -527,19 +542,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     });
     return true;
   };
-  // Both searches below look first in the box of half-width `near_reach` on the finer grid
-  // (the caller's of cell 3 h, else `grid`), then, only if that does not decide, up to
-  // gap_reach: the answer is the same, at a few times less cost (a rim sample's gap is
-  // about h head-on, h / cos(tilt) in a steep view, while gap_reach is 8 h, at least 1.5 mm).
-  // A sample outward at `along` lies within sqrt(4/3 along^2 + up^2) <= sqrt(19/12 along^2 +
-  // 16 sigma^2) of p (lateral <= tan 30 along, up <= max(4 sigma, along / 2)), so the first box
-  // holds every sample nearer than a gap found in it that passes `within_near`.
+  // Both searches below look first within `near_reach` on the finer grid (the caller's of
+  // cell 3 h, else `grid`), then, only if that does not decide, up to gap_reach: the answer is
+  // the same, at a few times less cost (a rim sample's gap is about h head-on, h / cos(tilt)
+  // in a steep view, while gap_reach is 8 h, at least 1.5 mm). The first walk sees every
+  // sample (of the cube) outward at along < near_reach, so a gap under near_reach found in it
+  // is the gap.
   const spatial::Grid& near_grid = grid3h != nullptr && &grid3h->points() == &P ? *grid3h : grid;
   const double near_reach = std::min(gap_reach, 4 * h + 4 * sigma);
-  auto within_near = [&](double along) {
-    return std::sqrt(19.0 / 12.0 * along * along + 16 * sigma * sigma) <= near_reach;
-  };
-  // The gap from the first box alone: true if that decides it (then *g is the gap).
+  auto within_near = [&](double along) { return along < near_reach; };
+  // The gap from the first walk alone: true if that decides it (then *g is the gap).
   auto near_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n, double* g) {
     *g = gap_reach;
     const bool off_axis =
@@ -548,7 +560,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           return true;
         });
     if (!off_axis) *g = 0;
-    return !off_axis || (*g < gap_reach && within_near(*g));
+    return !off_axis || within_near(*g);
   };
   auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
     double g = gap_reach;

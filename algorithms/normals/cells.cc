@@ -83,29 +83,33 @@ std::optional<CellPca> ComputeCellPca(const Points3& points, double cell, int th
 
 namespace {
 
-// A min-heap of four children per node: half the depth of a binary heap, and a node's
-// children share a cache line or two. Keys must be distinct (OrientCells' (weight, node) pairs
-// are), so the order popped is that of any exact priority queue.
-template <typename T>
-class QuaternaryHeap {
+// A min-heap of four children per node over the nodes 0 .. n - 1, keyed by (key[node],
+// node), with decrease-key: half the depth of a binary heap, a node's children share a cache
+// line or two, and a node is in it once (a lazy queue also holds its superseded entries).
+class NodeHeap {
  public:
+  NodeHeap(std::size_t n, const std::vector<float>& key) : key_(key), pos_(n, -1) {}
   bool empty() const { return v_.empty(); }
-  void clear() { v_.clear(); }
-  void push(const T& x) {
-    std::size_t i = v_.size();
-    v_.push_back(x);
+  // Insert `node`, or move it up after its key was lowered.
+  void Update(int node) {
+    if (pos_[node] < 0) {
+      pos_[node] = static_cast<int>(v_.size());
+      v_.push_back(node);
+    }
+    std::size_t i = static_cast<std::size_t>(pos_[node]);
     while (i > 0) {
       const std::size_t p = (i - 1) / 4;
-      if (!(x < v_[p])) break;
-      v_[i] = v_[p];
+      if (!Less(node, v_[p])) break;
+      Place(i, v_[p]);
       i = p;
     }
-    v_[i] = x;
+    Place(i, node);
   }
-  T pop() {
-    const T top = v_.front();
-    const T last = v_.back();
+  int Pop() {
+    const int top = v_.front();
+    const int last = v_.back();
     v_.pop_back();
+    pos_[top] = -1;
     const std::size_t n = v_.size();
     if (n == 0) return top;
     std::size_t i = 0;
@@ -114,18 +118,25 @@ class QuaternaryHeap {
       if (c0 >= n) break;
       std::size_t m = c0;
       const std::size_t c_end = std::min(c0 + 4, n);
-      for (std::size_t c = c0 + 1; c < c_end; ++c)
-        if (v_[c] < v_[m]) m = c;
-      if (!(v_[m] < last)) break;
-      v_[i] = v_[m];
+      for (std::size_t ch = c0 + 1; ch < c_end; ++ch)
+        if (Less(v_[ch], v_[m])) m = ch;
+      if (!Less(v_[m], last)) break;
+      Place(i, v_[m]);
       i = m;
     }
-    v_[i] = last;
+    Place(i, last);
     return top;
   }
 
  private:
-  std::vector<T> v_;
+  bool Less(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
+  void Place(std::size_t i, int node) {
+    v_[i] = node;
+    pos_[node] = static_cast<int>(i);
+  }
+  const std::vector<float>& key_;
+  std::vector<int> pos_;  // index in v_, -1 if not in the heap
+  std::vector<int> v_;
 };
 
 }  // namespace
@@ -135,44 +146,40 @@ void OrientCells(const Vec3& centroid, CellPca* c) {
   const std::size_t n = runs.size();
   Normals3& N = c->normal;
   std::vector<char> done(n, 0);
-  struct Item {
-    float weight;
-    int node, parent;
-    bool operator<(const Item& o) const {
-      return weight < o.weight || (weight == o.weight && node < o.node);
-    }
-  };
   std::vector<int> order;
   for (std::size_t i = 0; i < n; ++i)
     if (c->ok[i]) order.push_back(static_cast<int>(i));
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return c->curvature[a] < c->curvature[b]; });
   std::vector<int> component;
-  QuaternaryHeap<Item> pq;
-  // Prim's order with lazy deletion; an entry no lighter than one already queued for its node
-  // is not pushed (it could only pop after that one, when the node is done), so no two
-  // entries share a (weight, node) key. On the 5.15 M-point specimen (765 k cells) the 4-ary
-  // heap took this loop from 0.49 to 0.36 s against std::priority_queue, with the same normals.
+  // Prim's order: a node's key is the lightest edge to it from the tree so far, kept only if
+  // strictly lighter than the one it has (so its parent is the first to offer that weight),
+  // and the lightest (key, node) is taken next. A lazy queue of (weight, node, parent)
+  // entries, skipping those of nodes already taken, takes the same nodes in the same order
+  // from the same parents. On the 5.15 M-point specimen (765 k cells, 2.05 M entries in a
+  // lazy queue) this loop takes 0.275 s; 0.49 s with std::priority_queue, 0.37 s with a lazy
+  // 4-ary heap (the normals the same bytes).
   std::vector<float> queued(n, std::numeric_limits<float>::infinity());
+  std::vector<int> parent(n, -1);
+  NodeHeap heap(n, queued);
   for (int root : order) {
     if (done[root]) continue;
     component.clear();
-    pq.clear();
-    pq.push({0.0f, root, -1});
-    while (!pq.empty()) {
-      const Item top = pq.pop();
-      const int v = top.node, parent = top.parent;
-      if (done[v]) continue;
+    queued[root] = 0;
+    heap.Update(root);
+    while (!heap.empty()) {
+      const int v = heap.Pop();
       done[v] = 1;
       component.push_back(v);
-      if (parent >= 0 && N[v].dot(N[parent]) < 0) N[v] = -N[v];
+      if (parent[v] >= 0 && N[v].dot(N[parent[v]]) < 0) N[v] = -N[v];
       c->grid().ForEachRunInBlock(static_cast<std::size_t>(v), [&](const spatial::Grid::Run& run) {
         const int u = static_cast<int>(&run - runs.data());
         if (done[u] || !c->ok[u]) return;
         const auto w = static_cast<float>(1.0 - std::fabs(N[u].dot(N[v])));
         if (!(w < queued[u])) return;
         queued[u] = w;
-        pq.push({w, u, v});
+        parent[u] = v;
+        heap.Update(u);
       });
     }
     double outward = 0;

@@ -42,17 +42,17 @@ class Grid {
   const std::vector<int>& order() const { return order_; }
   const std::vector<Run>& runs() const { return runs_; }
 
-  // fn(run) for every run (non-empty cell) overlapping the cube [q - r, q + r]. fn returns
-  // false to stop early; then so does this (false; true when every run was visited).
+  // fn(run) for every run (non-empty cell) overlapping the box [lo, hi] (per axis). fn
+  // returns false to stop early; then so does this (false; true when every run was visited).
   template <typename F>
-  bool ForEachRunInBox(const Vec3& q, double r, F&& fn) const {
+  bool ForEachRunInAabb(const Vec3& lo, const Vec3& hi, F&& fn) const {
     if (order_.empty()) return true;
-    const double qa = q(ax_[0]), qb = q(ax_[1]), qc = q(ax_[2]);
-    const int a0 = ClampCol(static_cast<int>(std::floor((qa - r - oa_) / col_cell_)), na_);
-    const int a1 = ClampCol(static_cast<int>(std::floor((qa + r - oa_) / col_cell_)), na_);
-    const int b0 = ClampCol(static_cast<int>(std::floor((qb - r - ob_) / col_cell_)), nb_);
-    const int b1 = ClampCol(static_cast<int>(std::floor((qb + r - ob_) / col_cell_)), nb_);
-    const double zlo = std::floor((qc - r - oc_) / cell_), zhi = std::floor((qc + r - oc_) / cell_);
+    const int a0 = ClampCol(static_cast<int>(std::floor((lo(ax_[0]) - oa_) / col_cell_)), na_);
+    const int a1 = ClampCol(static_cast<int>(std::floor((hi(ax_[0]) - oa_) / col_cell_)), na_);
+    const int b0 = ClampCol(static_cast<int>(std::floor((lo(ax_[1]) - ob_) / col_cell_)), nb_);
+    const int b1 = ClampCol(static_cast<int>(std::floor((hi(ax_[1]) - ob_) / col_cell_)), nb_);
+    const double zlo = std::floor((lo(ax_[2]) - oc_) / cell_);
+    const double zhi = std::floor((hi(ax_[2]) - oc_) / cell_);
     for (int b = b0; b <= b1; ++b)
       for (int a = a0; a <= a1; ++a) {
         const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
@@ -66,15 +66,28 @@ class Grid {
     return true;
   }
 
-  // fn(index) for every stored point in the cells overlapping the cube [q - r, q + r];
-  // the caller tests the distance. fn returns false to stop early.
+  // The same for the cube [q - r, q + r].
   template <typename F>
-  void ForEachInBox(const Vec3& q, double r, F&& fn) const {
-    ForEachRunInBox(q, r, [&](const Run& run) {
+  bool ForEachRunInBox(const Vec3& q, double r, F&& fn) const {
+    return ForEachRunInAabb(q - Vec3::Constant(r), q + Vec3::Constant(r), fn);
+  }
+
+  // fn(index) for every stored point in the cells overlapping the box [lo, hi]; the caller
+  // tests the points. fn returns false to stop early.
+  template <typename F>
+  void ForEachInAabb(const Vec3& lo, const Vec3& hi, F&& fn) const {
+    ForEachRunInAabb(lo, hi, [&](const Run& run) {
       for (std::uint32_t t = run.begin; t < run.end; ++t)
         if (!fn(order_[t])) return false;
       return true;
     });
+  }
+
+  // fn(index) for every stored point in the cells overlapping the cube [q - r, q + r];
+  // the caller tests the distance. fn returns false to stop early.
+  template <typename F>
+  void ForEachInBox(const Vec3& q, double r, F&& fn) const {
+    ForEachInAabb(q - Vec3::Constant(r), q + Vec3::Constant(r), fn);
   }
 
   // fn(run) for every run (non-empty cell) that may hold points x within `tol` of the plane
