@@ -212,17 +212,19 @@ TEST(Holes, TwoPlatesDrilledInLineAreTwoHoles) {
   for (const auto& hole : r.holes) EXPECT_NEAR(hole.diameter, 2 * R, 0.02);
 }
 
-// holes_anywhere's `scene` at 0.3 mm with 0.3 % outliers, its first instance of catalogue
-// seed `catalogue`, seen at `tilt` degrees with `noise` mm and `sampling`.
+// holes_anywhere's `scene` at 0.3 mm with 0.3 % outliers, its instance `instance` (the first
+// by default) of catalogue seed `catalogue`, seen at `tilt` degrees with `noise` mm and
+// `sampling`.
 generators::SceneScans AnywhereScene(const std::string& scene, const char* tilt, const char* noise,
-                                     const char* sampling, std::uint64_t catalogue) {
+                                     const char* sampling, std::uint64_t catalogue,
+                                     std::uint64_t instance = 0) {
   const auto* info = generators::FindScene(scene);
   const auto params = generators::ResolveParams(*info, {{"spacing", "0.3"},
                                                         {"noise", noise},
                                                         {"outliers", "0.003"},
                                                         {"view_angle", tilt},
                                                         {"sampling", sampling}});
-  const std::uint64_t seed = DeriveSeed(catalogue, "holes_anywhere/" + scene, 0);
+  const std::uint64_t seed = DeriveSeed(catalogue, "holes_anywhere/" + scene, instance);
   return generators::GenerateScene(generators::BuildScene(scene, params, seed), seed);
 }
 
@@ -393,6 +395,48 @@ TEST(Holes, WallFoundAboutAnArcFarOffItsCircle) {
 // it was missed.
 TEST(Holes, LeaningRimCircleRefittedInItsFace) {
   ExpectHolesSized(SteepTiltedPlate("70", "0.01", "1", 13), 0.1, 0);
+}
+
+// Every hole of `scans` found from its camera, and no false hole; the hole of `diameter`
+// (within 0.01 mm) found with its centre within `max_centre` mm.
+void ExpectAllFoundWithin(const generators::SceneScans& scans, double diameter, double max_centre) {
+  holes::Options o;
+  const auto r = DetectFromItsCamera(scans, &o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  std::size_t matched = 0;
+  bool named_found = false;
+  for (const auto& t : scans.setup.part.holes())
+    for (const auto& h : r.holes) {
+      if ((h.center - t.center).norm() >= t.diameter / 4) continue;
+      ++matched;
+      if (std::abs(t.diameter - diameter) < 0.01) {
+        named_found = true;
+        EXPECT_LT((h.center - t.center).norm(), max_centre);
+      }
+    }
+  EXPECT_TRUE(named_found) << "the hole of " << diameter << " mm";
+  EXPECT_EQ(matched, r.holes.size()) << "no false hole";
+  EXPECT_EQ(matched, scans.setup.part.holes().size());
+}
+
+// A rim that closes but is bare, because its circle leans from a curved face: holes_anywhere's
+// curved body (radius 62 mm) seen at 30 degrees, 0.3 mm lattice, 0.05 mm noise (catalogue
+// seed 52, instance 1). Its 4.05 mm blind hole's rim circle came out 17 degrees off the face
+// normal, 0.35 mm off-centre and 0.25 mm wide in radius, and its samples mostly saw no face
+// outward: the hole was missed. Refitted in its face it is found, its centre 0.11 mm off and
+// its diameter 0.29 mm short (the cloud's spacing and noise estimates are 0.37 and 0.07 mm),
+// and the other five are found as before, with no false hole.
+TEST(Holes, BareRimRefittedInItsCurvedFace) {
+  ExpectAllFoundWithin(AnywhereScene("curved-holes", "30", "0.05", "0", 52, 1), 4.05, 0.15);
+}
+
+// Open arcs keep their circles for the gathering: on holes_anywhere's tilted plate at 70
+// degrees (lattice, 0.01 mm noise, catalogue seed 52, instance 3) the rims about a 4.63 mm and
+// a 7.21 mm hole are open arcs already in their face (leaning under a degree); refitted in it,
+// their circles moved, the 4.63 mm hole was lost and the 7.21 mm one came out 0.39 mm off.
+// All eight are found.
+TEST(Holes, OpenArcsKeepTheirCirclesForTheGathering) {
+  ExpectAllFoundWithin(AnywhereScene("tilted-plate", "70", "0.01", "0", 52, 3), 7.21, 0.1);
 }
 
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of

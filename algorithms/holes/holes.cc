@@ -851,20 +851,30 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       closure = closed();
       fails = closure < options.min_coverage || bare();
     }
-    // A rim's circle that leans past face_normal_deg from the face about it is not that
-    // face's rim: in a steep view the far edge's crease and the lower edge of the wall seen
-    // below it make one component (a 3.7 mm hole at 70 degrees: the circle 55 degrees off
-    // and 0.8 mm deep, and its samples then see no face outward). Its samples on the face
-    // (within the band of it, at least 8), seen along the face normal, give the circle
-    // again; the boundary points on that circle and on the face (from rims that gave no
-    // hole) are the rim, and their circle is taken if they are at least min_rim_points. Only
-    // a rim that fails as it stands (too few samples, open or bare) is looked at: one that
+    // A rim's circle that leans past face_normal_deg from the face about it (local_face) is
+    // not that face's rim: in a steep view the far edge's crease and the lower edge of the
+    // wall seen below it make one component (a 3.7 mm hole at 70 degrees: the circle 55
+    // degrees off and 0.8 mm deep, and its samples then see no face outward). A closed rim
+    // that is bare may lean less: in a curved face seen at 30 degrees (a 4.05 mm hole,
+    // radius 62 mm, lattice, 0.05 mm noise) the circle came out 17 degrees off, 0.35 mm
+    // off-centre and 0.25 mm wide, its samples mostly seeing no face outward. Its samples on
+    // the face (within the band of it, at least 8), seen along the face normal, give the
+    // circle again; the boundary points on that circle and on the face (from rims that gave
+    // no hole) are the rim, and their circle is taken if they are at least min_rim_points.
+    // For the closed rim the face must be a face at the rim's scale, its residual RMS within
+    // the rim's band: on Fit4CAD's PC38 the rings about the bores' rims fit at 2.3 - 2.4 mm
+    // (band 1.16 mm), a blend of faces, and a circle refitted in one gave a second hole
+    // 2.15 mm down a bore (the curved body's face above: 0.11 mm, band 0.73 mm). Open arcs
+    // keep their circles for the gathering below (refitted in a face they lie in already, at
+    // a lean near 0, their circles moved and a 4.63 mm hole at 70 degrees was lost). Only a
+    // rim that fails as it stands (too few samples, open or bare) is looked at: one that
     // closes with material outward keeps its circle.
     if (fails) {
       internal::Face lf;
       if (local_face(fit.circle, &lf)) {
         const Vec3 o = lf.Project(fit.circle.center), fn = lf.NormalAt(o);
-        if (std::abs(fn.dot(fit.circle.normal)) < cos_face) {
+        const bool leans = std::abs(fn.dot(fit.circle.normal)) < cos_face;
+        if (leans || (closure >= options.min_coverage && lf.rms <= band)) {
           Vec3 fu, fv;
           circle::PlaneBasis(fn, &fu, &fv);
           auto in_face = [&](const Points3& in) {
