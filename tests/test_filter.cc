@@ -234,8 +234,8 @@ TEST(Grid, SlabVisitsEveryCellNearThePlane) {
 }
 
 // A grid built on several threads (a cloud of at least Grid::kParallelPoints) is the grid
-// built on one: the same order, runs and column starts, so every query gives the same points
-// in the same order. With a mask, non-finite points, a cloud whose columns are widened, and
+// built on one: the same order and runs, and box queries (which read the column starts) give
+// the same points in the same order. With a mask, non-finite points, a cloud whose columns are widened, and
 // thread counts that do not divide it evenly.
 TEST(Grid, SameForAnyThreadCount) {
   Rng rng(17);

@@ -511,7 +511,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   // gap_reach about p count (as they always have). The grid is walked over the box of the
   // wedge within that cube rather than the whole cube: the wedge lies within the hull of
   // p +- 4 sigma n and the far rectangle p + reach u +- tan 30 reach w +- max(4 sigma,
-  // reach / 2) n, a quarter of the cube or less.
+  // reach / 2) n, whose box crosses under a third of the cube's section.
   auto for_each_outward = [&](const spatial::Grid& g, double reach, const Vec3& p, const Vec3& c,
                               const Vec3& n, auto&& fn) {
     const Vec3 d = p - c;
@@ -550,31 +550,29 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   // is the gap.
   const spatial::Grid& near_grid = grid3h != nullptr && &grid3h->points() == &P ? *grid3h : grid;
   const double near_reach = std::min(gap_reach, 4 * h + 4 * sigma);
-  auto within_near = [&](double along) { return along < near_reach; };
-  // The gap from the first walk alone: true if that decides it (then *g is the gap).
-  auto near_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n, double* g) {
-    *g = gap_reach;
-    const bool off_axis =
-        for_each_outward(near_grid, near_reach, p, c, n, [&](int j, double along) {
-          if (along < *g && N[j].squaredNorm() > 0 && std::abs(N[j].dot(n)) >= cos_face) *g = along;
-          return true;
-        });
-    if (!off_axis) *g = 0;
-    return !off_axis || within_near(*g);
-  };
-  auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
-    double g = gap_reach;
-    if (near_gap(p, c, n, &g)) return g;
-    g = gap_reach;
-    for_each_outward(grid, gap_reach, p, c, n, [&](int j, double along) {
-      if (along < g && N[j].squaredNorm() > 0 && std::abs(N[j].dot(n)) >= cos_face) g = along;
+  // The nearest face sample's distance outward of p found by a walk of `g` up to `reach`
+  // (gap_reach if none); 0 if p lies on the axis.
+  auto walk_gap = [&](const spatial::Grid& g, double reach, const Vec3& p, const Vec3& c,
+                      const Vec3& n) {
+    double gap = gap_reach;
+    const bool off_axis = for_each_outward(g, reach, p, c, n, [&](int j, double along) {
+      if (along < gap && N[j].squaredNorm() > 0 && std::abs(N[j].dot(n)) >= cos_face) gap = along;
       return true;
     });
-    return g;
+    return off_axis ? gap : 0.0;
   };
-  // internal::Median of the samples' outward gaps. A gap the first box does not decide is
-  // longer than every gap it does (within_near), so where those it decides are more than half
-  // the median is among them, and the others need no full search (a part's outline or a
+  // The gap from the first walk alone: true if that decides it (then *g is the gap).
+  auto near_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n, double* g) {
+    *g = walk_gap(near_grid, near_reach, p, c, n);
+    return *g < near_reach;
+  };
+  auto outward_gap = [&](const Vec3& p, const Vec3& c, const Vec3& n) {
+    double g = 0;
+    return near_gap(p, c, n, &g) ? g : walk_gap(grid, gap_reach, p, c, n);
+  };
+  // internal::Median of the samples' outward gaps. A gap the first walk does not decide is at
+  // least near_reach, longer than every gap it does, so where those it decides are more than
+  // half the median is among them, and the others need no full walk (a part's outline or a
   // shadow's edge, with no face outward, is most of the rims' samples on a fine scan).
   auto median_gap = [&](const Points3& pts, const Vec3& c, const Vec3& n) {
     std::vector<double> known;
@@ -586,12 +584,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       else
         open.push_back(t);
     }
-    if (known.size() > pts.size() / 2) {
-      std::nth_element(known.begin(), known.begin() + static_cast<long>(pts.size() / 2),
-                       known.end());
-      return known[pts.size() / 2];
+    const std::size_t k = pts.size() / 2;
+    if (known.size() > k) {
+      std::nth_element(known.begin(), known.begin() + static_cast<long>(k), known.end());
+      return known[k];
     }
-    for (std::size_t t : open) known.push_back(outward_gap(pts[t], c, n));
+    for (std::size_t t : open) known.push_back(walk_gap(grid, gap_reach, pts[t], c, n));
     return internal::Median(known);
   };
   // Whether any sample lies outward of p within reach, whatever its normal: steep noisy views
