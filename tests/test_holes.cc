@@ -439,6 +439,28 @@ TEST(Holes, OpenArcsKeepTheirCirclesForTheGathering) {
   ExpectAllFoundWithin(AnywhereScene("tilted-plate", "70", "0.01", "0", 52, 3), 7.21, 0.1);
 }
 
+// Rims as sparse as their holes' sampling allows: on holes_anywhere's tilted plate at 70
+// degrees (jittered, 0.05 mm noise, catalogue seed 12; the face's local spacing about the
+// holes 0.67 - 1.1 mm) the rim of a 3.18 mm blind hole holds 34 samples but its components
+// fewer than the 24 min_rim_points once was (the narrowest hole min_diameter_spacings allows
+// has a rim of about 16). And a coarse pass does not let a sparse stretch of a rim take it: a
+// component of 17 samples on the 16.6 mm hole's rim was found as that hole, then dropped
+// for its rim's density after taking its samples, and the rim of 104 that found the hole
+// before no longer closed. All eight found, the 16.6 mm one within 0.05 mm.
+TEST(Holes, SparseRimsAtASteepView) {
+  ExpectAllFoundWithin(AnywhereScene("tilted-plate", "70", "0.05", "1", 12), 16.6, 0.05);
+}
+
+// A hole's rim points are used, not the whole of every rim component they touch. On
+// holes_anywhere's tilted plate at 70 degrees (jittered, 0.05 mm noise, catalogue seed 61) a
+// component joins part of a 17.2 mm hole's rim to part of a 3.99 mm one's, 14 mm from its
+// centre; found first, the large hole used the component up, the small hole's refit in its
+// face found 22 of its 31 rim samples, and it was lost. All eight are found (the small hole
+// from its rim alone, its centre 0.23 mm off: its face is sampled about 0.82 mm apart).
+TEST(Holes, ASmallHoleBesideALargeOneKeepsItsRim) {
+  ExpectAllFoundWithin(AnywhereScene("tilted-plate", "70", "0.05", "1", 61), 3.99, 0.3);
+}
+
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit

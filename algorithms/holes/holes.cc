@@ -433,7 +433,7 @@ const char* ToString(HoleKind k) {
 std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                                const std::vector<std::uint8_t>& boundary, double h,
                                const Options& options, Summary* summary,
-                               const spatial::Grid* grid3h) {
+                               const spatial::Grid* grid3h, double min_rim_density) {
   std::vector<Hole> holes;
   const double sigma = std::max(summary->noise, 1e-4);
   // Consecutive rolling-circle points share an empty disc, so lie within 2 alpha.
@@ -702,6 +702,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
            internal::FitFace(fp, nf, std::max(2 * r0, options.min_face_radius / 2), 1e4, lf);
   };
   std::vector<std::uint8_t> in_rim(P.size(), 0);  // scratch: the points of the current rim
+  std::vector<std::uint8_t> used(P.size(), 0);    // the rim points of the holes found
   std::size_t peeled = 0;                         // points of rims split off others
   for (std::size_t ri = 0; ri < rims.size(); ++ri) {
     if (done[ri]) continue;
@@ -759,7 +760,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       const double out = band + 2 * median_gap(pts, cc, cn);
       Points3 on;
       gb.ForEachInBox(cc, cr + out, [&](int j) {
-        if (done[rim_index[j]] == 2) return true;
+        if (used[j]) return true;
         const Vec3 d = P[j] - cc;
         const double hn = cn.dot(d);
         const double e = (d - hn * cn).norm() - cr;
@@ -894,8 +895,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
             std::vector<int> on;
             Points3 op;
             gb.ForEachInBox(fc.center, fc.radius + band + gap_reach, [&](int j) {
-              if (done[rim_index[j]] != 2 && std::abs(lf.Offset(P[j])) <= band &&
-                  on_circle(P[j], fc, band)) {
+              if (!used[j] && std::abs(lf.Offset(P[j])) <= band && on_circle(P[j], fc, band)) {
                 on.push_back(j);
                 op.push_back(P[j]);
               }
@@ -1009,7 +1009,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       const double wide = std::max({band, 0.1 * fit.circle.radius, 0.5});
       std::vector<int> gathered;
       gb.ForEachInBox(fit.circle.center, fit.circle.radius + wide + gap_reach, [&](int j) {
-        if (done[rim_index[j]] == 2) return true;
+        if (used[j]) return true;
         if (on_circle(P[j], fit.circle, wide)) gathered.push_back(j);
         return true;
       });
@@ -1104,7 +1104,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           std::vector<int> on;
           Points3 op;
           gb.ForEachInBox(wc.center, wc.radius + band + gap_reach, [&](int j) {
-            if (done[rim_index[j]] != 2 && on_circle(P[j], wc, band)) {
+            if (!used[j] && on_circle(P[j], wc, band)) {
               on.push_back(j);
               op.push_back(P[j]);
             }
@@ -2004,13 +2004,30 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       ++summary->rejected_open;
       continue;
     }
+    // Too few rim samples for its turn (min_rim_density; the coarse passes, see there): the
+    // rim is not taken, so its samples still close the rim of that hole gathered from others.
+    if (static_cast<double>(rim.size()) < min_rim_density * kPi * hole.diameter) {
+      ++summary->rejected_small;
+      continue;
+    }
     // The same hole twice (two rims of one hole, each closed by gathering the other's
     // points): the first stands.
     if (std::any_of(holes.begin(), holes.end(), [&](const Hole& o) { return SameHole(o, hole); }))
       continue;
-    for (int i : rim) {
-      hole.rim.push_back(static_cast<std::size_t>(i));
-      done[rim_index[i]] = 2;
+    // Its rim points are used (no other rim takes them), and the rims it holds half or more
+    // of are used up (as take_in's); the rest of a rim it holds part of stays: a component
+    // may join a large hole's rim to part of a small one's beside it (a 17.2 mm hole at 70
+    // degrees, jittered, 0.05 mm noise, and a 3.99 mm one 14 mm from its centre), and the
+    // small hole, its samples in that component taken with the large hole's, was lost.
+    {
+      std::map<int, std::size_t> held;
+      for (int i : rim) {
+        hole.rim.push_back(static_cast<std::size_t>(i));
+        used[static_cast<std::size_t>(i)] = 1;
+        ++held[rim_index[i]];
+      }
+      for (const auto& [k, count] : held)
+        if (2 * count >= rims[static_cast<std::size_t>(k)].size()) done[k] = 2;
     }
     done[ri] = 2;
     // Both mouths of one bore (a plate sampled on both sides, as CAD samplings and merged
@@ -2181,12 +2198,13 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     ok.boundary_options.alpha = ak;
     Summary sk;
     sk.noise = r->summary.noise;
-    std::vector<Hole> found = ExtractHoles(S, NS, marks, hs, ok, &sk);
+    // A rim the circle rolled round at only a few samples, about 2 alpha apart (consecutive
+    // ones share an empty disc), is a gap in a sparse sampling, not a sampled edge: a face
+    // rim at this alpha has a sample at least every alpha of its turn. Checked before a hole
+    // takes its rim's samples: a 17-sample stretch of a 16.6 mm rim at 70 degrees, found as
+    // a hole and dropped after, left the rim of 104 that found it open.
+    std::vector<Hole> found = ExtractHoles(S, NS, marks, hs, ok, &sk, nullptr, 1 / ak);
     for (auto& hole : found) {
-      // A rim the circle rolled round at only a few samples, about 2 alpha apart (consecutive
-      // ones share an empty disc), is a gap in a sparse sampling, not a sampled edge: a face
-      // rim at this alpha has a sample at least every alpha of its turn.
-      if (static_cast<double>(hole.rim.size()) < kPi * hole.diameter / ak) continue;
       // Found already, or crossing a hole found (two mouths on a face do not overlap: a circle
       // that does spans several holes' rims at this alpha). A hole found again with its axis
       // from the wall replaces one found by an earlier pass from its rim alone (at a finer

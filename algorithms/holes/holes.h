@@ -88,7 +88,12 @@ struct Options {
   int threads = 0;
   std::optional<Vec3> viewpoint;  // camera position, if known (orients normals and axes)
   double link_factor = 2.5;       // rim linking distance, spacings
-  int min_rim_points = 24;
+  // The rim of the narrowest hole min_diameter_spacings allows (5 of its face's spacings
+  // across) is about pi x 5 spacings long, about 16 samples at one per spacing: a rim of fewer
+  // would be a hole too narrow for its sampling. (It was 24: at a 70 degree view of
+  // holes_anywhere's plates at 0.3 mm, rows 0.88 mm apart, the rims of 3-6 mm holes came in
+  // smaller components, a 3.18 mm hole's in two of 19 and 14 samples.)
+  int min_rim_points = 16;
   double min_diameter = 1.0, max_diameter = 60.0;  // mm
   // A hole spans at least this many of its face's spacings (h_local, Hole::spacing): a gap of
   // a few missing samples in a sparse sampling (a line scanner's profiles at a steep view,
@@ -239,10 +244,12 @@ const Registry<Pipeline>& Pipelines();
 // the face); along the axis, the face fit's rms^2 / n. The axis: the face plane's tilt, rms /
 // (sqrt(n) rho_rms) over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
 // `grid3h` (optional): a spatial::Grid of `points` with cell 3 h, when the caller has one.
+// A hole's rim holds at least `min_rim_density` samples per unit of its turn (pi x diameter),
+// else it is rejected as small before its samples are taken.
 std::vector<Hole> ExtractHoles(const Points3& points, const Normals3& normals,
                                const std::vector<std::uint8_t>& boundary, double h,
                                const Options& options, Summary* summary,
-                               const spatial::Grid* grid3h = nullptr);
+                               const spatial::Grid* grid3h = nullptr, double min_rim_density = 0);
 
 // Noise sigma normal to the surface: the median over up to `samples` strided points of the
 // RMS distance of their neighbours within 3h from their least-squares plane, times the
