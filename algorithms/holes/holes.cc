@@ -497,7 +497,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   std::vector<int> rim_index(P.size(), -1);
   for (std::size_t k = 0; k < rims.size(); ++k)
     for (int i : rims[k]) rim_index[i] = static_cast<int>(k);
-  std::vector<std::uint8_t> done(rims.size(), 0);  // 1 taken in by another rim, 2 gave a hole
+  // 1 taken in by another rim; 2 used up by a hole (the rim that gave it, or one it holds half
+  // or more of in its rim)
+  std::vector<std::uint8_t> done(rims.size(), 0);
   const double tan_cone = std::tan(30 * kDegToRad);
   // The gap outward of a rim sample at p on the circle (c, n): the distance to the nearest
   // sample within 30 degrees of outward, on the face (normal along n, height within half the
