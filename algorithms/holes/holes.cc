@@ -497,8 +497,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   std::vector<int> rim_index(P.size(), -1);
   for (std::size_t k = 0; k < rims.size(); ++k)
     for (int i : rims[k]) rim_index[i] = static_cast<int>(k);
-  // 1 taken in by another rim; 2 used up by a hole (the rim that gave it, or one it holds half
-  // or more of in its rim)
+  // Rims looked at no more: taken in by another rim, or used up by a hole (see take_in).
   std::vector<std::uint8_t> done(rims.size(), 0);
   const double tan_cone = std::tan(30 * kDegToRad);
   // The gap outward of a rim sample at p on the circle (c, n): the distance to the nearest
@@ -708,6 +707,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
   std::size_t peeled = 0;                         // points of rims split off others
   for (std::size_t ri = 0; ri < rims.size(); ++ri) {
     if (done[ri]) continue;
+    // The other rims that `from` holds half or more of are taken in (not looked at again).
+    auto take_in = [&](const std::vector<int>& from) {
+      std::map<int, std::size_t> taken;
+      for (int i : from) ++taken[rim_index[i]];
+      for (const auto& [k, count] : taken)
+        if (k != static_cast<int>(ri) && 2 * count >= rims[k].size()) done[k] = 1;
+    };
     std::vector<int> rim = rims[ri];
     if (static_cast<int>(rim.size()) < options.min_rim_points) {
       ++summary->rejected_small;
@@ -1080,14 +1086,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           refine();
         }
       }
-      // take_in: the rims that `from` holds half or more of are taken in (not looked at
-      // again); back_to_arc: the arc's rim, points and circle as they were.
-      auto take_in = [&](const std::vector<int>& from) {
-        std::map<int, std::size_t> taken;
-        for (int i : from) ++taken[rim_index[i]];
-        for (const auto& [k, count] : taken)
-          if (k != static_cast<int>(ri) && 2 * count >= rims[k].size()) done[k] = 1;
-      };
+      // back_to_arc: the arc's rim, points and circle as they were.
       auto back_to_arc = [&]() {
         rim = rim0;
         pts = pts0;
@@ -2017,21 +2016,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     if (std::any_of(holes.begin(), holes.end(), [&](const Hole& o) { return SameHole(o, hole); }))
       continue;
     // Its rim points are used (no other rim takes them), and the rims it holds half or more
-    // of are used up (as take_in's); the rest of a rim it holds part of stays: a component
-    // may join a large hole's rim to part of a small one's beside it (a 17.2 mm hole at 70
-    // degrees, jittered, 0.05 mm noise, and a 3.99 mm one 14 mm from its centre), and the
-    // small hole, its samples in that component taken with the large hole's, was lost.
-    {
-      std::map<int, std::size_t> held;
-      for (int i : rim) {
-        hole.rim.push_back(static_cast<std::size_t>(i));
-        used[static_cast<std::size_t>(i)] = 1;
-        ++held[rim_index[i]];
-      }
-      for (const auto& [k, count] : held)
-        if (2 * count >= rims[static_cast<std::size_t>(k)].size()) done[k] = 2;
+    // of are taken in; the rest of a rim it holds part of stays: a component may join a large
+    // hole's rim to part of a small one's beside it (a 17.2 mm hole at 70 degrees, jittered,
+    // 0.05 mm noise, and a 3.99 mm one 14 mm from its centre), and the small hole, its samples
+    // in that component taken with the large hole's, was lost.
+    for (int i : rim) {
+      hole.rim.push_back(static_cast<std::size_t>(i));
+      used[static_cast<std::size_t>(i)] = 1;
     }
-    done[ri] = 2;
+    take_in(rim);
+    done[ri] = 1;
     // Both mouths of one bore (a plate sampled on both sides, as CAD samplings and merged
     // scans are): one through hole, reported from the mouth whose wall gave the axis (else the
     // one found first), with that mouth's rim; both rims are used up.
