@@ -461,6 +461,19 @@ TEST(Holes, ASmallHoleBesideALargeOneKeepsItsRim) {
   ExpectAllFoundWithin(AnywhereScene("tilted-plate", "70", "0.05", "1", 61), 3.99, 0.3);
 }
 
+// A rim closed at a notch of a face's outline is no hole: the face is not all round it. On
+// holes_anywhere's tilted plate at 30 degrees (catalogue seed 62) coarse passes closed rims on
+// the table, at notches of the outline of what the plate leaves seen of it: a 5.26 mm "hole"
+// (lattice, 0.01 mm noise, instance 0) and a 7.33 mm one (jittered, 0.05 mm, instance 1); 145
+// and 185 degrees of their turns hold no face sample, rim or wall. Each cloud's eight holes are
+// found and nothing else.
+TEST(Holes, ANotchInTheOutlineIsNoHole) {
+  const auto notch = AnywhereScene("tilted-plate", "30", "0.01", "0", 62);
+  ExpectAllFoundWithin(notch, notch.setup.part.holes()[0].diameter, 0.05);
+  const auto far = AnywhereScene("tilted-plate", "30", "0.05", "1", 62, 1);
+  ExpectAllFoundWithin(far, far.setup.part.holes()[0].diameter, 0.05);
+}
+
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit
@@ -468,7 +481,9 @@ TEST(Holes, ASmallHoleBesideALargeOneKeepsItsRim) {
 // centres lay 0.11 - 0.18 mm inside the body, the sixth's axis 2.5 degrees off. Seen by the
 // line scanner, a 10.3 mm hole's rim closes only when gathered, and the gathered circle's
 // refit to its inner samples now runs on a curved face too (it ran on planes only, and the
-// rim, 0.5 mm too wide, failed the material test).
+// rim, 0.5 mm too wide, failed the material test). That hole lies at the edge of the scan:
+// its face is unseen over 108 degrees beyond it, and the test that the rim is closed in its
+// face finds the bore wall there (on the face alone it was lost).
 TEST(Holes, CurvedFaceFittedWhateverTheNoiseEstimate) {
   for (const char* sampling : {"0", "2"}) {
     SCOPED_TRACE(std::string("sampling ") + sampling);
@@ -1122,6 +1137,19 @@ TEST(HolesGeometry, OpenGapsFollowTheLinkNotTheBins) {
   EXPECT_NEAR((gaps[0].second - gaps[0].first) * 180 / 3.14159265358979323846, 60, 1e-9);
   EXPECT_NEAR(OpenDegrees(arc, c, z, 2.0), 60, 1e-9);
   EXPECT_NEAR(OpenDegrees({}, c, z, 2.0), 360, 1e-9);
+}
+
+TEST(HolesGeometry, WidestGapWrapsTheTurn) {
+  constexpr double kPi = 3.14159265358979323846;
+  // Angles in any range (350 degrees given as -10): turns of 30, 180 and 150 between them.
+  EXPECT_NEAR(holes::internal::WidestGap({20 * kPi / 180, 200 * kPi / 180, -10 * kPi / 180}),
+              180 * kPi / 180, 1e-12);
+  EXPECT_NEAR(holes::internal::WidestGap({3.0, -3.0}), 6.0, 1e-12);
+  EXPECT_NEAR(holes::internal::WidestGap({1.0}), 2 * kPi, 0);
+  EXPECT_NEAR(holes::internal::WidestGap({}), 2 * kPi, 0);
+  std::vector<double> ring;
+  for (int k = 0; k < 36; ++k) ring.push_back(k * 10 * kPi / 180);
+  EXPECT_NEAR(holes::internal::WidestGap(ring), 10 * kPi / 180, 1e-12);
 }
 
 // A cloud out of scale with the rolling circle says so: in metres (a plate at 0.1 mm spacing

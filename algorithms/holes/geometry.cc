@@ -69,6 +69,17 @@ std::vector<std::pair<double, double>> OpenGaps(const Points3& pts, const Vec3& 
   return gaps;
 }
 
+double WidestGap(std::vector<double> angles) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (angles.size() < 2) return 2 * kPi;
+  for (double& a : angles) a = std::remainder(a, 2 * kPi);
+  std::sort(angles.begin(), angles.end());
+  double widest = angles.front() + 2 * kPi - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k)
+    widest = std::max(widest, angles[k] - angles[k - 1]);
+  return widest;
+}
+
 Vec3 Face::NormalAt(const Vec3& x) const {
   if (type == FaceType::kPlane) return normal;
   Vec3 d = x - AxisFoot(body, x);

@@ -30,6 +30,10 @@ double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins =
 std::vector<std::pair<double, double>> OpenGaps(const Points3& pts, const Vec3& c, const Vec3& axis,
                                                 double link);
 
+// The widest turn (radians) between angularly consecutive `angles` (radians, any range mod
+// 2 pi), the wrap included: 2 pi for none or one.
+double WidestGap(std::vector<double> angles);
+
 enum class FaceType { kPlane, kCylinder };
 
 struct Face {

@@ -433,7 +433,8 @@ const char* ToString(HoleKind k) {
 std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                                const std::vector<std::uint8_t>& boundary, double h,
                                const Options& options, Summary* summary,
-                               const spatial::Grid* grid3h, double min_rim_density) {
+                               const spatial::Grid* grid3h, double min_rim_density,
+                               const spatial::Grid* around) {
   std::vector<Hole> holes;
   const double sigma = std::max(summary->noise, 1e-4);
   // Consecutive rolling-circle points share an empty disc, so lie within 2 alpha.
@@ -1287,6 +1288,48 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         dens_in > 0.05 * dens_out) {
       ++summary->rejected_material;
       continue;
+    }
+    // The rim closed in its face: at every turn about the axis the face is seen outward of the
+    // rim (in the annulus), or the rim or its bore wall is seen (the rim's samples; samples
+    // within two bands of the circle's cylinder, below the face down to 2 r + 1, their normals
+    // across the axis). A rim closed at a notch of a face's outline (its samples on the notch's
+    // sides, the closure bridged across its mouth; the table, where a plate hides part of it)
+    // has none of them over the mouth, where what lies beyond the outline is seen. Rejected where
+    // more than a quarter turn holds none. On tilted plates at 30 degrees the false holes (2 - 14
+    // mm, coarse passes) left 145 - 331 degrees so; the rims within 1 mm of a true hole's centre
+    // (1827, every pass, tilts 0 - 70 and curved faces, three samplings) at most 80, all but one
+    // under 20. A hole at the edge of a scan (10.3 mm, seen by the line scanner, its face unseen
+    // over 108 degrees beyond it) keeps its wall there; a neighbouring mouth empties a sector of
+    // the annulus only where it cuts it across its width. The face is read from `around` where
+    // given: a coarse pass's part of the cloud may hold only the rim's side of it.
+    {
+      const spatial::Grid& ag = around != nullptr ? *around : grid;
+      const Points3& AP = ag.points();
+      Vec3 gu, gv;
+      circle::PlaneBasis(n, &gu, &gv);
+      auto angle = [&](const Vec3& d) { return std::atan2(gv.dot(d), gu.dot(d)); };
+      std::vector<double> turn;
+      ag.ForEachInBox(c, std::max(ann_out, slab), [&](int j) {
+        const Vec3 d = AP[j] - c;
+        const double hn = n.dot(d);
+        if (std::abs(hn) > slab || std::abs(face.Offset(AP[j])) > face_ring_tol) return true;
+        const double rho = (d - hn * n).norm();
+        if (rho > ann_in && rho < ann_out) turn.push_back(angle(d));
+        return true;
+      });
+      for (const auto& p : pts) turn.push_back(angle(p - c));
+      const double wall_depth = 2 * r + 1;
+      grid.ForEachInBox(c, std::max(r + 2 * band, wall_depth), [&](int j) {
+        const Vec3 d = P[j] - c;
+        const double hn = n.dot(d);
+        if (hn > 0 || hn < -wall_depth || std::abs(N[j].dot(n)) > kCosWall) return true;
+        if (std::abs((d - hn * n).norm() - r) <= 2 * band) turn.push_back(angle(d));
+        return true;
+      });
+      if (!(internal::WidestGap(turn) <= kPi / 2)) {
+        ++summary->rejected_material;
+        continue;
+      }
     }
     // The cutter on the face, fitted to the rim samples (circle on a plane, saddle on a
     // cylinder): those the boundary method marks 1 if enough (sweep_rolling_band marks 2 the
@@ -2199,7 +2242,7 @@ void AddCoarseHoles(const Points3& F, const Normals3& N, const std::vector<std::
     // rim at this alpha has a sample at least every alpha of its turn. Checked before a hole
     // takes its rim's samples: a 17-sample stretch of a 16.6 mm rim at 70 degrees, found as
     // a hole and dropped after, left the rim of 104 that found it open.
-    std::vector<Hole> found = ExtractHoles(S, NS, marks, hs, ok, &sk, nullptr, 1 / ak);
+    std::vector<Hole> found = ExtractHoles(S, NS, marks, hs, ok, &sk, nullptr, 1 / ak, &grid3h);
     for (auto& hole : found) {
       // Found already, or crossing a hole found (two mouths on a face do not overlap: a circle
       // that does spans several holes' rims at this alpha). A hole found again with its axis

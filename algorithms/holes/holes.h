@@ -25,9 +25,10 @@
 // rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least
 // min_density of the density of the ring beyond it and the ring at least that of the
 // annulus (the denser capped at 1 / h^2) and the disc
-// of radius 0.7 r at most 5 % of the annulus density. Outer
-// borders fail (2) or (3); the background seen through a hole (the table) has material inside
-// and none outside in its plane, so fails (4).
+// of radius 0.7 r at most 5 % of the annulus density, and the annulus leaves no quarter turn
+// without a sample on the face (the face is all round the rim). Outer
+// borders fail (2) or (3), a notch in one (4); the background seen through a hole (the table)
+// has material inside and none outside in its plane, so fails (4).
 //
 // Each hole: the face plane is the least-squares plane of the annulus points (thousands of
 // points, so the axis is well determined); the rim points are projected onto it and fitted
@@ -245,11 +246,14 @@ const Registry<Pipeline>& Pipelines();
 // (sqrt(n) rho_rms) over the annulus, or the wall axis's, rms / (sqrt(n / 2) depth_sd).
 // `grid3h` (optional): a spatial::Grid of `points` with cell 3 h, when the caller has one.
 // A hole's rim holds at least `min_rim_density` samples per unit of its turn (pi x diameter),
-// else it is rejected as small before its samples are taken.
+// else it is rejected as small before its samples are taken. `around` (optional): a grid of a
+// cloud that holds `points` and what lies about them, in the same frame, read for the face all
+// round a rim (the coarse passes run over a part of the cloud); else `points` are.
 std::vector<Hole> ExtractHoles(const Points3& points, const Normals3& normals,
                                const std::vector<std::uint8_t>& boundary, double h,
                                const Options& options, Summary* summary,
-                               const spatial::Grid* grid3h = nullptr, double min_rim_density = 0);
+                               const spatial::Grid* grid3h = nullptr, double min_rim_density = 0,
+                               const spatial::Grid* around = nullptr);
 
 // Noise sigma normal to the surface: the median over up to `samples` strided points of the
 // RMS distance of their neighbours within 3h from their least-squares plane, times the
