@@ -1295,12 +1295,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // across the axis). A rim closed at a notch of a face's outline (its samples on the notch's
     // sides, the closure bridged across its mouth; the table, where a plate hides part of it)
     // has none of them over the mouth, where what lies beyond the outline is seen. Rejected where
-    // more than a quarter turn holds none. On tilted plates at 30 degrees the false holes (2 - 14
-    // mm, coarse passes) left 145 - 331 degrees so; the rims within 1 mm of a true hole's centre
-    // (1827, every pass, tilts 0 - 70 and curved faces, three samplings) at most 80, all but one
-    // under 20. A hole at the edge of a scan (10.3 mm, seen by the line scanner, its face unseen
-    // over 108 degrees beyond it) keeps its wall there; a neighbouring mouth empties a sector of
-    // the annulus only where it cuts it across its width. The face is read from `around` where
+    // more than a quarter turn holds none. On tilted plates at 30 degrees the false holes' rims
+    // (4 - 14 mm) left 142 - 185 degrees so; the rims within 1 mm of a true hole's centre (1827,
+    // every pass, tilts 0 - 70 and curved faces, three samplings) at most 80, all but one under
+    // 20. A hole at the edge of a scan (10.3 mm, seen by the line scanner, its face unseen over
+    // 108 degrees beyond it) keeps its wall there; a neighbouring mouth empties a sector of the
+    // annulus only where it cuts it across its width. The face is read from `around` where
     // given: a coarse pass's part of the cloud may hold only the rim's side of it.
     {
       const spatial::Grid& ag = around != nullptr ? *around : grid;

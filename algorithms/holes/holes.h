@@ -25,8 +25,9 @@
 // rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least
 // min_density of the density of the ring beyond it and the ring at least that of the
 // annulus (the denser capped at 1 / h^2) and the disc
-// of radius 0.7 r at most 5 % of the annulus density, and the annulus leaves no quarter turn
-// without a sample on the face (the face is all round the rim). Outer
+// of radius 0.7 r at most 5 % of the annulus density, and no quarter turn about the axis
+// without a face sample in the annulus, a rim sample or a bore-wall sample (the rim is closed
+// in its face). Outer
 // borders fail (2) or (3), a notch in one (4); the background seen through a hole (the table)
 // has material inside and none outside in its plane, so fails (4).
 //
