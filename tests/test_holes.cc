@@ -212,14 +212,14 @@ TEST(Holes, TwoPlatesDrilledInLineAreTwoHoles) {
   for (const auto& hole : r.holes) EXPECT_NEAR(hole.diameter, 2 * R, 0.02);
 }
 
-// holes_anywhere's `scene` at 0.3 mm with 0.3 % outliers, its instance `instance` (the first
-// by default) of catalogue seed `catalogue`, seen at `tilt` degrees with `noise` mm and
-// `sampling`.
+// holes_anywhere's `scene` at `spacing` mm (0.3 by default) with 0.3 % outliers, its instance
+// `instance` (the first by default) of catalogue seed `catalogue`, seen at `tilt` degrees with
+// `noise` mm and `sampling`.
 generators::SceneScans AnywhereScene(const std::string& scene, const char* tilt, const char* noise,
                                      const char* sampling, std::uint64_t catalogue,
-                                     std::uint64_t instance = 0) {
+                                     std::uint64_t instance = 0, const char* spacing = "0.3") {
   const auto* info = generators::FindScene(scene);
-  const auto params = generators::ResolveParams(*info, {{"spacing", "0.3"},
+  const auto params = generators::ResolveParams(*info, {{"spacing", spacing},
                                                         {"noise", noise},
                                                         {"outliers", "0.003"},
                                                         {"view_angle", tilt},
@@ -472,6 +472,17 @@ TEST(Holes, ANotchInTheOutlineIsNoHole) {
   ExpectAllFoundWithin(notch, notch.setup.part.holes()[0].diameter, 0.05);
   const auto far = AnywhereScene("tilted-plate", "30", "0.05", "1", 62, 1);
   ExpectAllFoundWithin(far, far.setup.part.holes()[0].diameter, 0.05);
+}
+
+// A gap beside a crease is no hole: the material's side of a narrow hole shows its wall under
+// the mouth's edge and nothing beyond it. On holes_anywhere's tilted plate at 15 degrees (0.2 mm,
+// line scanner, 0.05 mm noise, catalogue seed 73) the plate's side face is seen at 82 degrees,
+// its samples about 1 mm apart, and a gap in it touching the edge to the top face was a 3.03 mm
+// "hole": the top face lies under its mouth's edge (86 samples) and beyond it (131). The
+// cloud's eight holes are found and nothing else.
+TEST(Holes, AGapBesideACreaseIsNoHole) {
+  const auto scans = AnywhereScene("tilted-plate", "15", "0.05", "2", 73, 0, "0.2");
+  ExpectAllFoundWithin(scans, scans.setup.part.holes()[0].diameter, 0.05);
 }
 
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of

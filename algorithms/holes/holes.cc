@@ -1601,18 +1601,39 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // the face's). Counted by position alone, on either side of the face (the axis's sense is
     // a guess where nothing is seen behind): from the face's tolerance to the radius away from
     // it, at 0.8 .. 1 of the cutter's radius plus the margin from the axis.
+    //
+    // That side must be the material's: beyond the bore, over the same depths, a solid shows
+    // nothing. A gap beside a crease does: in a face seen at a grazing view (the side face of
+    // a plate, seen at 82 degrees by a line scanner, its samples 1 mm apart), a gap touching
+    // the edge to the face at right angles has that face under it, at the cutter's radius
+    // and beyond it alike (a 3.03 mm "hole": 86 samples at the radius, 131 in the ring beyond
+    // it out to 1.5 mm, 37 within one margin more, 0.6 mm). Beyond is the web of one margin past
+    // the bore's margin, off the fitted face, and a surface there is as many samples as show a
+    // wall. The web is that narrow because a neighbour's mouth may lie beyond it: at 70
+    // degrees, the far wall of a 7.2 mm hole 9.3 mm from a 4.6 mm one, seen through its own
+    // mouth, put 48 and 60 samples (lattice, jittered) in the 4.6 mm hole's ring one annulus
+    // (2.3 mm) wide, none in the web. No narrow hole found in holes_anywhere's runs shows more
+    // than one sample there.
     if (narrow) {
       const double lo = face_tol, hi = std::max(min_depth, cut.radius);
-      std::size_t under = 0;
-      grid.ForEachInBox(center, cut.radius + margin + hi, [&](int j) {
+      const double r_at = cut.radius + margin, r_past = r_at + margin;
+      std::size_t under[2] = {0, 0}, past[2] = {0, 0};  // below, above the face along axis
+      grid.ForEachInBox(center, r_past + hi, [&](int j) {
         const Vec3 d = P[j] - center;
         const double t = axis.dot(d);
         if (std::abs(t) < lo || std::abs(t) > hi) return true;
         const double rho = (d - t * axis).norm();
-        under += rho >= 0.8 * cut.radius && rho <= cut.radius + margin;
-        return under < kNarrowWallPoints;
+        const int side = t > 0 ? 1 : 0;
+        if (rho >= 0.8 * cut.radius && rho <= r_at)
+          ++under[side];
+        else if (rho > r_at && rho <= r_past && std::abs(face.Offset(P[j])) >= lo)
+          ++past[side];
+        return true;
       });
-      if (under < kNarrowWallPoints) {
+      auto walled = [&](int side) {
+        return under[side] >= kNarrowWallPoints && past[side] < kNarrowWallPoints;
+      };
+      if (!walled(0) && !walled(1)) {
         ++summary->rejected_small;
         continue;
       }

@@ -102,7 +102,9 @@ struct Options {
   // dropouts) is rimmed like a hole of 3-4 spacings; the true holes found over the
   // holes_anywhere scenes at 0.2 mm spanned at least 9.8, and those sized within 0.1 mm in the
   // steep 0.3 mm cases looked at, at least 7.9. A narrower one stands where samples lie under
-  // its edge (a far wall seen at a steep view; a gap has nothing under it).
+  // its edge on one side of the face and nothing beyond the bore on that side (a far wall
+  // seen at a steep view; a gap has nothing under it, and a gap beside a crease has the face
+  // across the crease both under its edge and beyond).
   double min_diameter_spacings = 5;
   double max_rms_spacings = 1.5;
   double min_coverage = 0.9;  // the closed fraction of the turn, (3) above
