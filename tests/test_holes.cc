@@ -485,6 +485,35 @@ TEST(Holes, AGapBesideACreaseIsNoHole) {
   ExpectAllFoundWithin(scans, scans.setup.part.holes()[0].diameter, 0.05);
 }
 
+// Every hole of `scans` found from its camera, nothing else, each on a cylinder face, its
+// centre within 0.05 mm and its axis within 0.2 degrees of the truth.
+void ExpectEveryHoleOnItsCylinderFace(const generators::SceneScans& scans) {
+  holes::Options o;
+  const auto r = DetectFromItsCamera(scans, &o);
+  ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  std::size_t matched = 0;
+  for (const auto& t : scans.setup.part.holes())
+    for (const auto& h : r.holes) {
+      if ((h.center - t.center).norm() >= t.diameter / 4) continue;
+      ++matched;
+      EXPECT_EQ(h.face, holes::FaceKind::kCylinder);
+      EXPECT_LT((h.center - t.center).norm(), 0.05) << "hole of " << t.diameter << " mm";
+      EXPECT_LT(normals::AngleDeg(h.axis, t.axis), 0.2) << "hole of " << t.diameter << " mm";
+    }
+  EXPECT_EQ(matched, r.holes.size()) << "no false hole";
+  EXPECT_EQ(matched, scans.setup.part.holes().size());
+}
+
+// A shallow patch of a curved face is fitted as its body: on holes_anywhere's curved body at 30
+// degrees (0.2 mm, jittered, 0.03 mm noise, catalogue seed 82), the annulus of a 9.0 mm hole
+// seen at 65 degrees (8 mm of a 61 mm body) was fitted as a cylinder of 86.5 mm at an RMS of
+// 0.082 mm, where the quadric height field fits to 0.015 mm: its centre lay 0.28 mm deep and
+// its axis 0.37 degrees off. Refitted from the quadric's start (61.2 mm, 0.015 mm), every
+// hole's face is a cylinder and every hole is placed to 0.05 mm and 0.2 degrees.
+TEST(Holes, AShallowCurvedPatchIsFittedAsItsBody) {
+  ExpectEveryHoleOnItsCylinderFace(AnywhereScene("curved-holes", "30", "0.03", "1", 82, 0, "0.2"));
+}
+
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit
@@ -498,21 +527,7 @@ TEST(Holes, AGapBesideACreaseIsNoHole) {
 TEST(Holes, CurvedFaceFittedWhateverTheNoiseEstimate) {
   for (const char* sampling : {"0", "2"}) {
     SCOPED_TRACE(std::string("sampling ") + sampling);
-    const auto scans = AnywhereScene("curved-holes", "30", "0.05", sampling, 12);
-    holes::Options o;
-    const auto r = DetectFromItsCamera(scans, &o);
-    ASSERT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
-    std::size_t matched = 0;
-    for (const auto& t : scans.setup.part.holes())
-      for (const auto& h : r.holes) {
-        if ((h.center - t.center).norm() >= t.diameter / 4) continue;
-        ++matched;
-        EXPECT_EQ(h.face, holes::FaceKind::kCylinder);
-        EXPECT_LT((h.center - t.center).norm(), 0.05) << "hole of " << t.diameter << " mm";
-        EXPECT_LT(normals::AngleDeg(h.axis, t.axis), 0.2);
-      }
-    EXPECT_EQ(matched, r.holes.size()) << "no false hole";
-    EXPECT_EQ(matched, scans.setup.part.holes().size());
+    ExpectEveryHoleOnItsCylinderFace(AnywhereScene("curved-holes", "30", "0.05", sampling, 12));
   }
 }
 

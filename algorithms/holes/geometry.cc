@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "algorithms/circle/fit3d.h"
+#include "algorithms/cylinder/least_squares.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/spatial/grid.h"
 
@@ -135,6 +136,11 @@ bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, doubl
   // centroid), must fit below cylinder_gain times the plane's RMS, as the cylinder must (a
   // cylinder of radius over the annulus's is a quadric to second order). The robust cylinder
   // fit costs far more, and most faces about holes are flat.
+  // The quadric's start for the cylinder, kept for the refit below: the axis along its
+  // principal direction of least curvature, through the centre of its greatest curvature
+  // above the surface point over the centroid.
+  std::optional<cylinder::Cylinder> quad_start;
+  double quad_rms = 0;
   {
     Vec3 u, v;
     circle::PlaneBasis(pl.plane.normal, &u, &v);
@@ -157,19 +163,59 @@ bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, doubl
     const Eigen::Matrix<double, 6, 1> coef = full.ldlt().solve(b);
     // Residual sum of squares of the normal equations' solution: w.w - 2 c.b + c.A c.
     const double sse = ww - 2 * coef.dot(b) + coef.dot(full * coef);
-    const double quad_rms = std::sqrt(std::max(0.0, sse) / static_cast<double>(pts.size()));
+    quad_rms = std::sqrt(std::max(0.0, sse) / static_cast<double>(pts.size()));
     if (coef.allFinite() && !(quad_rms < cylinder_gain * pl.summary.rms)) return true;
+    if (coef.allFinite()) {
+      Eigen::Matrix2d H;
+      H << 2 * coef(0), coef(1), coef(1), 2 * coef(2);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(H);
+      const int big = std::abs(es.eigenvalues()(1)) >= std::abs(es.eigenvalues()(0)) ? 1 : 0;
+      const double k = es.eigenvalues()(big);
+      const Eigen::Vector2d e = es.eigenvectors().col(1 - big);
+      const Vec3 ns = (pl.plane.normal - coef(3) * u - coef(4) * v).normalized();
+      Vec3 a = e.x() * u + e.y() * v;
+      a -= ns * ns.dot(a);
+      if (std::abs(k) * max_radius > 1 && a.norm() > 0.5) {
+        cylinder::Cylinder q;
+        q.point = m + coef(5) * pl.plane.normal + ns / k;
+        q.axis = a.normalized();
+        q.radius = 1 / std::abs(k);
+        quad_start = q;
+      }
+    }
   }
   cylinder::Options co;
   co.max_radius = max_radius;
   const cylinder::Result cr = cylinder::Fitters().Get("robust_least_squares").Fit(pts, nullptr, co);
-  if (!IsUsable(cr.summary.termination) || !(cr.cylinder.radius > min_radius) ||
-      !(cr.cylinder.radius < max_radius) || !(cr.summary.rms < cylinder_gain * pl.summary.rms))
+  cylinder::Cylinder body = cr.cylinder;
+  double body_rms = cr.summary.rms;
+  // The robust start searches directions for a circle, and on a shallow patch (an annulus of
+  // 8 mm on a body of 61 mm, seen at 65 degrees) it can settle in a wrong minimum: R 86.5 mm
+  // at an RMS of 0.082 mm where the quadric fits to 0.015 mm, the face 0.28 mm off at the
+  // hole's centre. A cylinder of the body's radius is a quadric to second order, so its RMS
+  // is near the quadric's; where it is over twice that, the cylinder is refitted by least
+  // squares from the quadric's start and taken if its RMS over the points is lower.
+  if (IsUsable(cr.summary.termination) && quad_start && cr.summary.rms > 2 * quad_rms) {
+    auto rms_of = [&](const cylinder::Cylinder& cy) {
+      double ss = 0;
+      for (const auto& p : pts) ss += std::pow(cylinder::Residual(cy, p), 2);
+      return std::sqrt(ss / static_cast<double>(pts.size()));
+    };
+    cylinder::Cylinder q = *quad_start;
+    const cylinder::RefineReport rep = cylinder::RefineLeastSquares(pts, nullptr, co, &q);
+    const double q_rms = rms_of(q);
+    if (IsUsable(rep.termination) && q.axis.allFinite() && q_rms < rms_of(body)) {
+      body = q;
+      body_rms = q_rms;
+    }
+  }
+  if (!IsUsable(cr.summary.termination) || !(body.radius > min_radius) ||
+      !(body.radius < max_radius) || !(body_rms < cylinder_gain * pl.summary.rms))
     return true;
   Face c;
   c.type = FaceType::kCylinder;
-  c.body = cr.cylinder;
-  c.rms = cr.summary.rms;
+  c.body = body;
+  c.rms = body_rms;
   c.points = pts.size();
   // Orient: the normal at the points' centroid agrees with the reference.
   Vec3 m = Vec3::Zero();

@@ -57,7 +57,9 @@ struct Face {
 
 // Plane (least squares) and, from 30 points on and where a quadric height field over the
 // plane fits below `cylinder_gain` times the plane's RMS (curvature shows), a cylinder
-// (robust_least_squares) through `points`; the cylinder is taken when its RMS is below
+// (robust_least_squares) through `points`, refitted by least squares from the quadric's
+// principal curvature where its RMS is over twice the quadric's (a wrong minimum on a shallow
+// patch), the lower RMS kept; the cylinder is taken when its RMS is below
 // `cylinder_gain` times the plane's and its radius is within [min_radius, max_radius]. The
 // quadric test is linear least squares, a small part of the cylinder fit's cost (the holes
 // stage of the 1.3 M-point specimen: 0.37 s with the cylinder tried on every face, 0.14 s with
