@@ -1606,14 +1606,15 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // nothing. A gap beside a crease does: in a face seen at a grazing view (the side face of
     // a plate, seen at 82 degrees by a line scanner, its samples 1 mm apart), a gap touching
     // the edge to the face at right angles has that face under it, at the cutter's radius
-    // and beyond it alike (a 3.03 mm "hole": 86 samples at the radius, 131 in the ring beyond
-    // it out to 1.5 mm, 37 within one margin more, 0.6 mm). Beyond is the web of one margin past
-    // the bore's margin, off the fitted face, and a surface there is as many samples as show a
-    // wall. The web is that narrow because a neighbour's mouth may lie beyond it: at 70
-    // degrees, the far wall of a 7.2 mm hole 9.3 mm from a 4.6 mm one, seen through its own
-    // mouth, put 48 and 60 samples (lattice, jittered) in the 4.6 mm hole's ring one annulus
-    // (2.3 mm) wide, none in the web. No narrow hole found in holes_anywhere's runs shows more
-    // than one sample there.
+    // and beyond it alike (a 3.03 mm "hole": 86 samples at the radius, 131 in a ring one
+    // annulus, 2.09 mm, wide beyond it, 37 in one margin, 0.61 mm). Beyond is the web of one
+    // margin past the bore's margin, off the fitted face, and a surface there is as many
+    // samples as show a wall. The web is that narrow because a neighbour's mouth may lie
+    // beyond it: at 70 degrees, the far wall of a 7.2 mm hole 9.3 mm from a 4.6 mm one, seen
+    // through its own mouth, put 48 and 60 samples (lattice, jittered) in the 4.6 mm hole's
+    // ring one annulus (2.8 mm) wide, none in its web. Of the 120 narrow rims of true holes
+    // with a wall under their edge in the debug sweeps of holes_anywhere, none held more than
+    // one sample in its web.
     if (narrow) {
       const double lo = face_tol, hi = std::max(min_depth, cut.radius);
       const double r_at = cut.radius + margin, r_past = r_at + margin;
