@@ -233,10 +233,66 @@ TEST(Grid, SlabVisitsEveryCellNearThePlane) {
   EXPECT_EQ(calls, 0);
 }
 
+// Grid::ForEachRunInBoxSpread visits the runs ForEachRunInBox visits, each once, for boxes
+// spanning one column to many (so both its orders), near the cloud's edge (clamped columns),
+// on a grid whose columns were widened; it starts with the box's corner columns when the box
+// spans three columns or more; and stopping early stops it.
+TEST(Grid, SpreadVisitsTheBoxsRunsOnce) {
+  Rng rng(29);
+  Points3 P;
+  for (int i = 0; i < 20000; ++i)
+    P.emplace_back(rng.Uniform(-20, 20), rng.Uniform(-15, 15), rng.Uniform(-3, 3));
+  for (const double cell : {0.4, 1.0, 1e-3}) {
+    const spatial::Grid g(P, cell);
+    for (int trial = 0; trial < 60; ++trial) {
+      const Vec3 q(rng.Uniform(-22, 22), rng.Uniform(-17, 17), rng.Uniform(-3, 3));
+      const double r = rng.Uniform(0.05, 4);
+      std::vector<const spatial::Grid::Run*> raster, spread;
+      g.ForEachRunInBox(q, r, [&](const spatial::Grid::Run& run) {
+        raster.push_back(&run);
+        return true;
+      });
+      g.ForEachRunInBoxSpread(q, r, [&](const spatial::Grid::Run& run) {
+        spread.push_back(&run);
+        return true;
+      });
+      std::vector<const spatial::Grid::Run*> sorted = spread;
+      std::sort(sorted.begin(), sorted.end());
+      EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "twice";
+      std::sort(raster.begin(), raster.end());
+      ASSERT_EQ(sorted, raster) << "cell " << cell << " trial " << trial;
+    }
+  }
+  // A box of 5 x 5 columns (the columns span x and y, the cloud's longest axes): the first
+  // runs visited lie in the corner column at low x and y, the next ones in the opposite corner
+  // (raster order would go on along the first row).
+  const spatial::Grid g(P, 1.0);
+  const Vec3 q(0.5, 0.5, 0);
+  std::vector<Vec3> firsts;  // each visited run's first point
+  g.ForEachRunInBoxSpread(q, 2.2, [&](const spatial::Grid::Run& run) {
+    firsts.push_back(P[g.order()[run.begin]]);
+    return true;
+  });
+  ASSERT_GT(firsts.size(), 2u);
+  auto in_low_corner = [&](const Vec3& x) { return x.x() < q.x() - 1.2 && x.y() < q.y() - 1.2; };
+  ASSERT_TRUE(in_low_corner(firsts[0]));
+  std::size_t next = 1;
+  while (next < firsts.size() && in_low_corner(firsts[next])) ++next;
+  ASSERT_LT(next, firsts.size());
+  EXPECT_GT(firsts[next].x(), q.x() + 1.2);
+  EXPECT_GT(firsts[next].y(), q.y() + 1.2);
+  int calls = 0;
+  EXPECT_FALSE(g.ForEachRunInBoxSpread(q, 2.2, [&](const auto&) {
+    ++calls;
+    return false;
+  }));
+  EXPECT_EQ(calls, 1);
+}
+
 // A grid built on several threads (a cloud of at least Grid::kParallelPoints) is the grid
 // built on one: the same order and runs, and box queries (which read the column starts) give
-// the same points in the same order. With a mask, non-finite points, a cloud whose columns are widened, and
-// thread counts that do not divide it evenly.
+// the same points in the same order. With a mask, non-finite points, a cloud whose columns are
+// widened, and thread counts that do not divide it evenly.
 TEST(Grid, SameForAnyThreadCount) {
   Rng rng(17);
   Points3 P;

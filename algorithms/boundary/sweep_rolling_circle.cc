@@ -15,14 +15,33 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-// Octant (0..7) of the direction (x, y); ties go either way, which the prefilter allows.
-inline int Octant(double x, double y) {
-  if (y >= 0) {
-    if (x >= 0) return y < x ? 0 : 1;
-    return -x < y ? 2 : 3;
-  }
-  if (x < 0) return -y < -x ? 4 : 5;
-  return -y > x ? 6 : 7;
+// The prefilter's sectors: 16 of 22.5 degrees, sector s holding the directions from s x 22.5
+// to (s + 1) x 22.5 degrees.
+constexpr unsigned kAllSectors = 0xFFFFu;
+
+// Sector (0..15) of the direction (x, y); a direction on a border (to rounding) goes either
+// way, which the prefilter allows (kSpanCos2's margin).
+inline int Sector(double x, double y) {
+  constexpr double kTan = 0.41421356237309503;  // tan 22.5 degrees
+  const double ax = std::abs(x), ay = std::abs(y);
+  const int t = ay < kTan * ax ? 0 : ay < ax ? 1 : ax > kTan * ay ? 2 : 3;  // in the quadrant
+  if (y >= 0) return x >= 0 ? t : 7 - t;
+  return x < 0 ? 8 + t : 15 - t;
+}
+
+// A neighbour in sector s whose closed interval of blocked centre directions has half-width
+// w >= (j + 1) x 22.5 degrees covers the whole of sectors s - j .. s + j (its direction lies
+// in sector s, so the interval reaches j sectors beyond either end of it). cos w = c (c as in
+// BlockedInterval, > 0, so w < 90 degrees and j <= 2); kSpanCos2[j] = cos^2((j + 1) x 22.5
+// degrees + 1e-6 rad), the margin covering a direction rounded into the next sector.
+constexpr double kSpanCos2[3] = {0.85355268348579, 0.49999900000000, 0.14644590230065};
+
+// The sectors s - j .. s + j (mod 16).
+inline unsigned Span(int s, int j) {
+  const unsigned run = (1u << (2 * j + 1)) - 1;  // 2j + 1 bits from s - j
+  const int first = (s - j + 16) % 16;
+  const unsigned wide = run << first;  // up to bit 30
+  return (wide | (wide >> 16)) & kAllSectors;
 }
 
 // Centres at distance rho >= alpha from p: c(theta) = p + rho (cos theta, sin theta). A
@@ -328,9 +347,10 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       Vec3 u, v;
       internal::Basis(N[i], &u, &v);
       const Vec3& p = P[i];
-      // Prefilter, per circle of centres: a neighbour with w > 45 degrees in each of the 8
-      // octants covers it. w > 45 degrees iff rho^2 - alpha^2 + s^2 < sqrt(2) rho s (s the
-      // projected distance; for rho = alpha, s < sqrt(2) alpha).
+      // Prefilter, per circle of centres: neighbours whose intervals cover all 16 sectors
+      // (Span) cover it. w >= (j + 1) x 22.5 degrees iff c <= cos((j + 1) x 22.5 degrees), c =
+      // (rho^2 - alpha^2 + s^2) / (2 rho s) (s the projected distance; for rho = alpha,
+      // s / (2 alpha)), compared in squares.
       // Witnesses are taken in three rings: within 0.87 alpha (the box of half-edge alpha / 2),
       // thinned first on a dense cloud; then, where those leave an octant open (a sparse
       // cloud, or near a border), in the box of half-edge alpha within 2 alpha, the neighbours
@@ -339,7 +359,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
         return std::abs(d.x()) <= a && std::abs(d.y()) <= a && std::abs(d.z()) <= a &&
                d.squaredNorm() <= 4 * a * a;
       };
-      unsigned mask[3] = {0, 0, 0};
+      unsigned mask[3] = {0, 0, 0};  // sectors covered, per circle
       unsigned full = 0;
       bool wide = false;  // the third ring
       auto witness = [&](int j) {
@@ -349,17 +369,22 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
         if (s2 <= internal::kCoincident2 || (wide ? !in_box(d) : d.squaredNorm() > 0.75 * a * a))
           return true;
         if (!same(N[i], d)) return true;
-        const unsigned bit = 1u << Octant(x, y);
+        const int sector = Sector(x, y);
         full = 1;
         for (std::size_t t = 0; t < m; ++t) {
-          const double lhs = k[t] + s2;  // > 0: compare squares
-          if (lhs * lhs < 2 * rhos[t] * rhos[t] * s2) mask[t] |= bit;
-          full &= mask[t] == 0xFFu ? 1u : 0u;
+          const double lhs = k[t] + s2, l2 = lhs * lhs;  // lhs > 0
+          const double r2 = 4 * rhos[t] * rhos[t] * s2;  // c <= C iff l2 <= r2 C^2
+          const int reach_j = l2 <= r2 * kSpanCos2[2]   ? 2
+                              : l2 <= r2 * kSpanCos2[1] ? 1
+                              : l2 <= r2 * kSpanCos2[0] ? 0
+                                                        : -1;
+          if (reach_j >= 0) mask[t] |= Span(sector, reach_j);
+          full &= mask[t] == kAllSectors ? 1u : 0u;
         }
         return full == 0;
       };
       if (thin) {
-        thin->ForEachRunInBox(p, pre_r, [&](const spatial::Grid::Run& run) {
+        thin->ForEachRunInBoxSpread(p, pre_r, [&](const spatial::Grid::Run& run) {
           return witness(thin->order()[run.begin]);
         });
         if (full) continue;
@@ -381,7 +406,7 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       // skipping points too far from an arc to block any of it. On a dense cloud the thinned
       // samples of the box come first: the intervals of a subset covering a circle of centres,
       // so do all of Q's (covered[t]); only a circle they leave open is tested with all.
-      bool covered[3] = {mask[0] == 0xFFu, mask[1] == 0xFFu, mask[2] == 0xFFu};
+      bool covered[3] = {mask[0] == kAllSectors, mask[1] == kAllSectors, mask[2] == kAllSectors};
       auto add_q1 = [&](int j) {  // Q1: in the box of half-edge alpha, on p's surface
         if (static_cast<std::size_t>(j) == i) return true;
         const Vec3 d = P[j] - p;

@@ -72,6 +72,47 @@ class Grid {
     return ForEachRunInAabb(q - Vec3::Constant(r), q + Vec3::Constant(r), fn);
   }
 
+  // The runs of ForEachRunInBox, each once, in another order: where the box spans at least
+  // three columns along both column axes, first the columns at its four corners and the middles
+  // of its four sides (opposite ones in turn), then the rest row by row. A caller that stops
+  // once it has seen the box's surroundings in every direction (a witness per octant) stops
+  // sooner: raster order sees the last directions only in its last rows.
+  template <typename F>
+  bool ForEachRunInBoxSpread(const Vec3& q, double r, F&& fn) const {
+    if (order_.empty()) return true;
+    const Vec3 lo = q - Vec3::Constant(r), hi = q + Vec3::Constant(r);
+    const int a0 = ClampCol(static_cast<int>(std::floor((lo(ax_[0]) - oa_) / col_cell_)), na_);
+    const int a1 = ClampCol(static_cast<int>(std::floor((hi(ax_[0]) - oa_) / col_cell_)), na_);
+    const int b0 = ClampCol(static_cast<int>(std::floor((lo(ax_[1]) - ob_) / col_cell_)), nb_);
+    const int b1 = ClampCol(static_cast<int>(std::floor((hi(ax_[1]) - ob_) / col_cell_)), nb_);
+    if (a1 - a0 < 2 || b1 - b0 < 2) return ForEachRunInAabb(lo, hi, fn);
+    const double zlo = std::floor((lo(ax_[2]) - oc_) / cell_);
+    const double zhi = std::floor((hi(ax_[2]) - oc_) / cell_);
+    auto column = [&](int a, int b) {
+      const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
+      for (std::uint32_t k = col_start_[col]; k < col_start_[col + 1]; ++k) {
+        const Run& run = runs_[k];
+        if (run.zc < zlo) continue;
+        if (run.zc > zhi) break;
+        if (!fn(run)) return false;
+      }
+      return true;
+    };
+    const int am = (a0 + a1) / 2, bm = (b0 + b1) / 2;  // a0 < am < a1, b0 < bm < b1
+    const int first[8][2] = {{a0, b0}, {a1, b1}, {a1, b0}, {a0, b1},
+                             {am, b0}, {am, b1}, {a0, bm}, {a1, bm}};
+    for (const auto& [a, b] : first)
+      if (!column(a, b)) return false;
+    for (int b = b0; b <= b1; ++b) {
+      const bool edge_row = b == b0 || b == bm || b == b1;
+      for (int a = a0; a <= a1; ++a) {
+        if (edge_row && (a == a0 || a == a1 || (a == am && b != bm))) continue;  // visited
+        if (!column(a, b)) return false;
+      }
+    }
+    return true;
+  }
+
   // fn(index) for every stored point in the cells overlapping the box [lo, hi]; the caller
   // tests the points. fn returns false to stop early.
   template <typename F>
