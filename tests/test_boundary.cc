@@ -201,6 +201,32 @@ TEST(SweepRollingBand, DecidesOnlyThePointsAskedFor) {
   }
 }
 
+// Options::thin_grid changes the prefilter's work, not the marks: a dense jittered plate (about
+// 28 samples per alpha/2 cell, so the sweeps thin) gives the same marks with a grid of its
+// points whose cell lies between alpha / 8 and alpha / 4, with one of a cell outside that range
+// and with one of other points (both ignored), as with none.
+TEST(SweepRollingBand, GivenThinGridLeavesTheMarks) {
+  const auto s = SamplePlate(4, 0.09, 1.6, 0.01, 0.8, 0, 21, 3 * 0.09);
+  const Normals3 N = UpNormals(s.points.size());
+  const Points3 copy = s.points;
+  const spatial::Grid fine(s.points, 0.2), coarse(s.points, 0.4), other(copy, 0.2);
+  for (const char* method : {"sweep_rolling_circle", "sweep_rolling_band"}) {
+    const auto& d = boundary::Detectors().Get(method);
+    boundary::Options o;
+    const auto none = d.Detect(s.points, N, o);
+    ASSERT_TRUE(IsUsable(none.summary.termination));
+    std::size_t marked = 0;
+    for (auto b : none.boundary) marked += b != 0;
+    EXPECT_GT(marked, 50u) << method;
+    for (const spatial::Grid* g : {&fine, &coarse, &other}) {
+      o.thin_grid = g;
+      const auto with = d.Detect(s.points, N, o);
+      ASSERT_TRUE(IsUsable(with.summary.termination));
+      EXPECT_EQ(with.boundary, none.boundary) << method << " cell " << g->cell();
+    }
+  }
+}
+
 TEST(SweepRollingBand, BandFollowsTheLocalGap) {
   const auto& band = boundary::Detectors().Get("sweep_rolling_band");
   auto fixed = [&](const Points3& P, double b) {

@@ -3,7 +3,7 @@
 // takes unit normals (zero for a point without a tangent plane, which is never a boundary
 // point) and works on tangent-plane projections. Methods:
 //   paper_rolling_circle  the paper's test as written, O(k^2) per point (see its header)
-//   sweep_rolling_circle  ours: the same answer, by an exact octant prefilter and an angular
+//   sweep_rolling_circle  ours: the same answer, by an exact sector prefilter and an angular
 //                         sweep of blocked circle-centre intervals, O(k log k), threads
 //   sweep_rolling_band    ours: the rolling circle's points plus those an empty alpha-disc
 //                         passes within a clearance of (0.75 local gap): the border band
@@ -19,6 +19,10 @@
 #include "algorithms/core/registry.h"
 #include "algorithms/core/termination.h"
 #include "algorithms/core/types.h"
+
+namespace castbench::spatial {
+class Grid;
+}
 
 namespace castbench::boundary {
 
@@ -63,6 +67,11 @@ struct Options {
   // 0, but still block discs); nullptr: every point. pcl_angle and cgal_alpha_shape test every
   // point. One entry per point.
   const std::vector<std::uint8_t>* decide = nullptr;
+  // The rolling-circle sweeps: a grid of the very points passed (spatial::Grid::points()) that
+  // the prefilter may take its thinned samples from when its cell lies between alpha / 8 and
+  // alpha / 4, instead of building one (the hole pipeline passes its grid of cell 3 h);
+  // otherwise one of cell alpha / 4 is built where the cloud is dense. The marks are the same.
+  const spatial::Grid* thin_grid = nullptr;
   bool IsValid(std::string* why) const;
 };
 

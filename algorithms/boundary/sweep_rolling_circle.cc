@@ -20,13 +20,17 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr unsigned kAllSectors = 0xFFFFu;
 
 // Sector (0..15) of the direction (x, y); a direction on a border (to rounding) goes either
-// way, which the prefilter allows (kSpanCos2's margin).
+// way, which the prefilter allows (kSpanCos2's margin). Without branches: the prefilter's
+// witnesses fall in any sector.
 inline int Sector(double x, double y) {
   constexpr double kTan = 0.41421356237309503;  // tan 22.5 degrees
   const double ax = std::abs(x), ay = std::abs(y);
-  const int t = ay < kTan * ax ? 0 : ay < ax ? 1 : ax > kTan * ay ? 2 : 3;  // in the quadrant
-  if (y >= 0) return x >= 0 ? t : 7 - t;
-  return x < 0 ? 8 + t : 15 - t;
+  // In the quadrant: 0 below 22.5 degrees from its first axis, ..., 3 from 67.5 degrees.
+  const int t = int{ay >= kTan * ax} + int{ay >= ax} + int{ax <= kTan * ay};
+  // Quadrants x >= 0, y >= 0; x < 0, y >= 0; x >= 0, y < 0; x < 0, y < 0.
+  constexpr int kBase[4] = {0, 7, 15, 8}, kSign[4] = {1, -1, -1, 1};
+  const int q = 2 * int{y < 0} + int{x < 0};
+  return kBase[q] + kSign[q] * t;
 }
 
 // A neighbour in sector s whose closed interval of blocked centre directions has half-width
@@ -37,12 +41,26 @@ inline int Sector(double x, double y) {
 constexpr double kSpanCos2[3] = {0.85355268348579, 0.49999900000000, 0.14644590230065};
 
 // The sectors s - j .. s + j (mod 16).
-inline unsigned Span(int s, int j) {
+constexpr unsigned Span(int s, int j) {
   const unsigned run = (1u << (2 * j + 1)) - 1;  // 2j + 1 bits from s - j
   const int first = (s - j + 16) % 16;
   const unsigned wide = run << first;  // up to bit 30
   return (wide | (wide >> 16)) & kAllSectors;
 }
+
+// kSpans[r][s]: nothing for r = 0, else Span(s, r - 1).
+struct SpanTable {
+  unsigned v[4][16];
+};
+constexpr SpanTable MakeSpans() {
+  SpanTable t{};
+  for (int s = 0; s < 16; ++s) {
+    t.v[0][s] = 0;
+    for (int j = 0; j < 3; ++j) t.v[j + 1][s] = Span(s, j);
+  }
+  return t;
+}
+constexpr SpanTable kSpans = MakeSpans();
 
 // Centres at distance rho >= alpha from p: c(theta) = p + rho (cos theta, sin theta). A
 // neighbour q at distance d, angle phi, lies within alpha of c(theta) iff
@@ -320,12 +338,23 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
     bands = LocalBands(P, N, grid, same, options, spacings);
   }
   // Prefilter witnesses on a dense cloud (more than 8 samples per alpha/2 cell on average, 2
-  // per alpha/4 cell): the first sample of each alpha/4 cell first. Any sample is a valid
-  // witness, so a point they cover is interior as before; one they leave uncovered is tried
-  // with every sample, then exactly. The marks do not change, only the work: most interior
-  // points are covered by a third of their neighbours.
-  std::optional<spatial::Grid> thin;
-  if (grid.stored() > 8 * grid.runs().size()) thin.emplace(P, a / 4, nullptr, options.threads);
+  // per alpha/4 cell): the first sample of each alpha/4 cell first (of the caller's grid,
+  // Options::thin_grid, when its cell lies between alpha / 8 and alpha / 4). Any sample is a
+  // valid witness, so a point they cover is interior as before; one they leave uncovered is
+  // tried with every sample, then exactly. The marks do not change, only the work: most
+  // interior points are covered by a few of their neighbours.
+  std::optional<spatial::Grid> own_thin;
+  const spatial::Grid* thin = nullptr;
+  if (grid.stored() > 8 * grid.runs().size()) {
+    const spatial::Grid* given = options.thin_grid;
+    if (given != nullptr && &given->points() == &P && given->cell() >= a / 8 &&
+        given->cell() <= a / 4) {
+      thin = given;
+    } else {
+      own_thin.emplace(P, a / 4, nullptr, options.threads);
+      thin = &*own_thin;
+    }
+  }
   std::atomic<std::size_t> tested{0};
   spatial::ParallelFor(P.size(), options.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<std::pair<Vec2, double>> Far;  // projection, squared 3D distance
@@ -352,14 +381,14 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
       // (rho^2 - alpha^2 + s^2) / (2 rho s) (s the projected distance; for rho = alpha,
       // s / (2 alpha)), compared in squares.
       // Witnesses are taken in three rings: within 0.87 alpha (the box of half-edge alpha / 2),
-      // thinned first on a dense cloud; then, where those leave an octant open (a sparse
-      // cloud, or near a border), in the box of half-edge alpha within 2 alpha, the neighbours
-      // the exact test's first step takes (w > 45 degrees needs s < sqrt(2) alpha).
+      // thinned first on a dense cloud; then, where those leave a sector open (a sparse cloud,
+      // or near a border), in the box of half-edge alpha within 2 alpha, the neighbours the
+      // exact test's first step takes. A circle past the m-th is covered from the start.
       auto in_box = [a](const Vec3& d) {
         return std::abs(d.x()) <= a && std::abs(d.y()) <= a && std::abs(d.z()) <= a &&
                d.squaredNorm() <= 4 * a * a;
       };
-      unsigned mask[3] = {0, 0, 0};  // sectors covered, per circle
+      unsigned mask[3] = {0, m > 1 ? 0 : kAllSectors, m > 2 ? 0 : kAllSectors};  // per circle
       unsigned full = 0;
       bool wide = false;  // the third ring
       auto witness = [&](int j) {
@@ -370,17 +399,17 @@ Result Sweep(const Points3& P, const Normals3& N, const Options& options, bool w
           return true;
         if (!same(N[i], d)) return true;
         const int sector = Sector(x, y);
-        full = 1;
-        for (std::size_t t = 0; t < m; ++t) {
+        unsigned all = kAllSectors;
+        for (std::size_t t = 0; t < 3; ++t) {
           const double lhs = k[t] + s2, l2 = lhs * lhs;  // lhs > 0
           const double r2 = 4 * rhos[t] * rhos[t] * s2;  // c <= C iff l2 <= r2 C^2
-          const int reach_j = l2 <= r2 * kSpanCos2[2]   ? 2
-                              : l2 <= r2 * kSpanCos2[1] ? 1
-                              : l2 <= r2 * kSpanCos2[0] ? 0
-                                                        : -1;
-          if (reach_j >= 0) mask[t] |= Span(sector, reach_j);
-          full &= mask[t] == kAllSectors ? 1u : 0u;
+          // 0: w < 22.5 degrees; else j + 1.
+          const int span = int{l2 <= r2 * kSpanCos2[0]} + int{l2 <= r2 * kSpanCos2[1]} +
+                           int{l2 <= r2 * kSpanCos2[2]};
+          mask[t] |= kSpans.v[span][sector];
+          all &= mask[t];
         }
+        full = all == kAllSectors ? 1u : 0u;
         return full == 0;
       };
       if (thin) {

@@ -2373,6 +2373,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   boundary::Options bo = options.boundary_options;
   bo.threads = options.threads;
   if (!(bo.spacing > 0)) bo.spacing = h;  // the same estimate, of the same points
+  bo.thin_grid = &grid3h;                 // the sweep's thinned samples where the cell suits
   if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
     bo.same_surface_deg = options.same_surface_deg;
     bo.same_surface_tolerance = options.same_surface_sigmas * r.summary.noise;
