@@ -20,7 +20,7 @@ struct DetectHolesArgs {
   std::string pipeline = "castbench";
   double alpha = 1.0;
   int threads = 0;
-  bool json = false, no_bias = false;
+  bool json = false, no_bias = false, measured_bias = false;
 };
 
 void RunDetectHoles(const DetectHolesArgs& a) {
@@ -31,6 +31,7 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   opt.threads = a.threads;
   opt.boundary_options.alpha = a.alpha;
   opt.correct_bias = !a.no_bias;
+  opt.measure_bias = a.measured_bias;
   if (!a.viewpoint.empty()) opt.viewpoint = ParseVec3(a.viewpoint, "--viewpoint");
   std::string why;
   if (!opt.IsValid(&why)) throw UsageError(why);
@@ -111,6 +112,9 @@ void AddDetectHolesVerb(CLI::App& app) {
   cmd->add_option("--viewpoint", a->viewpoint, "Camera position x,y,z (orients the axes)");
   cmd->add_option("--threads", a->threads, "Threads (0: all cores)")->default_val(0);
   cmd->add_flag("--no-bias-correction", a->no_bias, "Report the plain rim fit diameter");
+  cmd->add_flag("--measured-bias", a->measured_bias,
+                "Correct the rim bias as measured on virtual holes cut into each hole's own face "
+                "samples, not by the calibrated f(h) x spacing");
   cmd->add_flag("--json", a->json, "Print one JSON object");
   cmd->callback([a] { RunDetectHoles(*a); });
 }

@@ -514,6 +514,41 @@ TEST(Holes, AShallowCurvedPatchIsFittedAsItsBody) {
   ExpectEveryHoleOnItsCylinderFace(AnywhereScene("curved-holes", "30", "0.03", "1", 82, 0, "0.2"));
 }
 
+// Options::measure_bias measures the rim bias on the hole's own sampling (virtual holes cut
+// into its face): on tilted plates seen head-on at 0.2 mm with 0.03 mm noise (catalogue seed
+// 5, instance 0), the mean signed diameter error of the holes lies within 0.012 mm for the
+// lattice, jittered samples and the line scanner (-0.002, -0.0085, -0.006). The calibrated
+// f(h) x h (the default), fitted on lattice plates, corrects the other two samplings by about
+// 0.02 mm too much (-0.022, -0.024; over three instances -0.025 and -0.021 mm, measured -0.0075
+// and -0.0013).
+TEST(Holes, RimBiasMeasuredOnTheHolesOwnSampling) {
+  for (const char* sampling : {"0", "1", "2"}) {
+    SCOPED_TRACE(std::string("sampling ") + sampling);
+    const auto scans = AnywhereScene("tilted-plate", "0", "0.03", sampling, 5, 0, "0.2");
+    auto mean_error = [&](bool measure) {
+      holes::Options o;
+      o.measure_bias = measure;
+      const auto r = DetectFromItsCamera(scans, &o);
+      EXPECT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+      double sum = 0;
+      int n = 0;
+      for (const auto& t : scans.setup.part.holes())
+        for (const auto& h : r.holes)
+          if ((h.center - t.center).norm() < t.diameter / 4) {
+            sum += h.diameter - t.diameter;
+            ++n;
+          }
+      EXPECT_EQ(n, static_cast<int>(scans.setup.part.holes().size()));
+      return n > 0 ? sum / n : 1.0;
+    };
+    const double measured = mean_error(true), calibrated = mean_error(false);
+    EXPECT_LT(std::abs(measured), 0.012) << "calibrated " << calibrated;
+    if (std::string(sampling) != "0") {
+      EXPECT_LT(std::abs(measured), std::abs(calibrated)) << "calibrated " << calibrated;
+    }
+  }
+}
+
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit

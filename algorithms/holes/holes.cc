@@ -187,8 +187,131 @@ double ArcDegrees(const Points3& pts, const Vec3& c, const Vec3& axis) {
 // that fits its circle to a few micrometres and no bias to remove: without the cap its
 // diameter came out short by 2 f h (0.5-0.9 mm on Fit4CAD PC8 and PC18).
 constexpr double kBiasSpreadCap = 3;
-double RimBias(const Options& options, double f, double h, double rms) {
-  return options.correct_bias ? std::min(f * h, kBiasSpreadCap * rms) : 0.0;
+double RimBias(const Options& options, double bias, double rms) {
+  return options.correct_bias ? std::min(bias, kBiasSpreadCap * rms) : 0.0;
+}
+
+// The rim bias measured on the hole's own sampling (Options::measure_bias), no calibration:
+// virtual holes coaxial with the cutter, wider in radius by 3, 5 and 7 local spacings
+// (beyond the rim's own samples, each on its own ring of samples; the next only while those
+// measured hold fewer than kVirtualRimSamples rim samples in all), are cut out of the face's
+// samples about it (those within dropped); each one's rim is marked by the same boundary
+// method with the same options and fitted as the real one is (the marks 1; a circle in the
+// face's plane with the robust refits, or the cutter on a cylinder face). The mean radius
+// they fit beyond their cuts is the rim bias of that sampling at that place: its spacing, its
+// pattern (a lattice, jittered samples, scan lines spread apart by a tilt) and its noise.
+// Only the samples within min(alpha, 5 h_local) outward of a cut are tested (a rim's samples
+// lie within a few spacings of its edge), with every sample that can block their discs
+// (within 2.5 alpha farther) about them. nullopt where no virtual hole is measured: too few
+// of its rim samples, or under three quarters of the turn (the face ends, or is hidden,
+// within reach).
+// The robust refits' band about circle c: the median residual of q2 about it, and 5 robust
+// sds (1.4826 MAD) about that, at least 3 noise sigmas.
+std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c, double sigma) {
+  std::vector<double> e;
+  for (const auto& q : q2) e.push_back((q - c.center).norm() - c.radius);
+  const double med = internal::Median(e);
+  std::vector<double> dev;
+  for (double x : e) dev.push_back(std::abs(x - med));
+  return {med, std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma)};
+}
+
+// Rim samples over the virtual holes measured: the mean offset of 300 samples spread over a
+// couple of spacings (RMS about 0.6 h) is known to about 0.035 h.
+constexpr std::size_t kVirtualRimSamples = 300;
+std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const spatial::Grid& grid,
+                                     const internal::Face& face, const internal::Cutter& cut,
+                                     double h_local, double h, double noise,
+                                     const Options& options) {
+  constexpr double kGaps[3] = {3, 5, 7};  // local spacings
+  const double alpha = options.boundary_options.alpha;
+  const double depth = std::min(alpha, 5 * h_local), blockers = 2.5 * alpha;
+  const double R_first = cut.radius + kGaps[0] * h_local;
+  const double reach = cut.radius + kGaps[2] * h_local + depth + blockers;
+  const double face_tol = std::max({4 * face.rms, 4 * noise, 0.05});
+  auto radial = [&](const Vec3& x) {
+    const Vec3 d = x - cut.center;
+    return (d - cut.axis.dot(d) * cut.axis).norm();
+  };
+  // The face's samples about the cutter, once for the three cuts.
+  std::vector<int> near;
+  std::vector<double> rho_of;
+  grid.ForEachInBox(cut.center, reach, [&](int j) {
+    if (N[j].squaredNorm() == 0 || std::abs(face.Offset(P[j])) > face_tol) return true;
+    const double rho = radial(P[j]);
+    if (rho < R_first || rho > reach) return true;
+    near.push_back(j);
+    rho_of.push_back(rho);
+    return true;
+  });
+  boundary::Options bo = options.boundary_options;
+  bo.threads = options.threads;  // the sweep splits the ring's samples
+  bo.spacing = h;
+  if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
+    bo.same_surface_deg = options.same_surface_deg;
+    bo.same_surface_tolerance = options.same_surface_sigmas * noise;
+  }
+  bo.thin_grid = nullptr;
+  const boundary::Detector& det = boundary::Detectors().Get(options.boundary);
+  const circle::Fitter& fitter = circle::Fitters().Get(options.circle);
+  Vec3 fu, fv;
+  circle::PlaneBasis(face.normal, &fu, &fv);
+  double sum = 0;
+  int measured = 0;
+  std::size_t rim_samples = 0;
+  for (const double gap : kGaps) {
+    if (rim_samples >= kVirtualRimSamples) break;
+    const double R = cut.radius + gap * h_local;
+    Points3 Q;
+    Normals3 NQ;
+    std::vector<std::uint8_t> decide;
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      if (rho_of[k] < R || rho_of[k] > R + depth + blockers) continue;
+      Q.push_back(P[near[k]]);
+      NQ.push_back(N[near[k]]);
+      decide.push_back(rho_of[k] <= R + depth ? 1 : 0);
+    }
+    if (static_cast<int>(Q.size()) < 3 * options.min_rim_points) continue;
+    bo.decide = &decide;
+    const boundary::Result br = det.Detect(Q, NQ, bo);
+    if (!IsUsable(br.summary.termination)) continue;
+    Points3 rim;
+    for (std::size_t k = 0; k < Q.size(); ++k)
+      if (br.boundary[k] == 1) rim.push_back(Q[k]);
+    if (static_cast<int>(rim.size()) < options.min_rim_points ||
+        ArcDegrees(rim, cut.center, cut.axis) < 270)
+      continue;
+    if (face.type != internal::FaceType::kPlane) {
+      const internal::Cutter v = internal::FitCutter(face, rim, cut.center, R);
+      if (!v.ok) continue;
+      sum += v.radius - R;
+      ++measured;
+      rim_samples += rim.size();
+      continue;
+    }
+    Points2 q2;
+    for (const auto& p : rim) q2.emplace_back(fu.dot(p - face.point), fv.dot(p - face.point));
+    circle::Result f2 = fitter.Fit(q2, circle::Options{});
+    // The real rim's robust refits: samples more than 5 robust sds off dropped, twice.
+    for (int round = 0; round < 2 && IsUsable(f2.summary.termination); ++round) {
+      const auto [med, tol] = RobustBand(q2, f2.circle, noise);
+      Points2 kept;
+      for (const auto& q : q2)
+        if (std::abs((q - f2.circle.center).norm() - f2.circle.radius - med) <= tol)
+          kept.push_back(q);
+      if (kept.size() == q2.size() || static_cast<int>(kept.size()) < options.min_rim_points) break;
+      const circle::Result k2 = fitter.Fit(kept, circle::Options{});
+      if (!IsUsable(k2.summary.termination)) break;
+      f2 = k2;
+      q2.swap(kept);
+    }
+    if (!IsUsable(f2.summary.termination)) continue;
+    sum += f2.circle.radius - R;
+    ++measured;
+    rim_samples += q2.size();
+  }
+  if (measured == 0) return std::nullopt;
+  return sum / measured;
 }
 
 double BiasFraction(const Options& options, double h_alpha) {
@@ -1406,12 +1529,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       // of the median). With 3 robust sds the skewed outward spread of steep views lost its
       // tail: diameters moved by up to 0.07 mm on holes_anywhere's steep cases.
       for (int round = 0; round < 2 && IsUsable(f2.summary.termination); ++round) {
-        std::vector<double> e;
-        for (const auto& q : q2) e.push_back((q - f2.circle.center).norm() - f2.circle.radius);
-        const double med = internal::Median(e);
-        std::vector<double> dev;
-        for (double x : e) dev.push_back(std::abs(x - med));
-        const double tol = std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma);
+        const auto [med, tol] = RobustBand(q2, f2.circle, sigma);
         if (!refit_near(f2.circle, med, tol)) break;
       }
       if (IsUsable(f2.summary.termination)) {
@@ -1440,8 +1558,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.alpha = options.boundary_options.alpha;
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
+    // The calibrated rim bias f x h_local sizes the rim for every test below; with
+    // Options::measure_bias a hole that stands and keeps the rim's diameter is sized at the end
+    // by the bias measured on its own sampling (VirtualRimBias), so the measurement changes
+    // diameters only, not which holes are found.
     const double r_rim =
-        wall_led ? cut.radius : cut.radius - RimBias(options, f, hole.spacing, cut.rms);
+        wall_led ? cut.radius : cut.radius - RimBias(options, f * hole.spacing, cut.rms);
     // Under min_diameter_spacings, a hole only where something is seen behind its mouth (the
     // test is below, once that is gathered).
     const bool narrow = 2 * r_rim < options.min_diameter_spacings * hole.spacing;
@@ -1756,7 +1878,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         elliptic = el.major - el.minor >= ab_floor;
       }
       if (elliptic) {
-        const double r_minor = el.minor - RimBias(options, f, hole.spacing, mouth_rms);
+        const double r_minor = el.minor - RimBias(options, f * hole.spacing, mouth_rms);
         struct Candidate {
           internal::Wall w;
           Split sp;
@@ -2110,6 +2232,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         if (&kept == &hole) *other = std::move(hole);
         continue;
       }
+    }
+    if (!wall_led && hole.axis_source == "face" && options.correct_bias && options.measure_bias &&
+        options.bias_fraction < 0) {
+      const auto measured = VirtualRimBias(P, N, grid, face, cut, hole.spacing, h, sigma, options);
+      if (measured) hole.diameter = 2 * (cut.radius - RimBias(options, *measured, cut.rms));
     }
     holes.push_back(std::move(hole));
   }

@@ -38,15 +38,22 @@
 // through the hole (hole walls, the background), else the largest component positive.
 //
 // Rim bias: a detected rim point is the outermost sample of the material, on the material
-// side of the true edge, so the plain fit overestimates the radius. The correction subtracts
-// f x h_local from the radius, h_local = sqrt(annulus area / annulus points) (the local
-// spacing), f = bias_fraction if set, else the calibration measured on generated plates
-// (holes.cc): f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default), 0.19 +
-// 0.52 h / alpha for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for
-// pcl_angle, whose rims lie deeper; diameter_uncorrected keeps the plain fit. The correction is
-// at most 3 times the rim samples' RMS about their circle (samples spread evenly outward from
-// the edge lie about sqrt(3) RMS off on average): a sampling with samples on the edge itself,
-// as a CAD model's mesh vertices, has a rim that fits its circle closely and no bias.
+// side of the true edge, so the plain fit overestimates the radius by an amount that depends
+// on the sampling: its spacing, its pattern (lattice, jittered, scan lines spread apart) and
+// its noise. With measure_bias the correction is measured per hole: virtual holes coaxial
+// with the cutter, 3, 5 and 7 local spacings wider, are cut out of the face's own samples,
+// their rims marked by the same boundary method and fitted the same way; the mean of what
+// their radii exceed the cuts by is subtracted (from the diameter only: every test that finds
+// the hole reads the calibrated one). Otherwise (the default), and where no virtual hole can
+// be measured (the face ends or is hidden within its reach), the correction is f x h_local,
+// h_local = sqrt(annulus area / annulus points) (the local spacing), f =
+// bias_fraction if set, else the calibration measured on generated lattice plates (holes.cc):
+// f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default), 0.19 + 0.52 h / alpha
+// for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for pcl_angle, whose rims lie
+// deeper; diameter_uncorrected keeps the plain fit. Either correction is at most 3 times the
+// rim samples' RMS about their circle (samples spread evenly outward from the edge lie about
+// sqrt(3) RMS off on average): a sampling with samples on the edge itself, as a CAD model's
+// mesh vertices, has a rim that fits its circle closely and no bias.
 //
 // Coarse sampling (Options::coarse_levels): alpha is the user's, but where the sampling is too
 // sparse for it (a disc of radius alpha holds fewer than min_disc_samples samples, as at a
@@ -109,7 +116,13 @@ struct Options {
   double max_rms_spacings = 1.5;
   double min_coverage = 0.9;  // the closed fraction of the turn, (3) above
   bool correct_bias = true;
-  double bias_fraction = -1;  // < 0: the calibrated f(h)
+  double bias_fraction = -1;  // < 0: measured (measure_bias) or the calibrated f(h)
+  // The rim bias measured per hole on virtual holes cut into its own face's samples (above;
+  // holes.cc, VirtualRimBias), not the calibrated f(h) x h_local. Off by default: measured, the
+  // diameters of jittered and line-scanner samplings come out closer (by 0.005 - 0.015 mm on
+  // the mean over holes_anywhere's 0.2 mm records) and those of the lattice seen head-on, the
+  // calibration's own case, farther (by 0.003 - 0.007 mm; the specimen's Table 2 too).
+  bool measure_bias = false;
   // Same-surface tests across creases (a face and the bore wall below its rim):
   double link_normal_deg = 30;  // rim points link only if their normals agree this well
   double face_normal_deg = 30;  // face points: normal within this of the rim's axis
