@@ -314,6 +314,25 @@ std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const 
   return sum / measured;
 }
 
+// Options::measure_bias over the cloud: the bias fraction sum(bias) / sum(h_local) over the
+// holes whose bias was measured, applied to each of them with its own h_local (each keeps its
+// own measurement where it is the only one).
+void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes) {
+  double bias = 0, spacing = 0;
+  int n = 0;
+  for (const Hole& hole : *holes)
+    if (std::isfinite(hole.rim_bias_measured)) {
+      bias += hole.rim_bias_measured;
+      spacing += hole.spacing;
+      ++n;
+    }
+  if (n < 2 || !(spacing > 0)) return;
+  const double f = bias / spacing;
+  for (Hole& hole : *holes)
+    if (std::isfinite(hole.rim_bias_measured))
+      hole.diameter = hole.diameter_uncorrected - 2 * RimBias(options, f * hole.spacing, hole.rms);
+}
+
 double BiasFraction(const Options& options, double h_alpha) {
   if (options.bias_fraction >= 0) return options.bias_fraction;
   if (options.boundary == "pcl_angle") return kBiasPclAngle;
@@ -2236,7 +2255,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     if (!wall_led && hole.axis_source == "face" && options.correct_bias && options.measure_bias &&
         options.bias_fraction < 0) {
       const auto measured = VirtualRimBias(P, N, grid, face, cut, hole.spacing, h, sigma, options);
-      if (measured) hole.diameter = 2 * (cut.radius - RimBias(options, *measured, cut.rms));
+      if (measured) {
+        hole.rim_bias_measured = *measured;
+        hole.diameter = 2 * (cut.radius - RimBias(options, *measured, cut.rms));
+      }
     }
     holes.push_back(std::move(hole));
   }
@@ -2521,6 +2543,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   // r.boundary stays the first pass's: the boundary method at the caller's alpha.
   const double boundary_before = r.summary.seconds_boundary;
   AddCoarseHoles(F, N, index, h, grid3h, det, bo, options, &r);
+  if (options.measure_bias) PoolMeasuredBias(options, &r.holes);
   r.summary.seconds_holes = w.Seconds() - (r.summary.seconds_boundary - boundary_before);
   r.summary.termination = Termination::kFeasible;
   if (r.holes.empty()) {

@@ -43,10 +43,13 @@
 // its noise. With measure_bias the correction is measured per hole: virtual holes coaxial
 // with the cutter, 3, 5 and 7 local spacings wider, are cut out of the face's own samples,
 // their rims marked by the same boundary method and fitted the same way; the mean of what
-// their radii exceed the cuts by is subtracted (from the diameter only: every test that finds
-// the hole reads the calibrated one). Otherwise (the default), and where no virtual hole can
-// be measured (the face ends or is hidden within its reach), the correction is f x h_local,
-// h_local = sqrt(annulus area / annulus points) (the local spacing), f =
+// their radii exceed the cuts by gives the hole's bias fraction, bias / h_local, and the
+// fraction pooled over every hole measured in the cloud (weighted by h_local: the sampling's
+// pattern belongs to the scan, and one hole's measurement scatters by about 0.01 mm of
+// diameter) times the hole's own h_local is subtracted (from the diameter only: every test
+// that finds the hole reads the calibrated one). Otherwise (the default), and where no
+// virtual hole can be measured (the face ends or is hidden within its reach), the correction
+// is f x h_local, h_local = sqrt(annulus area / annulus points) (the local spacing), f =
 // bias_fraction if set, else the calibration measured on generated lattice plates (holes.cc):
 // f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default), 0.19 + 0.52 h / alpha
 // for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for pcl_angle, whose rims lie
@@ -68,6 +71,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,11 +121,12 @@ struct Options {
   double min_coverage = 0.9;  // the closed fraction of the turn, (3) above
   bool correct_bias = true;
   double bias_fraction = -1;  // < 0: measured (measure_bias) or the calibrated f(h)
-  // The rim bias measured per hole on virtual holes cut into its own face's samples (above;
-  // holes.cc, VirtualRimBias), not the calibrated f(h) x h_local. Off by default: measured, the
-  // diameters of jittered and line-scanner samplings come out closer (by 0.005 - 0.015 mm on
-  // the mean over holes_anywhere's 0.2 mm records) and those of the lattice seen head-on, the
-  // calibration's own case, farther (by 0.003 - 0.007 mm; the specimen's Table 2 too).
+  // The rim bias measured on virtual holes cut into each hole's own face samples and pooled
+  // over the cloud (above; holes.cc, VirtualRimBias), not the calibrated f(h) x h_local. Off by
+  // default: measured, the mean diameter errors of holes_anywhere's jittered and line-scanner
+  // records at tilts 0 - 15 (0.2 mm) come out 0.003 - 0.010 mm smaller and the lattice's
+  // within 0.0015 mm of the calibrated (fitted on lattice plates), but the specimen's (Table 2,
+  // 0.15 mm) 0.0025 mm larger.
   bool measure_bias = false;
   // Same-surface tests across creases (a face and the bore wall below its rim):
   double link_normal_deg = 30;  // rim points link only if their normals agree this well
@@ -170,6 +175,9 @@ struct Hole {
                                     // fit, bias-corrected
   double diameter_uncorrected = 0;  // the plain rim fit
   double diameter_area = 0;         // from the face's sample count about the axis (0: not measured)
+  // Options::measure_bias: the rim bias (mm, on the radius) its virtual holes measured; NaN
+  // where not measured (the option off, the hole sized from its wall, no virtual hole found).
+  double rim_bias_measured = std::numeric_limits<double>::quiet_NaN();
   HoleKind kind = HoleKind::kUnknown;
   double depth = -1;            // blind: depth of the bottom below the face (mm); -1 unseen
   double bottom_depth = -1;     // depth of a layer seen along the axis (bottom or background);
