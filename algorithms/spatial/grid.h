@@ -47,22 +47,10 @@ class Grid {
   template <typename F>
   bool ForEachRunInAabb(const Vec3& lo, const Vec3& hi, F&& fn) const {
     if (order_.empty()) return true;
-    const int a0 = ClampCol(static_cast<int>(std::floor((lo(ax_[0]) - oa_) / col_cell_)), na_);
-    const int a1 = ClampCol(static_cast<int>(std::floor((hi(ax_[0]) - oa_) / col_cell_)), na_);
-    const int b0 = ClampCol(static_cast<int>(std::floor((lo(ax_[1]) - ob_) / col_cell_)), nb_);
-    const int b1 = ClampCol(static_cast<int>(std::floor((hi(ax_[1]) - ob_) / col_cell_)), nb_);
-    const double zlo = std::floor((lo(ax_[2]) - oc_) / cell_);
-    const double zhi = std::floor((hi(ax_[2]) - oc_) / cell_);
-    for (int b = b0; b <= b1; ++b)
-      for (int a = a0; a <= a1; ++a) {
-        const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
-        for (std::uint32_t k = col_start_[col]; k < col_start_[col + 1]; ++k) {
-          const Run& run = runs_[k];
-          if (run.zc < zlo) continue;
-          if (run.zc > zhi) break;
-          if (!fn(run)) return false;
-        }
-      }
+    const BoxColumns c = Columns(lo, hi);
+    for (int b = c.b0; b <= c.b1; ++b)
+      for (int a = c.a0; a <= c.a1; ++a)
+        if (!VisitColumn(a, b, c, fn)) return false;
     return true;
   }
 
@@ -81,23 +69,10 @@ class Grid {
   bool ForEachRunInBoxSpread(const Vec3& q, double r, F&& fn) const {
     if (order_.empty()) return true;
     const Vec3 lo = q - Vec3::Constant(r), hi = q + Vec3::Constant(r);
-    const int a0 = ClampCol(static_cast<int>(std::floor((lo(ax_[0]) - oa_) / col_cell_)), na_);
-    const int a1 = ClampCol(static_cast<int>(std::floor((hi(ax_[0]) - oa_) / col_cell_)), na_);
-    const int b0 = ClampCol(static_cast<int>(std::floor((lo(ax_[1]) - ob_) / col_cell_)), nb_);
-    const int b1 = ClampCol(static_cast<int>(std::floor((hi(ax_[1]) - ob_) / col_cell_)), nb_);
+    const BoxColumns c = Columns(lo, hi);
+    const int a0 = c.a0, a1 = c.a1, b0 = c.b0, b1 = c.b1;
     if (a1 - a0 < 2 || b1 - b0 < 2) return ForEachRunInAabb(lo, hi, fn);
-    const double zlo = std::floor((lo(ax_[2]) - oc_) / cell_);
-    const double zhi = std::floor((hi(ax_[2]) - oc_) / cell_);
-    auto column = [&](int a, int b) {
-      const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
-      for (std::uint32_t k = col_start_[col]; k < col_start_[col + 1]; ++k) {
-        const Run& run = runs_[k];
-        if (run.zc < zlo) continue;
-        if (run.zc > zhi) break;
-        if (!fn(run)) return false;
-      }
-      return true;
-    };
+    auto column = [&](int a, int b) { return VisitColumn(a, b, c, fn); };
     const int am = (a0 + a1) / 2, bm = (b0 + b1) / 2;  // a0 < am < a1, b0 < bm < b1
     const int first[8][2] = {{a0, b0}, {a1, b1}, {a1, b0}, {a0, b1},
                              {am, b0}, {am, b1}, {a0, bm}, {a1, bm}};
@@ -195,6 +170,33 @@ class Grid {
 
  private:
   static int ClampCol(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+
+  // The columns a0..a1 x b0..b1 and the cells zlo..zhi along them that the box [lo, hi]
+  // overlaps.
+  struct BoxColumns {
+    int a0, a1, b0, b1;
+    double zlo, zhi;
+  };
+  BoxColumns Columns(const Vec3& lo, const Vec3& hi) const {
+    return {ClampCol(static_cast<int>(std::floor((lo(ax_[0]) - oa_) / col_cell_)), na_),
+            ClampCol(static_cast<int>(std::floor((hi(ax_[0]) - oa_) / col_cell_)), na_),
+            ClampCol(static_cast<int>(std::floor((lo(ax_[1]) - ob_) / col_cell_)), nb_),
+            ClampCol(static_cast<int>(std::floor((hi(ax_[1]) - ob_) / col_cell_)), nb_),
+            std::floor((lo(ax_[2]) - oc_) / cell_),
+            std::floor((hi(ax_[2]) - oc_) / cell_)};
+  }
+  // fn(run) for the runs of column (a, b) within c's cells along it; false if fn stopped.
+  template <typename F>
+  bool VisitColumn(int a, int b, const BoxColumns& c, F& fn) const {
+    const std::size_t col = static_cast<std::size_t>(b) * na_ + a;
+    for (std::uint32_t k = col_start_[col]; k < col_start_[col + 1]; ++k) {
+      const Run& run = runs_[k];
+      if (run.zc < c.zlo) continue;
+      if (run.zc > c.zhi) break;
+      if (!fn(run)) return false;
+    }
+    return true;
+  }
 
   const Points3* points_;
   double cell_, col_cell_;
