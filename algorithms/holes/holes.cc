@@ -191,20 +191,6 @@ double RimBias(const Options& options, double bias, double rms) {
   return options.correct_bias ? std::min(bias, kBiasSpreadCap * rms) : 0.0;
 }
 
-// The rim bias measured on the hole's own sampling (Options::measure_bias), no calibration:
-// virtual holes coaxial with the cutter, wider in radius by 3, 5 and 7 local spacings
-// (beyond the rim's own samples, each on its own ring of samples; the next only while those
-// measured hold fewer than kVirtualRimSamples rim samples in all), are cut out of the face's
-// samples about it (those within dropped); each one's rim is marked by the same boundary
-// method with the same options and fitted as the real one is (the marks 1; a circle in the
-// face's plane with the robust refits, or the cutter on a cylinder face). The mean radius
-// they fit beyond their cuts is the rim bias of that sampling at that place: its spacing, its
-// pattern (a lattice, jittered samples, scan lines spread apart by a tilt) and its noise.
-// Only the samples within min(alpha, 5 h_local) outward of a cut are tested (a rim's samples
-// lie within a few spacings of its edge), with every sample that can block their discs
-// (within 2.5 alpha farther) about them. nullopt where no virtual hole is measured: too few
-// of its rim samples, or under three quarters of the turn (the face ends, or is hidden,
-// within reach).
 // The robust refits' band about circle c: the median residual of q2 about it, and 5 robust
 // sds (1.4826 MAD) about that, at least 3 noise sigmas.
 std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c, double sigma) {
@@ -219,6 +205,21 @@ std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c
 // Rim samples over the virtual holes measured: the mean offset of 300 samples spread over a
 // couple of spacings (RMS about 0.6 h) is known to about 0.035 h.
 constexpr std::size_t kVirtualRimSamples = 300;
+
+// The rim bias measured on the hole's own sampling (Options::measure_bias), no calibration:
+// virtual holes coaxial with the cutter, wider in radius by 3, 5 and 7 local spacings
+// (beyond the rim's own samples, each on its own ring of samples; the next only while those
+// measured hold fewer than kVirtualRimSamples rim samples in all), are cut out of the face's
+// samples about it (those within dropped); each one's rim is marked by the same boundary
+// method with the same options and fitted as the real one is (the marks 1; a circle in the
+// face's plane with the robust refits, or the cutter on a cylinder face). The mean radius
+// they fit beyond their cuts is the rim bias of that sampling at that place: its spacing, its
+// pattern (a lattice, jittered samples, scan lines spread apart by a tilt) and its noise
+// (PoolMeasuredBias then pools it over the cloud's holes). Only the samples within
+// min(alpha, 5 h_local) outward of a cut are tested (a rim's samples lie within a few
+// spacings of its edge), with every sample that can block their discs (within 2.5 alpha
+// farther) about them. nullopt where no virtual hole is measured: too few of its rim
+// samples, or under three quarters of the turn (the face ends, or is hidden, within reach).
 std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const spatial::Grid& grid,
                                      const internal::Face& face, const internal::Cutter& cut,
                                      double h_local, double h, double noise,
