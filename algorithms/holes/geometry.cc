@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "algorithms/circle/fit3d.h"
+#include "algorithms/cylinder/fitter.h"
 #include "algorithms/cylinder/least_squares.h"
 #include "algorithms/plane/fitter.h"
 #include "algorithms/spatial/grid.h"
@@ -196,15 +197,10 @@ bool FitFace(const Points3& pts, const Vec3& reference, double min_radius, doubl
   // is near the quadric's; where it is over twice that, the cylinder is refitted by least
   // squares from the quadric's start and taken if its RMS over the points is lower.
   if (IsUsable(cr.summary.termination) && quad_start && cr.summary.rms > 2 * quad_rms) {
-    auto rms_of = [&](const cylinder::Cylinder& cy) {
-      double ss = 0;
-      for (const auto& p : pts) ss += std::pow(cylinder::Residual(cy, p), 2);
-      return std::sqrt(ss / static_cast<double>(pts.size()));
-    };
     cylinder::Cylinder q = *quad_start;
     const cylinder::RefineReport rep = cylinder::RefineLeastSquares(pts, nullptr, co, &q);
-    const double q_rms = rms_of(q);
-    if (IsUsable(rep.termination) && q.axis.allFinite() && q_rms < rms_of(body)) {
+    const double q_rms = cylinder::Rms(q, pts);
+    if (IsUsable(rep.termination) && q.axis.allFinite() && q_rms < cylinder::Rms(body, pts)) {
       body = q;
       body_rms = q_rms;
     }

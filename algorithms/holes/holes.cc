@@ -202,8 +202,9 @@ std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c
   return {med, std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma)};
 }
 
-// Rim samples over the virtual holes measured: the mean offset of 300 samples spread over a
-// couple of spacings (RMS about 0.6 h) is known to about 0.035 h.
+// Rim samples over the virtual holes measured before stopping. One hole's measurement so
+// taken scattered by about 0.01 mm of diameter (0.025 h on the radius) over holes_anywhere's
+// 0.2 mm plates (126 holes per sampling); PoolMeasuredBias averages it over the cloud.
 constexpr std::size_t kVirtualRimSamples = 300;
 
 // The rim bias measured on the hole's own sampling (Options::measure_bias), no calibration:
