@@ -2,6 +2,7 @@
 // centre where the axis pierces the undrilled face, axis out of the material).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "algorithms/holes/holes.h"
@@ -41,6 +42,8 @@ inline Json HoleJson(const holes::Hole& h) {
   o["rim_points"] = h.rim.size();
   o["rms"] = h.rms;
   o["alpha"] = h.alpha;
+  o["spacing"] = h.spacing;
+  if (std::isfinite(h.rim_bias_measured)) o["rim_bias_measured"] = h.rim_bias_measured;
   if (h.axis_sd_deg >= 0) {
     Json c = Json::array();
     for (int i = 0; i < 9; ++i) c.push_back(h.center_covariance(i / 3, i % 3));

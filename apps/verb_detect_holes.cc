@@ -1,6 +1,7 @@
 // castbench detect-holes --input F [--filter M] [--method M] [--json]: every hole in a scanned
 // cloud (PLY, PCD, XYZ/TXT/CSV), with centre, axis and diameter. --method names the boundary
 // method (the stage the methods differ most in); the defaults are the best methods.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -17,7 +18,7 @@ namespace {
 struct DetectHolesArgs {
   std::string input, method = holes::Options{}.boundary, filter = "grid_radius", viewpoint,
                      normals = holes::Options{}.normals;
-  std::string pipeline = "castbench";
+  std::string pipeline = "castbench", rim_bias = "auto";
   double alpha = 1.0;
   int threads = 0;
   bool json = false, no_bias = false, measured_bias = false;
@@ -31,7 +32,11 @@ void RunDetectHoles(const DetectHolesArgs& a) {
   opt.threads = a.threads;
   opt.boundary_options.alpha = a.alpha;
   opt.correct_bias = !a.no_bias;
-  opt.measure_bias = a.measured_bias;
+  const auto mode = holes::ParseRimBiasMode(a.measured_bias ? "measured" : a.rim_bias);
+  if (!mode)
+    throw UsageError("--rim-bias: unknown mode '" + a.rim_bias +
+                     "' (auto, calibrated or measured)");
+  opt.rim_bias = *mode;
   if (!a.viewpoint.empty()) opt.viewpoint = ParseVec3(a.viewpoint, "--viewpoint");
   std::string why;
   if (!opt.IsValid(&why)) throw UsageError(why);
@@ -67,6 +72,13 @@ void RunDetectHoles(const DetectHolesArgs& a) {
     if (r.holes.empty()) j["reason"] = r.summary.message;
     if (!r.summary.warning.empty()) j["warning"] = r.summary.warning;
     j["rims"] = r.summary.rims;
+    auto finite = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+    j["rim_bias"] = {{"mode", holes::ToString(opt.rim_bias)},
+                     {"holes_measured", r.summary.rim_bias_holes},
+                     {"departure", finite(r.summary.rim_bias_departure)},
+                     {"se", finite(r.summary.rim_bias_se)},
+                     {"residual", finite(r.summary.rim_bias_residual)},
+                     {"weight", r.summary.rim_bias_weight}};
     j["rejected"] = {{"small", r.summary.rejected_small},
                      {"not_circular", r.summary.rejected_fit},
                      {"open", r.summary.rejected_open},
@@ -112,9 +124,14 @@ void AddDetectHolesVerb(CLI::App& app) {
   cmd->add_option("--viewpoint", a->viewpoint, "Camera position x,y,z (orients the axes)");
   cmd->add_option("--threads", a->threads, "Threads (0: all cores)")->default_val(0);
   cmd->add_flag("--no-bias-correction", a->no_bias, "Report the plain rim fit diameter");
-  cmd->add_flag("--measured-bias", a->measured_bias,
-                "Correct the rim bias as measured on virtual holes cut into each hole's own face "
-                "samples, not by the calibrated f(h) x spacing");
+  auto* rim_bias = cmd->add_option(
+      "--rim-bias", a->rim_bias,
+      "Rim bias correction: auto (the calibrated f(h) x spacing unless virtual holes cut into "
+      "the holes' own face samples measure the cloud's sampling to depart from it), calibrated "
+      "or measured");
+  rim_bias->default_val("auto");
+  cmd->add_flag("--measured-bias", a->measured_bias, "Same as --rim-bias measured")
+      ->excludes(rim_bias);
   cmd->add_flag("--json", a->json, "Print one JSON object");
   cmd->callback([a] { RunDetectHoles(*a); });
 }

@@ -189,6 +189,8 @@ printf 'VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4294967296\nHEIG
 expect 2 "castbench: error: .*w.pcd:5: bad WIDTH value" -- "$BIN" detect-holes --input "$TMP/w.pcd"
 expect 2 'castbench: error: .*unknown boundary method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --method nope
 expect 2 'castbench: error: .*unknown filter method' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --filter nope
+expect 2 'castbench: error: .*--rim-bias: unknown mode' -- "$BIN" detect-holes --input "$TMP/plane.xyz" --rim-bias nope
+expect 0 '"rim_bias": \{[^}]*"mode": "calibrated"' -- bash -c "'$BIN' detect-holes --input '$TMP/dh/spliced.ply' --rim-bias calibrated --json | tr -d '\n'"
 expect 2 'castbench: error' -- "$BIN" detect-holes --input "$TMP/missing.ply"
 
 # calibrate camera / tcp, generate --scene calibration-session.

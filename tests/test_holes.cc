@@ -61,12 +61,22 @@ TEST(Holes, NoRimBiasWhereTheSamplesLieOnTheEdge) {
   ASSERT_EQ(r.holes.size(), 1u) << r.summary.message;
   EXPECT_NEAR(r.holes[0].diameter, 2 * R, 0.01);
   EXPECT_LT(r.holes[0].center.head<2>().norm(), 0.01);
+  // A jittered sampling has a rim bias, and the cap leaves the calibrated correction whole.
   const auto s = SamplePlate(10, h, R, 0.01, 0.5, 0, 5);
-  const auto j = holes::DetectHoles(s.points);
+  holes::Options calibrated;
+  calibrated.rim_bias = holes::RimBiasMode::kCalibrated;
+  const auto j = holes::DetectHoles(s.points, calibrated);
   ASSERT_EQ(j.holes.size(), 1u) << j.summary.message;
   const double removed = (j.holes[0].diameter_uncorrected - j.holes[0].diameter) / 2;
   EXPECT_GT(removed, holes::DefaultBiasFraction() * j.holes[0].spacing);
   EXPECT_NEAR(j.holes[0].diameter, 2 * R, 0.03);
+  // The default (RimBiasMode::kAuto) measures the bias, but a lone hole keeps the calibration.
+  const auto a = holes::DetectHoles(s.points);
+  ASSERT_EQ(a.holes.size(), 1u) << a.summary.message;
+  EXPECT_TRUE(std::isfinite(a.holes[0].rim_bias_measured));
+  EXPECT_EQ(a.summary.rim_bias_holes, 1);
+  EXPECT_EQ(a.summary.rim_bias_weight, 0);
+  EXPECT_EQ(a.holes[0].diameter, j.holes[0].diameter);
 }
 
 // Fit4CAD's clouds (data this project did not make) list the points on the edges between faces
@@ -514,22 +524,28 @@ TEST(Holes, AShallowCurvedPatchIsFittedAsItsBody) {
   ExpectEveryHoleOnItsCylinderFace(AnywhereScene("curved-holes", "30", "0.03", "1", 82, 0, "0.2"));
 }
 
-// Options::measure_bias measures the rim bias on the hole's own sampling (virtual holes cut
-// into its face): on tilted plates seen head-on at 0.2 mm with 0.03 mm noise (catalogue seed
-// 5, instance 0), the mean signed diameter error of the holes lies within 0.012 mm for the
-// lattice, jittered samples and the line scanner (-0.002, -0.0085, -0.006). The calibrated
-// f(h) x h (the default), fitted on lattice plates, corrects the other two samplings by about
-// 0.02 mm too much (-0.022, -0.024; over three instances -0.025 and -0.021 mm, measured -0.0075
-// and -0.0013).
+// Options::rim_bias measures the rim bias on the hole's own sampling (virtual holes cut into
+// its face): on tilted plates seen head-on at 0.2 mm with 0.03 mm noise (catalogue seed 5,
+// instance 0; 8 holes), the mean signed diameter error of the holes measured (kMeasured) lies
+// within 0.012 mm for the lattice, jittered samples and the line scanner (-0.002, -0.0085,
+// -0.006). The calibrated f(h) x h, fitted on lattice plates, corrects the other two samplings
+// by about 0.02 mm too much (-0.022, -0.024; over three instances -0.025 and -0.021 mm,
+// measured -0.0075 and -0.0013). The default (kAuto) keeps the calibration on the lattice it
+// was fitted on (the measured fraction departs from it by 0.001, under its residual) and
+// takes 0.80 and 0.83 of the measured departure on the other two (-0.011 and -0.009 mm).
 TEST(Holes, RimBiasMeasuredOnTheHolesOwnSampling) {
+  using holes::RimBiasMode;
   for (const char* sampling : {"0", "1", "2"}) {
     SCOPED_TRACE(std::string("sampling ") + sampling);
     const auto scans = AnywhereScene("tilted-plate", "0", "0.03", sampling, 5, 0, "0.2");
-    auto mean_error = [&](bool measure) {
+    auto run = [&](RimBiasMode mode) {
       holes::Options o;
-      o.measure_bias = measure;
+      o.rim_bias = mode;
       const auto r = DetectFromItsCamera(scans, &o);
       EXPECT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+      return r;
+    };
+    auto mean_error = [&](const holes::Result& r) {
       double sum = 0;
       int n = 0;
       for (const auto& t : scans.setup.part.holes())
@@ -541,10 +557,17 @@ TEST(Holes, RimBiasMeasuredOnTheHolesOwnSampling) {
       EXPECT_EQ(n, static_cast<int>(scans.setup.part.holes().size()));
       return n > 0 ? sum / n : 1.0;
     };
-    const double measured = mean_error(true), calibrated = mean_error(false);
+    const holes::Result a = run(RimBiasMode::kAuto), c = run(RimBiasMode::kCalibrated);
+    const double measured = mean_error(run(RimBiasMode::kMeasured)), calibrated = mean_error(c);
     EXPECT_LT(std::abs(measured), 0.012) << "calibrated " << calibrated;
-    if (std::string(sampling) != "0") {
+    EXPECT_GE(a.summary.rim_bias_holes, 3);
+    if (std::string(sampling) == "0") {
+      EXPECT_EQ(a.summary.rim_bias_weight, 0);
+      EXPECT_EQ(mean_error(a), calibrated);
+    } else {
       EXPECT_LT(std::abs(measured), std::abs(calibrated)) << "calibrated " << calibrated;
+      EXPECT_GT(a.summary.rim_bias_weight, 0.5);
+      EXPECT_LT(std::abs(mean_error(a)), 0.6 * std::abs(calibrated)) << "calibrated " << calibrated;
     }
   }
 }

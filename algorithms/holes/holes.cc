@@ -44,6 +44,11 @@ constexpr double kBiasPclAngle = 0.564;
 // 0.014; on seed 7 with 4-16 mm holes within 0.03 of the line (0.06 for a single 16 mm hole
 // at 0.3 mm).
 constexpr double kBandA = 0.522, kBandB = 0.031;
+// Each calibration's residual per plate (Options::rim_bias kAuto: a measured departure within
+// it, and the measurement's own error, is no evidence against the calibration): the band's
+// fit RMS above; pcl_angle's range 0.562-0.571 over ten scans (sd about a quarter of it); the
+// rolling circle's scatter of about +-0.03.
+constexpr double kBandResidual = 0.014, kPclAngleResidual = 0.003, kBiasResidual = 0.03;
 constexpr double kDefaultBiasFraction = kBandA;  // the default method's, at h -> 0
 
 struct UnionFind {
@@ -207,7 +212,7 @@ std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c
 // 0.2 mm plates (126 holes per sampling); PoolMeasuredBias averages it over the cloud.
 constexpr std::size_t kVirtualRimSamples = 300;
 
-// The rim bias measured on the hole's own sampling (Options::measure_bias), no calibration:
+// The rim bias measured on the hole's own sampling (Options::rim_bias), no calibration:
 // virtual holes coaxial with the cutter, wider in radius by 3, 5 and 7 local spacings
 // (beyond the rim's own samples, each on its own ring of samples; the next only while those
 // measured hold fewer than kVirtualRimSamples rim samples in all), are cut out of the face's
@@ -221,10 +226,14 @@ constexpr std::size_t kVirtualRimSamples = 300;
 // spacings of its edge), with every sample that can block their discs (within 2.5 alpha
 // farther) about them. nullopt where no virtual hole is measured: too few of its rim
 // samples, or under three quarters of the turn (the face ends, or is hidden, within reach).
-std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const spatial::Grid& grid,
-                                     const internal::Face& face, const internal::Cutter& cut,
-                                     double h_local, double h, double noise,
-                                     const Options& options) {
+struct VirtualRims {
+  double mean = 0, sd = std::numeric_limits<double>::quiet_NaN();  // mm, on the radius
+  int count = 0;
+};
+std::optional<VirtualRims> VirtualRimBias(const Points3& P, const Normals3& N,
+                                          const spatial::Grid& grid, const internal::Face& face,
+                                          const internal::Cutter& cut, double h_local, double h,
+                                          double noise, const Options& options) {
   constexpr double kGaps[3] = {3, 5, 7};  // local spacings
   const double alpha = options.boundary_options.alpha;
   const double depth = std::min(alpha, 5 * h_local), blockers = 2.5 * alpha;
@@ -258,8 +267,7 @@ std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const 
   const circle::Fitter& fitter = circle::Fitters().Get(options.circle);
   Vec3 fu, fv;
   circle::PlaneBasis(face.normal, &fu, &fv);
-  double sum = 0;
-  int measured = 0;
+  std::vector<double> biases;
   std::size_t rim_samples = 0;
   for (const double gap : kGaps) {
     if (rim_samples >= kVirtualRimSamples) break;
@@ -286,8 +294,7 @@ std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const 
     if (face.type != internal::FaceType::kPlane) {
       const internal::Cutter v = internal::FitCutter(face, rim, cut.center, R);
       if (!v.ok) continue;
-      sum += v.radius - R;
-      ++measured;
+      biases.push_back(v.radius - R);
       rim_samples += rim.size();
       continue;
     }
@@ -308,31 +315,89 @@ std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const 
       q2.swap(kept);
     }
     if (!IsUsable(f2.summary.termination)) continue;
-    sum += f2.circle.radius - R;
-    ++measured;
+    biases.push_back(f2.circle.radius - R);
     rim_samples += q2.size();
   }
-  if (measured == 0) return std::nullopt;
-  return sum / measured;
+  if (biases.empty()) return std::nullopt;
+  VirtualRims out;
+  out.count = static_cast<int>(biases.size());
+  for (double b : biases) out.mean += b;
+  out.mean /= out.count;
+  if (out.count >= 2) {
+    double ss = 0;
+    for (double b : biases) ss += (b - out.mean) * (b - out.mean);
+    out.sd = std::sqrt(ss / (out.count - 1));
+  }
+  return out;
 }
 
-// Options::measure_bias over the cloud: the bias fraction sum(bias) / sum(h_local) over the
-// holes whose bias was measured, applied to each of them with its own h_local (each keeps its
-// own measurement where it is the only one).
-void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes) {
-  double bias = 0, spacing = 0;
-  int n = 0;
+double BiasFraction(const Options& options, double h_alpha);
+
+// Options::rim_bias kAuto departs from the calibration only on the scatter of this many holes'
+// measurements. One hole's virtual rims share its centre, and so its phase on the sampling:
+// on hand-made plates with one 5, 7 or 10 mm hole (0.2 mm square grid jittered by 0.5 and 1
+// spacing, 4 seeds each) its 2-3 rims scattered by 0.0015-0.07 h while its own bias lay up to
+// 0.13 h from their mean, and measured it was as often worse than calibrated as better (mean
+// |diameter error| 0.0198 against 0.0158 mm at jitter 0.5, 0.0125 against 0.0198 at 1).
+constexpr std::size_t kAutoMinHoles = 3;
+
+double CalibrationResidual(const Options& options) {
+  if (options.boundary == "pcl_angle") return kPclAngleResidual;
+  if (options.boundary == "sweep_rolling_band") return kBandResidual;
+  return kBiasResidual;
+}
+
+// The measured rim bias over the cloud (Options::rim_bias, the header's rim bias): the
+// departure d of the measured fraction from the calibrated one, bias / h_local - f(h_local /
+// alpha), pooled over the holes measured (weighted by h_local), its standard error from their
+// scatter (a single hole: from its virtual rims'), and each measured hole sized at f(h) + w d.
+// Recomputed from each hole's plain fit and measurement, so it may run again over more holes.
+void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary* summary) {
+  auto measured = [](const Hole& hole) {  // still sized by its rim circle in a face
+    return std::isfinite(hole.rim_bias_measured) && hole.axis_source == "face" &&
+           hole.spacing > 0 && hole.alpha > 0;
+  };
+  double sum = 0, spacing = 0;
+  std::vector<double> dep;
+  const Hole* lone = nullptr;
   for (const Hole& hole : *holes)
-    if (std::isfinite(hole.rim_bias_measured)) {
-      bias += hole.rim_bias_measured;
+    if (measured(hole)) {
+      const double f = BiasFraction(options, hole.spacing / hole.alpha);
+      dep.push_back(hole.rim_bias_measured / hole.spacing - f);
+      sum += hole.rim_bias_measured - f * hole.spacing;
       spacing += hole.spacing;
-      ++n;
+      lone = &hole;
     }
-  if (n < 2 || !(spacing > 0)) return;
-  const double f = bias / spacing;
+  if (dep.empty()) return;
+  const double d = sum / spacing;
+  const double n = static_cast<double>(dep.size());
+  double se = std::numeric_limits<double>::infinity();
+  if (dep.size() >= 2) {
+    double ss = 0;
+    for (double x : dep) ss += (x - d) * (x - d);
+    se = std::sqrt(ss / (n - 1) / n);
+  } else if (lone->rim_bias_rims >= 2 && std::isfinite(lone->rim_bias_sd)) {
+    se = lone->rim_bias_sd / lone->spacing / std::sqrt(static_cast<double>(lone->rim_bias_rims));
+  }
+  const double s_cal = CalibrationResidual(options);
+  double w = 1;
+  if (options.rim_bias == RimBiasMode::kAuto) {
+    const double noise = s_cal * s_cal + se * se;
+    w = dep.size() >= kAutoMinHoles && d * d > noise ? 1 - noise / (d * d) : 0;
+  }
+  if (summary) {
+    summary->rim_bias_holes = static_cast<int>(dep.size());
+    summary->rim_bias_departure = d;
+    summary->rim_bias_se = se;
+    summary->rim_bias_residual = s_cal;
+    summary->rim_bias_weight = w;
+  }
   for (Hole& hole : *holes)
-    if (std::isfinite(hole.rim_bias_measured))
-      hole.diameter = hole.diameter_uncorrected - 2 * RimBias(options, f * hole.spacing, hole.rms);
+    if (measured(hole)) {
+      const double f = BiasFraction(options, hole.spacing / hole.alpha) + w * d;
+      hole.diameter =
+          2 * (0.5 * hole.diameter_uncorrected - RimBias(options, f * hole.spacing, hole.rms));
+    }
 }
 
 double BiasFraction(const Options& options, double h_alpha) {
@@ -556,12 +621,31 @@ void RefitBore(const Hole& far, const Points3& wall, double h, const Options& op
   kept->center = center;
   kept->diameter = 2 * w.radius;
   kept->axis_source = "wall";
+  kept->rim_bias_measured = kept->rim_bias_sd = std::numeric_limits<double>::quiet_NaN();
+  kept->rim_bias_rims = 0;
   kept->wall_points = w.used;
   kept->wall_rms = w.rms;
   kept->wall_arc_deg = ArcDegrees(w.inliers, center, axis);
 }
 
 }  // namespace
+
+const char* ToString(RimBiasMode m) {
+  switch (m) {
+    case RimBiasMode::kCalibrated:
+      return "calibrated";
+    case RimBiasMode::kMeasured:
+      return "measured";
+    default:
+      return "auto";
+  }
+}
+
+std::optional<RimBiasMode> ParseRimBiasMode(const std::string& name) {
+  for (RimBiasMode m : {RimBiasMode::kAuto, RimBiasMode::kCalibrated, RimBiasMode::kMeasured})
+    if (name == ToString(m)) return m;
+  return std::nullopt;
+}
 
 const char* ToString(HoleKind k) {
   switch (k) {
@@ -1579,10 +1663,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     hole.alpha = options.boundary_options.alpha;
     hole.diameter_uncorrected = 2 * cut.radius;
     const double f = BiasFraction(options, hole.spacing / options.boundary_options.alpha);
-    // The calibrated rim bias f x h_local sizes the rim for every test below; with
-    // Options::measure_bias a hole that stands and keeps the rim's diameter is sized at the end
-    // by the bias measured on its own sampling (VirtualRimBias), so the measurement changes
-    // diameters only, not which holes are found.
+    // The calibrated rim bias f x h_local sizes the rim for every test below; where
+    // Options::rim_bias measures it, a hole that stands and keeps the rim circle's diameter is
+    // sized at the end by the bias measured on its own sampling (VirtualRimBias, pooled by
+    // PoolMeasuredBias), so the measurement changes diameters only, not which holes are found.
     const double r_rim =
         wall_led ? cut.radius : cut.radius - RimBias(options, f * hole.spacing, cut.rms);
     // Under min_diameter_spacings, a hole only where something is seen behind its mouth (the
@@ -1824,6 +1908,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     };
     double wall_tilt = -1;  // degrees from the face normal of the wall fit taken; -1: none
     double rim_rms = 0, rim_axis_sd = 0;  // axis_source "rim": the oblique cutter's fit
+    bool sized_by_ellipse = false;        // an oblique mouth's minor axis, axis_source "face"
     {
       double arc = 0;
       // A hole its wall placed takes its axis and diameter from it on the count that placed it.
@@ -2091,6 +2176,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           // under both): the mouth's minor semi-axis is the diameter either way; the axis
           // stays the face normal, its sd the lean's (one of the two leans is the truth).
           hole.diameter = 2 * r_minor;
+          sized_by_ellipse = true;
           rim_axis_sd = lean / std::sqrt(2.0);
         }
       }
@@ -2254,16 +2340,18 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         continue;
       }
     }
-    if (!wall_led && hole.axis_source == "face" && options.correct_bias && options.measure_bias &&
-        options.bias_fraction < 0) {
+    if (!wall_led && !sized_by_ellipse && hole.axis_source == "face" && options.correct_bias &&
+        options.rim_bias != RimBiasMode::kCalibrated && options.bias_fraction < 0) {
       const auto measured = VirtualRimBias(P, N, grid, face, cut, hole.spacing, h, sigma, options);
       if (measured) {
-        hole.rim_bias_measured = *measured;
-        hole.diameter = 2 * (cut.radius - RimBias(options, *measured, cut.rms));
+        hole.rim_bias_measured = measured->mean;
+        hole.rim_bias_sd = measured->sd;
+        hole.rim_bias_rims = measured->count;
       }
     }
     holes.push_back(std::move(hole));
   }
+  PoolMeasuredBias(options, &holes, summary);
   return holes;
 }
 
@@ -2545,7 +2633,7 @@ Result DetectHoles(const Points3& points, const Options& options) {
   // r.boundary stays the first pass's: the boundary method at the caller's alpha.
   const double boundary_before = r.summary.seconds_boundary;
   AddCoarseHoles(F, N, index, h, grid3h, det, bo, options, &r);
-  if (options.measure_bias) PoolMeasuredBias(options, &r.holes);
+  PoolMeasuredBias(options, &r.holes, &r.summary);
   r.summary.seconds_holes = w.Seconds() - (r.summary.seconds_boundary - boundary_before);
   r.summary.termination = Termination::kFeasible;
   if (r.holes.empty()) {

@@ -40,22 +40,33 @@
 // Rim bias: a detected rim point is the outermost sample of the material, on the material
 // side of the true edge, so the plain fit overestimates the radius by an amount that depends
 // on the sampling: its spacing, its pattern (lattice, jittered, scan lines spread apart) and
-// its noise. With measure_bias the correction is measured per hole: virtual holes coaxial
-// with the cutter, 3, 5 and 7 local spacings wider, are cut out of the face's own samples,
-// their rims marked by the same boundary method and fitted the same way; the mean of what
-// their radii exceed the cuts by gives the hole's bias fraction, bias / h_local, and the
-// fraction pooled over every hole measured in the cloud (weighted by h_local: the sampling's
-// pattern belongs to the scan, and one hole's measurement scatters by about 0.01 mm of
-// diameter) times the hole's own h_local is subtracted (from the diameter only: every test
-// that finds the hole reads the calibrated one). Otherwise (the default), and where no
-// virtual hole can be measured (the face ends or is hidden within its reach), the correction
-// is f x h_local, h_local = sqrt(annulus area / annulus points) (the local spacing), f =
-// bias_fraction if set, else the calibration measured on generated lattice plates (holes.cc):
-// f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default), 0.19 + 0.52 h / alpha
-// for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for pcl_angle, whose rims lie
-// deeper; diameter_uncorrected keeps the plain fit. Either correction is at most 3 times the
-// rim samples' RMS about their circle (samples spread evenly outward from the edge lie about
-// sqrt(3) RMS off on average): a sampling with samples on the edge itself, as a CAD model's
+// its noise. Two estimates of it, and Options::rim_bias chooses:
+// - calibrated: f x h_local, h_local = sqrt(annulus area / annulus points) (the local
+//   spacing), f = bias_fraction if set, else the calibration measured on generated lattice
+//   plates (holes.cc): f(h) = 0.522 + 0.031 h / alpha for sweep_rolling_band (the default),
+//   0.19 + 0.52 h / alpha for the rolling-circle methods (sweep, paper, cgal), f = 0.564 for
+//   pcl_angle, whose rims lie deeper.
+// - measured on the hole's own sampling: virtual holes coaxial with the cutter, 3, 5 and 7
+//   local spacings wider, are cut out of the face's own samples, their rims marked by the
+//   same boundary method and fitted the same way; what their radii exceed the cuts by, over
+//   h_local, is the hole's measured fraction. Its departure from the calibrated f is pooled
+//   over every hole measured in the cloud (weighted by h_local: the sampling's pattern
+//   belongs to the scan, and one hole's measurement scatters by about 0.01 mm of diameter).
+// kAuto (the default) keeps the calibration unless at least 3 holes are measured (one hole's
+// virtual rims share its phase on the sampling) and the cloud's pooled departure d exceeds
+// what the calibration's own residual s_cal (its fit's RMS per plate) and the departure's
+// standard error se allow: the departure taken is w d, w = max(0, 1 - (s_cal^2 + se^2) / d^2)
+// (the positive-part James-Stein shrinkage toward the calibration). On the lattice the
+// calibration was fitted on, w is 0 and the diameters are the calibrated ones; on jittered
+// samples or a line scanner, which the lattice's calibration over-corrects by about 0.01 -
+// 0.02 mm of diameter at 0.2 mm spacing, w is near 1. kMeasured takes w = 1, kCalibrated
+// w = 0 (no virtual holes are cut). The measurement changes diameters only, at the end (every
+// test that finds a hole reads the calibrated radius), and only of holes sized by their rim
+// circle in a face; where no virtual hole can be measured (the face ends or is hidden within
+// its reach) the calibrated value stays. diameter_uncorrected keeps the plain fit. Either
+// correction is at most 3 times the rim samples' RMS about their circle (samples spread
+// evenly outward from the edge lie about sqrt(3) RMS off on average): a sampling with
+// samples on the edge itself, as a CAD model's
 // mesh vertices, has a rim that fits its circle closely and no bias.
 //
 // Coarse sampling (Options::coarse_levels): alpha is the user's, but where the sampling is too
@@ -87,6 +98,11 @@
 namespace castbench::holes {
 
 double DefaultBiasFraction();  // f at h -> 0 (the calibration's intercept)
+
+// Options::rim_bias (see the rim bias above). Names: "auto", "calibrated", "measured".
+enum class RimBiasMode { kAuto, kCalibrated, kMeasured };
+const char* ToString(RimBiasMode m);
+std::optional<RimBiasMode> ParseRimBiasMode(const std::string& name);
 
 struct Options {
   std::string filter = "grid_radius";
@@ -120,14 +136,10 @@ struct Options {
   double max_rms_spacings = 1.5;
   double min_coverage = 0.9;  // the closed fraction of the turn, (3) above
   bool correct_bias = true;
-  double bias_fraction = -1;  // < 0: measured (measure_bias) or the calibrated f(h)
-  // The rim bias measured on virtual holes cut into each hole's own face samples and pooled
-  // over the cloud (above; holes.cc, VirtualRimBias), not the calibrated f(h) x h_local. Off by
-  // default: measured, the mean diameter errors of holes_anywhere's jittered and line-scanner
-  // records at tilts 0 - 15 (0.2 mm) come out 0.003 - 0.010 mm smaller and the lattice's
-  // within 0.0015 mm of the calibrated (fitted on lattice plates), but the specimen's (Table 2,
-  // 0.15 mm) 0.0025 mm larger.
-  bool measure_bias = false;
+  double bias_fraction = -1;  // >= 0: this f, never measured; < 0: rim_bias's choice
+  // How the rim bias is corrected (above): measured on virtual holes where the cloud departs
+  // from the calibration (kAuto), always (kMeasured), or never (kCalibrated).
+  RimBiasMode rim_bias = RimBiasMode::kAuto;
   // Same-surface tests across creases (a face and the bore wall below its rim):
   double link_normal_deg = 30;  // rim points link only if their normals agree this well
   double face_normal_deg = 30;  // face points: normal within this of the rim's axis
@@ -175,9 +187,13 @@ struct Hole {
                                     // fit, bias-corrected
   double diameter_uncorrected = 0;  // the plain rim fit
   double diameter_area = 0;         // from the face's sample count about the axis (0: not measured)
-  // Options::measure_bias: the rim bias (mm, on the radius) its virtual holes measured; NaN
-  // where not measured (the option off, the hole sized from its wall, no virtual hole found).
+  // The rim bias (mm, on the radius) its virtual holes measured (the mean over
+  // rim_bias_rims of them, sd rim_bias_sd over them, NaN under 2); NaN where not measured
+  // (Options::rim_bias kCalibrated, the hole sized from its wall or an ellipse, no virtual
+  // hole found). See Summary::rim_bias_* for what was applied.
   double rim_bias_measured = std::numeric_limits<double>::quiet_NaN();
+  double rim_bias_sd = std::numeric_limits<double>::quiet_NaN();
+  int rim_bias_rims = 0;
   HoleKind kind = HoleKind::kUnknown;
   double depth = -1;            // blind: depth of the bottom below the face (mm); -1 unseen
   double bottom_depth = -1;     // depth of a layer seen along the axis (bottom or background);
@@ -224,6 +240,15 @@ struct Summary {
   std::size_t coarse_points = 0;
   int coarse_passes = 0;
   double noise = 0;  // estimated noise sigma normal to the surface (mm)
+  // The rim bias (Options::rim_bias): holes measured, the pooled departure of their measured
+  // fraction from the calibrated one (bias / h_local), its standard error (infinite for a
+  // single virtual rim), the calibration's residual s_cal, and the weight w taken of the
+  // departure (0: the calibrated diameters). NaN where no hole was measured.
+  int rim_bias_holes = 0;
+  double rim_bias_departure = std::numeric_limits<double>::quiet_NaN();
+  double rim_bias_se = std::numeric_limits<double>::quiet_NaN();
+  double rim_bias_residual = std::numeric_limits<double>::quiet_NaN();
+  double rim_bias_weight = 0;
   // Set when the cloud's spacing is out of scale with the rolling circle: under alpha / 100
   // (coordinates in metres, say: alpha and the diameter limits are in the cloud's units, mm;
   // the run is then refused, kRefused, before its cost grows as (alpha / h)^2 per point), or
