@@ -121,7 +121,11 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
   }
   m["diam_area_err_mean"] = matched ? da_sum / matched : 0;  // |sample-count diameter - true|
   m["diam_rim_raw_bias"] = rim_n ? dr_sum / rim_n : 0;       // signed, plain rim fit
-  m["diam_rim_err_mean"] = rim_n ? dc_sum / rim_n : 0;       // calibrated rim correction
+  m["diam_rim_err_mean"] = rim_n ? dc_sum / rim_n : 0;       // the rim correction applied
+  // Options::rim_bias: the holes whose bias was measured, and the weight taken of the measured
+  // departure from the calibration (0: the calibrated correction).
+  m["rim_bias_holes"] = res.summary.rim_bias_holes;
+  m["rim_bias_weight"] = res.summary.rim_bias_weight;
   m["kind_correct"] = kind_ok;
   m["kind_unknown"] = kind_unknown;
   m["noise_estimate"] = res.summary.noise;

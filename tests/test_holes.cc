@@ -572,6 +572,76 @@ TEST(Holes, RimBiasMeasuredOnTheHolesOwnSampling) {
   }
 }
 
+// A sampling that no generator of ours makes: a plate z = 5 sampled at uniformly random
+// positions (a Poisson sampling, 25 samples per mm^2: h = 0.2 mm), 0.03 mm noise, five
+// holes of 5-12 mm, nothing seen through them.
+struct PoissonPlate {
+  Points3 points;
+  std::vector<Vec3> centres;
+  std::vector<double> diameters;
+};
+PoissonPlate SamplePoissonPlate(std::uint64_t seed) {
+  PoissonPlate s;
+  const double L = 30, h = 0.2;
+  const double holes[5][3] = {
+      {-15, -15, 2.5}, {0, -15, 4}, {15, -15, 3}, {-14, 12, 5}, {11, 11, 6}};
+  Rng rng(seed);
+  const int n = static_cast<int>(4 * L * L / (h * h));
+  for (int k = 0; k < n; ++k) {
+    const double x = rng.Uniform(-L, L), y = rng.Uniform(-L, L);
+    bool inside = false;
+    for (const auto& c : holes) inside = inside || std::hypot(x - c[0], y - c[1]) < c[2];
+    if (!inside) s.points.emplace_back(x, y, 5.0 + 0.03 * rng.Normal());
+  }
+  for (const auto& c : holes) {
+    s.centres.emplace_back(c[0], c[1], 5.0);
+    s.diameters.push_back(2 * c[2]);
+  }
+  return s;
+}
+
+// The mean |diameter error| of what `options` find on the Poisson plate, every hole found.
+double PoissonPlateError(const PoissonPlate& s, const holes::Options& options) {
+  const auto r = holes::DetectHoles(s.points, options);
+  EXPECT_TRUE(IsUsable(r.summary.termination)) << r.summary.message;
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < s.centres.size(); ++t)
+    for (const auto& h : r.holes)
+      if ((h.center - s.centres[t]).norm() < s.diameters[t] / 4) {
+        sum += std::abs(h.diameter - s.diameters[t]);
+        ++n;
+      }
+  EXPECT_EQ(n, s.centres.size()) << options.boundary;
+  EXPECT_EQ(r.holes.size(), s.centres.size()) << options.boundary;
+  return n > 0 ? sum / static_cast<double>(n) : 1.0;
+}
+
+// On it the lattice's calibration over-corrects the rims (mean |error| 0.024 and 0.032 mm on
+// seeds 1 and 2) and the default, measuring the bias on the plate's own samples, takes half of
+// that off (0.011 and 0.014 mm). The boundary methods that test every sample they are given
+// (pcl_angle: 0.054 and 0.032 mm calibrated, 0.018 and 0.023 measured; cgal_alpha_shape:
+// 0.018 and 0.006, not departed from) read the marks of the virtual cut's own ring only: they
+// also mark the outer edge of the samples handed to them, which made their diameters 0.13 -
+// 0.29 mm off here.
+TEST(Holes, RimBiasOnAPoissonSampling) {
+  for (std::uint64_t seed : {1, 2}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PoissonPlate s = SamplePoissonPlate(seed);
+    holes::Options calibrated;
+    calibrated.rim_bias = holes::RimBiasMode::kCalibrated;
+    const double e_cal = PoissonPlateError(s, calibrated), e_auto = PoissonPlateError(s, {});
+    EXPECT_LT(e_auto, 0.6 * e_cal) << "calibrated " << e_cal;
+    EXPECT_LT(e_auto, 0.025);
+    for (const char* method : {"pcl_angle", "cgal_alpha_shape"}) {
+      holes::Options c = calibrated, a;
+      c.boundary = a.boundary = method;
+      const double ec = PoissonPlateError(s, c), ea = PoissonPlateError(s, a);
+      EXPECT_LT(ea, ec + 0.01) << method << " calibrated " << ec;
+    }
+  }
+}
+
 // A curved face is fitted as a cylinder whatever the cloud's noise estimate: on the body of
 // radius 72 mm seen at 30 degrees (0.3 mm lattice, 0.05 mm depth noise; holes_anywhere's
 // case of catalogue seed 12) the estimate is 0.075 mm, the faces about the holes fit

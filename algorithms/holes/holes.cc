@@ -285,9 +285,11 @@ std::optional<VirtualRims> VirtualRimBias(const Points3& P, const Normals3& N,
     bo.decide = &decide;
     const boundary::Result br = det.Detect(Q, NQ, bo);
     if (!IsUsable(br.summary.termination)) continue;
+    // The decided samples' marks only: pcl_angle and cgal_alpha_shape test every sample, and
+    // mark the outer edge of the blockers' ring too.
     Points3 rim;
     for (std::size_t k = 0; k < Q.size(); ++k)
-      if (br.boundary[k] == 1) rim.push_back(Q[k]);
+      if (br.boundary[k] == 1 && decide[k]) rim.push_back(Q[k]);
     if (static_cast<int>(rim.size()) < options.min_rim_points ||
         ArcDegrees(rim, cut.center, cut.axis) < 270)
       continue;
