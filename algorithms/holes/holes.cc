@@ -226,14 +226,10 @@ constexpr std::size_t kVirtualRimSamples = 300;
 // spacings of its edge), with every sample that can block their discs (within 2.5 alpha
 // farther) about them. nullopt where no virtual hole is measured: too few of its rim
 // samples, or under three quarters of the turn (the face ends, or is hidden, within reach).
-struct VirtualRims {
-  double mean = 0, sd = std::numeric_limits<double>::quiet_NaN();  // mm, on the radius
-  int count = 0;
-};
-std::optional<VirtualRims> VirtualRimBias(const Points3& P, const Normals3& N,
-                                          const spatial::Grid& grid, const internal::Face& face,
-                                          const internal::Cutter& cut, double h_local, double h,
-                                          double noise, const Options& options) {
+std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const spatial::Grid& grid,
+                                     const internal::Face& face, const internal::Cutter& cut,
+                                     double h_local, double h, double noise,
+                                     const Options& options) {
   constexpr double kGaps[3] = {3, 5, 7};  // local spacings
   const double alpha = options.boundary_options.alpha;
   const double depth = std::min(alpha, 5 * h_local), blockers = 2.5 * alpha;
@@ -321,16 +317,7 @@ std::optional<VirtualRims> VirtualRimBias(const Points3& P, const Normals3& N,
     rim_samples += q2.size();
   }
   if (biases.empty()) return std::nullopt;
-  VirtualRims out;
-  out.count = static_cast<int>(biases.size());
-  for (double b : biases) out.mean += b;
-  out.mean /= out.count;
-  if (out.count >= 2) {
-    double ss = 0;
-    for (double b : biases) ss += (b - out.mean) * (b - out.mean);
-    out.sd = std::sqrt(ss / (out.count - 1));
-  }
-  return out;
+  return std::accumulate(biases.begin(), biases.end(), 0.0) / static_cast<double>(biases.size());
 }
 
 double BiasFraction(const Options& options, double h_alpha);
@@ -352,7 +339,7 @@ double CalibrationResidual(const Options& options) {
 // The measured rim bias over the cloud (Options::rim_bias, the header's rim bias): the
 // departure d of the measured fraction from the calibrated one, bias / h_local - f(h_local /
 // alpha), pooled over the holes measured (weighted by h_local), its standard error from their
-// scatter (a single hole: from its virtual rims'), and each measured hole sized at f(h) + w d.
+// scatter, and each measured hole sized at f(h) + w d.
 // Recomputed from each hole's plain fit and measurement, so it may run again over more holes.
 void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary* summary) {
   auto measured = [](const Hole& hole) {  // still sized by its rim circle in a face
@@ -361,14 +348,12 @@ void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary*
   };
   double sum = 0, spacing = 0;
   std::vector<double> dep;
-  const Hole* lone = nullptr;
   for (const Hole& hole : *holes)
     if (measured(hole)) {
       const double f = BiasFraction(options, hole.spacing / hole.alpha);
       dep.push_back(hole.rim_bias_measured / hole.spacing - f);
       sum += hole.rim_bias_measured - f * hole.spacing;
       spacing += hole.spacing;
-      lone = &hole;
     }
   if (dep.empty()) return;
   const double d = sum / spacing;
@@ -378,8 +363,6 @@ void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary*
     double ss = 0;
     for (double x : dep) ss += (x - d) * (x - d);
     se = std::sqrt(ss / (n - 1) / n);
-  } else if (lone->rim_bias_rims >= 2 && std::isfinite(lone->rim_bias_sd)) {
-    se = lone->rim_bias_sd / lone->spacing / std::sqrt(static_cast<double>(lone->rim_bias_rims));
   }
   const double s_cal = CalibrationResidual(options);
   double w = 1;
@@ -623,8 +606,7 @@ void RefitBore(const Hole& far, const Points3& wall, double h, const Options& op
   kept->center = center;
   kept->diameter = 2 * w.radius;
   kept->axis_source = "wall";
-  kept->rim_bias_measured = kept->rim_bias_sd = std::numeric_limits<double>::quiet_NaN();
-  kept->rim_bias_rims = 0;
+  kept->rim_bias_measured = std::numeric_limits<double>::quiet_NaN();
   kept->wall_points = w.used;
   kept->wall_rms = w.rms;
   kept->wall_arc_deg = ArcDegrees(w.inliers, center, axis);
@@ -2345,11 +2327,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     if (!wall_led && !sized_by_ellipse && hole.axis_source == "face" && options.correct_bias &&
         options.rim_bias != RimBiasMode::kCalibrated && options.bias_fraction < 0) {
       const auto measured = VirtualRimBias(P, N, grid, face, cut, hole.spacing, h, sigma, options);
-      if (measured) {
-        hole.rim_bias_measured = measured->mean;
-        hole.rim_bias_sd = measured->sd;
-        hole.rim_bias_rims = measured->count;
-      }
+      if (measured) hole.rim_bias_measured = *measured;
     }
     holes.push_back(std::move(hole));
   }

@@ -187,13 +187,10 @@ struct Hole {
                                     // fit, bias-corrected
   double diameter_uncorrected = 0;  // the plain rim fit
   double diameter_area = 0;         // from the face's sample count about the axis (0: not measured)
-  // The rim bias (mm, on the radius) its virtual holes measured (the mean over
-  // rim_bias_rims of them, sd rim_bias_sd over them, NaN under 2); NaN where not measured
-  // (Options::rim_bias kCalibrated, the hole sized from its wall or an ellipse, no virtual
-  // hole found). See Summary::rim_bias_* for what was applied.
+  // The rim bias (mm, on the radius) its virtual holes measured, their mean; NaN where not
+  // measured (Options::rim_bias kCalibrated, the hole sized from its wall or an ellipse, no
+  // virtual hole found). See Summary::rim_bias_* for what was applied.
   double rim_bias_measured = std::numeric_limits<double>::quiet_NaN();
-  double rim_bias_sd = std::numeric_limits<double>::quiet_NaN();
-  int rim_bias_rims = 0;
   HoleKind kind = HoleKind::kUnknown;
   double depth = -1;            // blind: depth of the bottom below the face (mm); -1 unseen
   double bottom_depth = -1;     // depth of a layer seen along the axis (bottom or background);
@@ -241,8 +238,8 @@ struct Summary {
   int coarse_passes = 0;
   double noise = 0;  // estimated noise sigma normal to the surface (mm)
   // The rim bias (Options::rim_bias): holes measured, the pooled departure of their measured
-  // fraction from the calibrated one (bias / h_local), its standard error (infinite for a
-  // single virtual rim), the calibration's residual s_cal, and the weight w taken of the
+  // fraction from the calibrated one (bias / h_local), its standard error (infinite under
+  // 2 holes), the calibration's residual s_cal, and the weight w taken of the
   // departure (0: the calibrated diameters). NaN where no hole was measured.
   int rim_bias_holes = 0;
   double rim_bias_departure = std::numeric_limits<double>::quiet_NaN();
