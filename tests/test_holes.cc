@@ -532,7 +532,9 @@ TEST(Holes, AShallowCurvedPatchIsFittedAsItsBody) {
 // by about 0.02 mm too much (-0.022, -0.024; over three instances -0.025 and -0.021 mm,
 // measured -0.0075 and -0.0013). The default (kAuto) keeps the calibration on the lattice it
 // was fitted on (the measured fraction departs from it by 0.001, under its residual) and
-// takes 0.80 and 0.83 of the measured departure on the other two (-0.011 and -0.009 mm).
+// takes 0.46 and 0.52 of the measured departure (-0.035 and -0.036) on the other two
+// (-0.016 and -0.015 mm): the departure's share beyond the calibration's residual and the
+// measurement's own error.
 TEST(Holes, RimBiasMeasuredOnTheHolesOwnSampling) {
   using holes::RimBiasMode;
   for (const char* sampling : {"0", "1", "2"}) {
@@ -566,8 +568,11 @@ TEST(Holes, RimBiasMeasuredOnTheHolesOwnSampling) {
       EXPECT_EQ(mean_error(a), calibrated);
     } else {
       EXPECT_LT(std::abs(measured), std::abs(calibrated)) << "calibrated " << calibrated;
-      EXPECT_GT(a.summary.rim_bias_weight, 0.5);
-      EXPECT_LT(std::abs(mean_error(a)), 0.6 * std::abs(calibrated)) << "calibrated " << calibrated;
+      // Shrunk toward the calibration: between it and the measurement, well off the former.
+      const double e = mean_error(a);
+      EXPECT_GT(a.summary.rim_bias_weight, 0.3);
+      EXPECT_LT(std::abs(e), 0.8 * std::abs(calibrated)) << "calibrated " << calibrated;
+      EXPECT_GT(std::abs(e), std::abs(measured)) << "measured " << measured;
     }
   }
 }
@@ -618,9 +623,9 @@ double PoissonPlateError(const PoissonPlate& s, const holes::Options& options) {
 }
 
 // On it the lattice's calibration over-corrects the rims (mean |error| 0.024 and 0.032 mm on
-// seeds 1 and 2) and the default, measuring the bias on the plate's own samples, takes half of
-// that off (0.011 and 0.014 mm). The boundary methods that test every sample they are given
-// (pcl_angle: 0.054 and 0.032 mm calibrated, 0.018 and 0.023 measured; cgal_alpha_shape:
+// seeds 1 and 2) and the default, measuring the bias on the plate's own samples, takes about
+// half of that off (0.013 and 0.016 mm). The boundary methods that test every sample they are given
+// (pcl_angle: 0.054 and 0.032 mm calibrated, 0.018 and 0.023 by default; cgal_alpha_shape:
 // 0.018 and 0.006, not departed from) read the marks of the virtual cut's own ring only: they
 // also mark the outer edge of the samples handed to them, which made their diameters 0.13 -
 // 0.29 mm off here.

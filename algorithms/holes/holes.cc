@@ -49,6 +49,13 @@ constexpr double kBandA = 0.522, kBandB = 0.031;
 // fit RMS above; pcl_angle's range 0.562-0.571 over ten scans (sd about a quarter of it); the
 // rolling circle's scatter of about +-0.03.
 constexpr double kBandResidual = 0.014, kPclAngleResidual = 0.003, kBiasResidual = 0.03;
+// The virtual rims' own systematic error in f against real rims, where the truth was known:
+// -0.028 on the holes suite's 0.1 mm lattice plate (seed 1, 0.03 mm noise), -0.011 on the
+// specimen at 0.15 mm (its centre hole aside), +0.033 on uniformly random (Poisson) samples
+// at 0.3 mm with 0.05 mm noise (320 rims, a ray caster of no code of ours), about 0 on
+// holes_anywhere's jittered plates: about 0.02 RMS. Options::rim_bias kAuto counts it with
+// the calibration's residual: a departure within both is no evidence against the calibration.
+constexpr double kMeasureResidual = 0.02;
 constexpr double kDefaultBiasFraction = kBandA;  // the default method's, at h -> 0
 
 struct UnionFind {
@@ -367,7 +374,7 @@ void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary*
   const double s_cal = CalibrationResidual(options);
   double w = 1;
   if (options.rim_bias == RimBiasMode::kAuto) {
-    const double noise = s_cal * s_cal + se * se;
+    const double noise = s_cal * s_cal + kMeasureResidual * kMeasureResidual + se * se;
     w = dep.size() >= kAutoMinHoles && d * d > noise ? 1 - noise / (d * d) : 0;
   }
   if (summary) {

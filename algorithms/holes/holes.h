@@ -54,12 +54,13 @@
 //   belongs to the scan, and one hole's measurement scatters by about 0.01 mm of diameter).
 // kAuto (the default) keeps the calibration unless at least 3 holes are measured (one hole's
 // virtual rims share its phase on the sampling) and the cloud's pooled departure d exceeds
-// what the calibration's own residual s_cal (its fit's RMS per plate) and the departure's
-// standard error se allow: the departure taken is w d, w = max(0, 1 - (s_cal^2 + se^2) / d^2)
-// (the positive-part James-Stein shrinkage toward the calibration). On the lattice the
+// what the calibration's own residual s_cal (its fit's RMS per plate), the virtual rims' own
+// systematic error s_meas (0.02, holes.cc) and the departure's standard error se allow: the
+// departure taken is w d, w = max(0, 1 - (s_cal^2 + s_meas^2 + se^2) / d^2) (the positive-part
+// James-Stein shrinkage toward the calibration). On the lattice the
 // calibration was fitted on, w is 0 and the diameters are the calibrated ones; on jittered
 // samples or a line scanner, which the lattice's calibration over-corrects by about 0.01 -
-// 0.02 mm of diameter at 0.2 mm spacing, w is near 1. kMeasured takes w = 1, kCalibrated
+// 0.02 mm of diameter at 0.2 mm spacing, w is about 0.5 - 0.9. kMeasured takes w = 1, kCalibrated
 // w = 0 (no virtual holes are cut). The measurement changes diameters only, at the end (every
 // test that finds a hole reads the calibrated radius), and only of holes sized by their rim
 // circle in a face; where no virtual hole can be measured (the face ends or is hidden within
