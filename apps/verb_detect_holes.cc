@@ -77,7 +77,6 @@ void RunDetectHoles(const DetectHolesArgs& a) {
                      {"holes_measured", r.summary.rim_bias_holes},
                      {"departure", finite(r.summary.rim_bias_departure)},
                      {"se", finite(r.summary.rim_bias_se)},
-                     {"residual", finite(r.summary.rim_bias_residual)},
                      {"weight", r.summary.rim_bias_weight}};
     j["rejected"] = {{"small", r.summary.rejected_small},
                      {"not_circular", r.summary.rejected_fit},

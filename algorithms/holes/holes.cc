@@ -214,6 +214,40 @@ std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c
   return {med, std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma)};
 }
 
+// Keeps the samples of q2 within tol of circle ci's radius plus offset and refits them with
+// `fitter` into *f2, where that drops some and leaves at least min_points; `with` (optional,
+// one per sample of q2) is kept alongside. False if nothing changed.
+bool RefitNear(const circle::Fitter& fitter, const circle::Circle2& ci, double offset, double tol,
+               int min_points, Points2* q2, circle::Result* f2, Points3* with = nullptr) {
+  Points2 kq;
+  Points3 kp;
+  for (std::size_t t = 0; t < q2->size(); ++t)
+    if (std::abs(((*q2)[t] - ci.center).norm() - ci.radius - offset) <= tol) {
+      kq.push_back((*q2)[t]);
+      if (with) kp.push_back((*with)[t]);
+    }
+  if (kq.size() == q2->size() || static_cast<int>(kq.size()) < min_points) return false;
+  const circle::Result k2 = fitter.Fit(kq, circle::Options{});
+  if (!IsUsable(k2.summary.termination)) return false;
+  *f2 = k2;
+  q2->swap(kq);
+  if (with) with->swap(kp);
+  return true;
+}
+
+// The boundary options the hole pipeline runs its method with: the caller's, on `threads`,
+// at the cloud's spacing h unless set, with the same-surface test across creases on.
+boundary::Options PipelineBoundaryOptions(const Options& options, double h, double noise) {
+  boundary::Options bo = options.boundary_options;
+  bo.threads = options.threads;
+  if (!(bo.spacing > 0)) bo.spacing = h;  // the same estimate, of the same points
+  if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
+    bo.same_surface_deg = options.same_surface_deg;
+    bo.same_surface_tolerance = options.same_surface_sigmas * noise;
+  }
+  return bo;
+}
+
 // Rim samples over the virtual holes measured before stopping. One hole's measurement so
 // taken scattered by about 0.01 mm of diameter (0.025 h on the radius) over holes_anywhere's
 // 0.2 mm plates (126 holes per sampling); PoolMeasuredBias averages it over the cloud.
@@ -258,13 +292,7 @@ std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const 
     rho_of.push_back(rho);
     return true;
   });
-  boundary::Options bo = options.boundary_options;
-  bo.threads = options.threads;  // the sweep splits the ring's samples
-  bo.spacing = h;
-  if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
-    bo.same_surface_deg = options.same_surface_deg;
-    bo.same_surface_tolerance = options.same_surface_sigmas * noise;
-  }
+  boundary::Options bo = PipelineBoundaryOptions(options, h, noise);
   bo.thin_grid = nullptr;
   const boundary::Detector& det = boundary::Detectors().Get(options.boundary);
   const circle::Fitter& fitter = circle::Fitters().Get(options.circle);
@@ -309,15 +337,7 @@ std::optional<double> VirtualRimBias(const Points3& P, const Normals3& N, const 
     // The real rim's robust refits: samples more than 5 robust sds off dropped, twice.
     for (int round = 0; round < 2 && IsUsable(f2.summary.termination); ++round) {
       const auto [med, tol] = RobustBand(q2, f2.circle, noise);
-      Points2 kept;
-      for (const auto& q : q2)
-        if (std::abs((q - f2.circle.center).norm() - f2.circle.radius - med) <= tol)
-          kept.push_back(q);
-      if (kept.size() == q2.size() || static_cast<int>(kept.size()) < options.min_rim_points) break;
-      const circle::Result k2 = fitter.Fit(kept, circle::Options{});
-      if (!IsUsable(k2.summary.termination)) break;
-      f2 = k2;
-      q2.swap(kept);
+      if (!RefitNear(fitter, f2.circle, med, tol, options.min_rim_points, &q2, &f2)) break;
     }
     if (!IsUsable(f2.summary.termination)) continue;
     biases.push_back(f2.circle.radius - R);
@@ -381,7 +401,6 @@ void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary*
     summary->rim_bias_holes = static_cast<int>(dep.size());
     summary->rim_bias_departure = d;
     summary->rim_bias_se = se;
-    summary->rim_bias_residual = s_cal;
     summary->rim_bias_weight = w;
   }
   for (Hole& hole : *holes)
@@ -1586,24 +1605,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       Points2 q2;
       for (const auto& p : sized) q2.emplace_back(fu.dot(p - o), fv.dot(p - o));
       circle::Result f2 = fitter2.Fit(q2, circle::Options{});
-      // Keeps the samples within tol of ci's radius plus offset and refits them, where that
-      // drops some and leaves at least min_rim_points; false if nothing changed.
       auto refit_near = [&](const circle::Circle2& ci, double offset, double tol) {
-        Points2 kq;
-        Points3 kp;
-        for (std::size_t t = 0; t < q2.size(); ++t)
-          if (std::abs((q2[t] - ci.center).norm() - ci.radius - offset) <= tol) {
-            kq.push_back(q2[t]);
-            kp.push_back(sized[t]);
-          }
-        if (kq.size() == q2.size() || static_cast<int>(kq.size()) < options.min_rim_points)
-          return false;
-        const circle::Result k2 = fitter2.Fit(kq, circle::Options{});
-        if (!IsUsable(k2.summary.termination)) return false;
-        f2 = k2;
-        q2.swap(kq);
-        sized.swap(kp);
-        return true;
+        return RefitNear(fitter2, ci, offset, tol, options.min_rim_points, &q2, &f2, &sized);
       };
       // A rim that fails the RMS gate may hold stretches of other edges far enough off to
       // pull the fit, and the robust sd below with it (a steep view's dropouts link the rims
@@ -2596,14 +2599,8 @@ Result DetectHoles(const Points3& points, const Options& options) {
   r.summary.seconds_normals = w.Seconds();
   r.summary.noise = EstimateNoise(grid3h, h);
   w = Stopwatch();
-  boundary::Options bo = options.boundary_options;
-  bo.threads = options.threads;
-  if (!(bo.spacing > 0)) bo.spacing = h;  // the same estimate, of the same points
-  bo.thin_grid = &grid3h;                 // the sweep's thinned samples where the cell suits
-  if (options.same_surface_deg > 0 && !(bo.same_surface_deg > 0)) {
-    bo.same_surface_deg = options.same_surface_deg;
-    bo.same_surface_tolerance = options.same_surface_sigmas * r.summary.noise;
-  }
+  boundary::Options bo = PipelineBoundaryOptions(options, h, r.summary.noise);
+  bo.thin_grid = &grid3h;  // the sweep's thinned samples where the cell suits
   const boundary::Result br = det.Detect(F, N, bo);
   r.summary.seconds_boundary = w.Seconds();
   if (!IsUsable(br.summary.termination)) {

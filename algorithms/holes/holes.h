@@ -57,17 +57,17 @@
 // what the calibration's own residual s_cal (its fit's RMS per plate), the virtual rims' own
 // systematic error s_meas (0.02, holes.cc) and the departure's standard error se allow: the
 // departure taken is w d, w = max(0, 1 - (s_cal^2 + s_meas^2 + se^2) / d^2) (the positive-part
-// James-Stein shrinkage toward the calibration). On the lattice the
-// calibration was fitted on, w is 0 and the diameters are the calibrated ones; on jittered
-// samples or a line scanner, which the lattice's calibration over-corrects by about 0.01 -
-// 0.02 mm of diameter at 0.2 mm spacing, w is about 0.5 - 0.9. kMeasured takes w = 1, kCalibrated
-// w = 0 (no virtual holes are cut). The measurement changes diameters only, at the end (every
-// test that finds a hole reads the calibrated radius), and only of holes sized by their rim
-// circle in a face; where no virtual hole can be measured (the face ends or is hidden within
-// its reach) the calibrated value stays. diameter_uncorrected keeps the plain fit. Either
-// correction is at most 3 times the rim samples' RMS about their circle (samples spread
-// evenly outward from the edge lie about sqrt(3) RMS off on average): a sampling with
-// samples on the edge itself, as a CAD model's
+// James-Stein shrinkage toward the calibration). On the lattice the calibration was fitted
+// on, w is 0 and the diameters are the calibrated ones; on jittered samples or a line
+// scanner, which the lattice's calibration over-corrects by about 0.01 - 0.02 mm of diameter
+// at 0.2 mm spacing, w was 0.46 - 0.52 (tests), and 0.67 - 0.86 on uniformly random samples.
+// kMeasured takes w = 1, kCalibrated w = 0 (no virtual holes are cut). The measurement changes
+// diameters only, at the end (every test that finds a hole reads the calibrated radius), and
+// only of holes sized by their rim circle in a face; where no virtual hole can be measured
+// (the face ends or is hidden within its reach) the calibrated value stays.
+// diameter_uncorrected keeps the plain fit. Either correction is at most 3 times the rim
+// samples' RMS about their circle (samples spread evenly outward from the edge lie about
+// sqrt(3) RMS off on average): a sampling with samples on the edge itself, as a CAD model's
 // mesh vertices, has a rim that fits its circle closely and no bias.
 //
 // Coarse sampling (Options::coarse_levels): alpha is the user's, but where the sampling is too
@@ -239,13 +239,12 @@ struct Summary {
   int coarse_passes = 0;
   double noise = 0;  // estimated noise sigma normal to the surface (mm)
   // The rim bias (Options::rim_bias): holes measured, the pooled departure of their measured
-  // fraction from the calibrated one (bias / h_local), its standard error (infinite under
-  // 2 holes), the calibration's residual s_cal, and the weight w taken of the
-  // departure (0: the calibrated diameters). NaN where no hole was measured.
+  // fraction from the calibrated one (bias / h_local), its standard error (infinite under 2
+  // holes), and the weight w taken of the departure (0: the calibrated diameters). NaN where
+  // no hole was measured.
   int rim_bias_holes = 0;
   double rim_bias_departure = std::numeric_limits<double>::quiet_NaN();
   double rim_bias_se = std::numeric_limits<double>::quiet_NaN();
-  double rim_bias_residual = std::numeric_limits<double>::quiet_NaN();
   double rim_bias_weight = 0;
   // Set when the cloud's spacing is out of scale with the rolling circle: under alpha / 100
   // (coordinates in metres, say: alpha and the diameter limits are in the cloud's units, mm;
