@@ -45,7 +45,7 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
   }
   std::vector<char> used(truth.size(), 0);
   int matched = 0, false_holes = 0, from_wall = 0, from_rim = 0, kind_ok = 0, kind_unknown = 0;
-  double c_sum = 0, c_max = 0, d_sum = 0, d_max = 0, a_max = 0, da_sum = 0, dr_sum = 0;
+  double c_sum = 0, c_max = 0, d_sum = 0, d_max = 0, a_sum = 0, a_max = 0, da_sum = 0, dr_sum = 0;
   double dc_sum = 0;
   int rim_n = 0;
   for (const auto& h : res.holes) {
@@ -72,8 +72,10 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
     d_sum += de;
     c_max = std::max(c_max, bd);
     d_max = std::max(d_max, de);
+    a_sum += ae;
     a_max = std::max(a_max, ae);
-    from_wall += h.axis_source == "wall" || h.axis_source == "wall+face";  // or fused
+    // The wall alone, fused with the face normal, or beside the rim (a leaning bore).
+    from_wall += h.axis_source.rfind("wall", 0) == 0;
     from_rim += h.axis_source == "rim";
     da_sum += std::abs(h.diameter_area - t.diameter);
     if (h.axis_source == "face") {
@@ -113,6 +115,7 @@ Record Evaluate(const std::string& method, const Case& c, std::uint64_t seed,
   m["center_err_max"] = c_max;
   m["diam_err_mean"] = matched ? d_sum / matched : 0;
   m["diam_err_max"] = d_max;
+  m["axis_deg_mean"] = matched ? a_sum / matched : 0;
   m["axis_deg_max"] = a_max;
   m["axis_from_wall"] = from_wall;
   if (c.lean > 0) {

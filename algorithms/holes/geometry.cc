@@ -31,6 +31,34 @@ double Median(std::vector<double> v) {
   return v[k];
 }
 
+double SecondHarmonic(const std::vector<double>& phi, const std::vector<double>& v) {
+  const std::size_t n = std::min(phi.size(), v.size());
+  if (n < 6) return 0;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d y = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d x(1, std::cos(2 * phi[i]), std::sin(2 * phi[i]));
+    M += x * x.transpose();
+    y += x * v[i];
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(M);
+  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-9)) return 0;
+  const Eigen::Vector3d c = ldlt.solve(y);
+  double rss = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = v[i] - c(0) - c(1) * std::cos(2 * phi[i]) - c(2) * std::sin(2 * phi[i]);
+    rss += e * e;
+  }
+  const Eigen::Matrix2d C = rss / static_cast<double>(n - 3) *
+                            ldlt.solve(Eigen::Matrix3d::Identity()).bottomRightCorner<2, 2>();
+  const Eigen::Vector2d ab = c.tail<2>();
+  const double amp = ab.norm();
+  // The amplitude's standard error along (a, b); with no amplitude, the mean of the two.
+  const double var = amp > 0 ? ab.dot(C * ab) / (amp * amp) : 0.5 * C.trace();
+  if (!std::isfinite(amp) || !std::isfinite(var)) return 0;
+  return amp + std::sqrt(std::max(var, 0.0));
+}
+
 double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins) {
   constexpr double kPi = 3.14159265358979323846;
   Vec3 u, v;

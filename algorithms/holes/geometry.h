@@ -18,6 +18,12 @@ namespace castbench::holes::internal {
 // Median of v (the upper one for an even count); 0 for none.
 double Median(std::vector<double> v);
 
+// The amplitude of the second harmonic of `v` over the angles `phi` (radians), by least squares
+// v = c0 + a cos 2 phi + b sin 2 phi, plus one standard error from the fit's residuals:
+// how much a quantity sampled around a mouth stretches it one way more than across. 0 under 6
+// samples or for a degenerate spread of angles.
+double SecondHarmonic(const std::vector<double>& phi, const std::vector<double>& v);
+
 // Fraction of `nbins` angular bins about the axis (c, axis) that `pts` occupy.
 double Coverage(const Points3& pts, const Vec3& c, const Vec3& axis, int nbins = 36);
 

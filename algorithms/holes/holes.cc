@@ -203,6 +203,14 @@ double RimBias(const Options& options, double bias, double rms) {
   return options.correct_bias ? std::min(bias, kBiasSpreadCap * rms) : 0.0;
 }
 
+// A "wall+rim" hole's rim circle is fitted seen along its axis, which leans by t from the
+// plane face's normal: the rim's offset from the edge, outward in the face, is foreshortened by
+// 1 across the lean and by cos t along it, (1 + cos t) / 2 on average. 1 for every other hole.
+double LeanForeshortening(const Hole& hole) {
+  if (hole.axis_source != "wall+rim" || hole.face != FaceKind::kPlane) return 1;
+  return 0.5 * (1 + std::clamp(std::abs(hole.axis.dot(hole.face_normal)), 0.0, 1.0));
+}
+
 // The robust refits' band about circle c: the median residual of q2 about it, and 5 robust
 // sds (1.4826 MAD) about that, at least 3 noise sigmas.
 std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c, double sigma) {
@@ -212,6 +220,31 @@ std::pair<double, double> RobustBand(const Points2& q2, const circle::Circle2& c
   std::vector<double> dev;
   for (double x : e) dev.push_back(std::abs(x - med));
   return {med, std::max(5 * 1.4826 * internal::Median(dev), 3 * sigma)};
+}
+
+// Keeps the points of `pts` (with their depths) down to the first gap in depth wider than
+// `gap`, counted from the shallowest.
+void CutAtDepthGap(double gap, Points3* pts, std::vector<double>* depth) {
+  std::vector<std::size_t> order(pts->size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return (*depth)[a] < (*depth)[b]; });
+  std::size_t keep = order.size();
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if ((*depth)[order[k]] - (*depth)[order[k - 1]] > gap) {
+      keep = k;
+      break;
+    }
+  if (keep == order.size()) return;
+  std::sort(order.begin(), order.begin() + static_cast<long>(keep));
+  Points3 p;
+  std::vector<double> d;
+  for (std::size_t k = 0; k < keep; ++k) {
+    p.push_back((*pts)[order[k]]);
+    d.push_back((*depth)[order[k]]);
+  }
+  pts->swap(p);
+  depth->swap(d);
 }
 
 // Keeps the samples of q2 within tol of circle ci's radius plus offset and refits them with
@@ -370,8 +403,9 @@ double CalibrationResidual(const Options& options) {
 // Recomputed from each hole's plain fit and measurement, so it may run again over more holes.
 void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary* summary) {
   auto measured = [](const Hole& hole) {  // still sized by its rim circle in a face
-    return std::isfinite(hole.rim_bias_measured) && hole.axis_source == "face" &&
-           hole.spacing > 0 && hole.alpha > 0;
+    return std::isfinite(hole.rim_bias_measured) &&
+           (hole.axis_source == "face" || hole.axis_source == "wall+rim") && hole.spacing > 0 &&
+           hole.alpha > 0;
   };
   double sum = 0, spacing = 0;
   std::vector<double> dep;
@@ -406,8 +440,8 @@ void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary*
   for (Hole& hole : *holes)
     if (measured(hole)) {
       const double f = BiasFraction(options, hole.spacing / hole.alpha) + w * d;
-      hole.diameter =
-          2 * (0.5 * hole.diameter_uncorrected - RimBias(options, f * hole.spacing, hole.rms));
+      hole.diameter = 2 * (0.5 * hole.diameter_uncorrected -
+                           RimBias(options, f * hole.spacing, hole.rms) * LeanForeshortening(hole));
     }
 }
 
@@ -1925,10 +1959,22 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // cylinder about the face normal within a depth of margin / tan t, so the gathering above
     // holds its top at most. The ellipse of the rim samples gives t and the lean's line; the
     // two leans along it cut the face in the same ellipse, and the wall decides between them:
-    // gathered about each, the wall fit must find that axis again. Tried where no wall fit
-    // within kSquareDeg of the face normal was taken (a hole drilled square keeps its path).
+    // gathered about each, the wall fit must find that axis again. Tried where a wall fit
+    // about the face normal was taken too: gathered about the normal, a leaning wall shows
+    // its top only, whose fit may lie within the square tilts (a 5 mm bore at a 30 degree
+    // lean took one at 4.3 degrees, 0.2 mm short); a lean's wall fit replaces it only where
+    // their axes disagree by more than kSquareDeg and the lean's holds more wall points (a
+    // 10 degree lean's wall fitted about the normal finds its lean well). A hole drilled
+    // square keeps its path: its wall fits return to the normal from either lean, which
+    // rejects them (below).
     constexpr double kSquareDeg = 5;
-    if (face.type == internal::FaceType::kPlane && !(wall_tilt >= 0 && wall_tilt <= kSquareDeg)) {
+    const Vec3 square_axis = axis;  // the wall fit's axis if one was taken above
+    auto replaces = [&](const auto& lean_fit) {
+      return wall_tilt < 0 ||
+             (lean_fit.w.used > hole.wall_points &&
+              std::abs(lean_fit.w.axis.dot(square_axis)) < std::cos(kSquareDeg * kDegToRad));
+    };
+    if (face.type == internal::FaceType::kPlane) {
       Vec3 fu, fv;
       circle::PlaneBasis(face.normal, &fu, &fv);
       Points2 q2;
@@ -1941,17 +1987,30 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       // anisotropic) plus three standard errors of the difference (each semi-axis from about
       // half the n samples: sd 2 sigma / sqrt(n)).
       // Where the sampling itself is anisotropic (a steep view's rows, a line scanner's
-      // profiles) the rim's offset from the edge follows the local step outward, so the
-      // spread of the rim samples' outward gaps (10th to 90th percentile), by half, is added:
-      // a circle's rim is stretched across the coarse direction by about that much.
+      // profiles) the rim's offset from the edge follows the local step outward, so a circle's
+      // rim is stretched across the coarse direction by about the amplitude of the outward
+      // gaps' second harmonic about the mouth (a rim offset of about half the gap, between
+      // the gaps along and across: internal::SecondHarmonic, with one standard error), which
+      // is added. Where the step is the same every way (a Poisson or hexagonal sampling, a
+      // lattice's four-fold pattern) that is its noise only. Half the gaps' 10th-90th
+      // percentile range, taken before, added 0.15 mm on an independent Poisson sampling at
+      // 0.2 mm (the harmonic 0.03-0.08): a 20 degree lean's axes differ by 0.064 r, so no
+      // mouth under about 6 mm cleared it.
       double ab_floor = 0.25 * h + 6 * sigma / std::sqrt(static_cast<double>(q2.size()));
       bool elliptic = el.ok && el.major - el.minor >= ab_floor && lean >= kSquareDeg * kDegToRad &&
                       lean <= options.max_oblique_deg * kDegToRad;
       // And the ellipse must explain the rim: from enough samples (a rim of a few dozen gives
       // an ellipse of any lean), with a residual RMS well under the circle's (an oblique
       // mouth's departure from its circle is systematic, twice the axes' difference over
-      // 2 sqrt 2 where a circle's rim departs by its noise).
-      if (elliptic && q2.size() < 60) elliptic = false;
+      // 2 sqrt 2 where a circle's rim departs by its noise). A small mouth meets neither (a
+      // 4 mm mouth at a 20 degree lean departs from its circle by 0.05 mm, its rim's noise
+      // and sampling as much): its ellipse is weak, a lean to try only, taken where the wall
+      // gathered about it finds it again.
+      bool weak = q2.size() < 60;
+      // Not from fewer than six samples per parameter of the ellipse: a 9.7 mm mouth at a 30
+      // degree lean, 21 of its rim samples found, gave a lean line that led a wall fit of 73
+      // samples 50 degrees off the axis.
+      if (q2.size() < 30) elliptic = false;
       // The mouth's centre, lean line and residual RMS about the cutter it implies (either
       // lean: both cut the face in the ellipse).
       const Vec3 n_out = face.normal.dot(axis) < 0 ? Vec3(-face.normal) : face.normal;
@@ -1967,15 +2026,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           sse += e * e;
         }
         mouth_rms = std::sqrt(sse / static_cast<double>(sized.size()));
-        if (!(mouth_rms <= 0.8 * cut.rms)) elliptic = false;
+        if (!(mouth_rms <= 0.8 * cut.rms)) weak = true;
       }
       if (elliptic) {
-        std::vector<double> gaps;
-        for (const auto& p : sized) gaps.push_back(outward_gap(p, ec, face.normal));
-        std::sort(gaps.begin(), gaps.end());
-        const double spread = gaps[gaps.size() * 9 / 10] - gaps[gaps.size() / 10];
-        ab_floor += 0.5 * spread;
-        elliptic = el.major - el.minor >= ab_floor;
+        std::vector<double> gaps, phi;
+        for (const auto& p : sized) {
+          gaps.push_back(outward_gap(p, ec, face.normal));
+          phi.push_back(std::atan2(fv.dot(p - ec), fu.dot(p - ec)));
+        }
+        ab_floor += internal::SecondHarmonic(phi, gaps);
+        if (el.major - el.minor < ab_floor) weak = true;
       }
       if (elliptic) {
         const double r_minor = el.minor - RimBias(options, f * hole.spacing, mouth_rms);
@@ -1999,6 +2059,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         // samples; the fit must then find the lean it was gathered about again, at the
         // mouth's own radius and centre, which a wrong lean's gathering does not.
         constexpr std::size_t kObliqueWallPoints = 24;
+        constexpr int kObliqueRounds = 8;
+        // A flat bottom (below), once found, is no wall: seen head-on it is sampled far more
+        // densely than the wall at a graze, and its ring at the corner within the band pulled
+        // a shallow 15 mm bore's fit 2.4 degrees off its lean.
+        std::optional<plane::Plane> bottom_plane;
+        double bottom_tol = 0;
         auto oblique_split = [&](const Vec3& gc, const Vec3& ga, double radius) {
           Split out;
           for (const auto& b : gather_behind(gc, ga)) {
@@ -2006,13 +2072,24 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
             // Under the face, not only along the axis: the face beside the mouth on the
             // lean's side lies within r tan t "below" it along the axis, at rho about r.
             if (depth <= 0 || -n_out.dot(b.p - face.point) < min_depth) continue;
-            if (b.rho - radius <= wall_band && b.rho - radius >= -wall_inside) {
+            const bool on_bottom =
+                bottom_plane && std::abs(bottom_plane->SignedDistance(b.p)) <= bottom_tol;
+            if (!on_bottom && b.rho - radius <= wall_band && b.rho - radius >= -wall_inside) {
               out.wall.push_back(b.p);
               out.wall_depth.push_back(depth);
             } else if (b.rho < radius - wall_band && b.kind != 0 && through_opening(b.p, gc, ga)) {
               out.seen.push_back({depth, b.rho, b.kind == 1});
             }
           }
+          // The wall is one surface down from the mouth: what lies in the band past a gap in
+          // depth is seen through the bore, not its wall (the table under a through hole,
+          // whose samples at the radius pulled a 16 mm bore's fit 4 degrees off its lean).
+          // Seen along the face normal the wall's samples step down it by h / tan t; four
+          // such steps, and at least 1 mm, make a gap.
+          const double t_lean = std::acos(std::clamp(std::abs(ga.dot(n_out)), 0.0, 1.0));
+          const double gap =
+              std::max(1.0, 4 * h / std::tan(std::max(t_lean, kSquareDeg * kDegToRad)));
+          CutAtDepthGap(gap, &out.wall, &out.wall_depth);
           return out;
         };
         const Vec3 leans[2] = {std::cos(lean) * n_out + std::sin(lean) * major,
@@ -2063,9 +2140,26 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                 on_line >= std::cos(10 * kDegToRad)) {
               has_bottom = true;
               bottom_axis = nb;
+              bottom_plane = pr.plane;
+              bottom_tol = std::max({3 * sigma, 3 * pr.summary.rms, 0.05});
             }
           }
         }
+        // The rim samples seen along a (out of the material), in PlaneBasis(a) about ec, and
+        // the circle they fit.
+        auto rim_along = [&](const Vec3& a, Vec3* u, Vec3* v) {
+          circle::PlaneBasis(a, u, v);
+          Points2 qa;
+          for (const auto& p : sized) qa.emplace_back(u->dot(p - ec), v->dot(p - ec));
+          return fitter2.Fit(qa, circle::Options{});
+        };
+        // What the square bore about the mouth's centre gathers as wall, which a weak
+        // ellipse's lean must beat: seen through the mouth a square hole's wall lies in the
+        // square band, and a false lean's fit gathers less of it (two square mouths seen at 15
+        // and 70 degrees, weak ellipses at 8 and 10 degrees, took wall fits of 64 and 65
+        // samples at 5.8 and 9.4 degrees, where the square band held 75 and 104), while a
+        // leaning wall leaves the square band within margin / tan t of the mouth.
+        const std::size_t square_wall = weak ? oblique_split(ec, n_out, r_minor).wall.size() : 0;
         for (const double side : {1.0, -1.0}) {
           const Vec3 a = std::cos(lean) * n_out + side * std::sin(lean) * major;
           Candidate cand;
@@ -2073,24 +2167,56 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           Vec3 gc = ec, ga = a;
           double gr = r_minor;
           bool fitted = false;
-          for (int round = 0; round < 2; ++round) {
+          // Gathered again about each fit until it settles: the band about a start a few
+          // degrees off the lean cuts a deep wall short (at 8 mm down a 2 degree error moves
+          // the wall by 0.3 mm, past the band inside), and the fit follows its gathering; two
+          // rounds left a 16 mm through bore at 20 degrees 2.8 degrees short of its lean.
+          for (int round = 0; round < kObliqueRounds; ++round) {
             cand.sp = oblique_split(gc, ga, gr);
             if (!wall_seen(cand.sp, gc, ga, &cand.arc, kObliqueWallPoints)) break;
             const internal::Wall w = internal::FitWall(cand.sp.wall, gc, ga, gr);
             if (!w.ok || !face.Pierce(w.point, w.axis, &cand.pierce)) break;
             cand.w = w;
             fitted = true;
+            const Vec3 next = w.axis.dot(a) < 0 ? Vec3(-w.axis) : w.axis;
+            const bool settled = next.dot(ga) >= std::cos(0.01 * kDegToRad) &&
+                                 std::abs(w.radius - gr) <= 1e-3 &&
+                                 (cand.pierce - gc).norm() <= 1e-3;
             gc = cand.pierce;
-            ga = w.axis.dot(a) < 0 ? -w.axis : w.axis;
+            ga = next;
             gr = w.radius;
+            if (settled) break;
           }
           if (!fitted) continue;
           const double off =
               std::acos(std::clamp(std::abs(cand.w.axis.dot(a)), 0.0, 1.0)) / kDegToRad;
           cand.tilt = std::acos(std::clamp(std::abs(cand.w.axis.dot(n_out)), 0.0, 1.0)) / kDegToRad;
-          if (off > std::max(3.0, lean / kDegToRad / 3) || cand.tilt > options.max_oblique_deg ||
+          // A weak ellipse's lean is rough (a 4.4 mm mouth's at 22 degrees, its wall's at 30;
+          // a 4.9 mm mouth's line 6 degrees off at a 10 degree lean): its wall fit need only
+          // stay nearer its own lean than the other one, lean as no square hole does, and hold
+          // more wall than the square band (above).
+          const Vec3 other = std::cos(lean) * n_out - side * std::sin(lean) * major;
+          const double off_other =
+              std::acos(std::clamp(std::abs(cand.w.axis.dot(other)), 0.0, 1.0)) / kDegToRad;
+          const bool lost =
+              weak ? !(off < off_other && cand.tilt >= kSquareDeg && cand.w.used > square_wall)
+                   : off > std::max(3.0, lean / kDegToRad / 3);
+          if (lost || cand.tilt > options.max_oblique_deg ||
               std::abs(cand.w.radius - r_minor) > std::max(0.1 * r_minor, 5 * h) ||
               (cand.pierce - ec).norm() > 0.25 * r_minor)
+            continue;
+          // Seen along the wall's axis the mouth is the cutter's circle: its rim must fit a
+          // circle there as well as seen along the face normal, within two standard errors
+          // of an RMS of n samples (a small mouth's ellipse departs from its circle by no more
+          // than its rim's own scatter: a 4.5 mm mouth's RMS was 0.0614 along its lean, 0.0611
+          // along the normal). A square mouth seen along a false lean is an ellipse (a 16.9 mm
+          // mouth on the line scanner, its weak ellipse at 7 degrees, took a wall fit of 75
+          // samples seen through it at 18 degrees, which departs from its circle by 0.15 mm).
+          Vec3 u, v;
+          const circle::Result seen_along = rim_along(cand.w.axis, &u, &v);
+          const double rms_se = 2 / std::sqrt(2 * static_cast<double>(sized.size()));
+          if (!IsUsable(seen_along.summary.termination) ||
+              !(seen_along.summary.rms <= cut.rms * (1 + rms_se)))
             continue;
           if (!best || cand.w.used > best->w.used) best = std::move(cand);
         }
@@ -2107,6 +2233,11 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         } else if (best && !has_side) {
           has_side = true;
           side_axis = best->a;
+        }
+        // A weak ellipse stands only with a wall fit on the side taken.
+        if (weak && !(best && has_side && best->a.dot(side_axis) >= std::cos(lean))) {
+          has_side = false;
+          best.reset();
         }
         // A wall seen as well as a square hole's must be (min_wall_points over
         // min_wall_arc_deg, and not at a graze: the line of sight more than 60 degrees from
@@ -2128,7 +2259,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           const bool wall_fit = best->w.used >= static_cast<std::size_t>(options.min_wall_points) &&
                                 best->arc >= options.min_wall_arc_deg &&
                                 internal::Median(incidence) >= 0.5;
-          if (wall_fit && (wall_tilt < 0 || best->w.used > hole.wall_points)) {
+          if (wall_fit && replaces(*best)) {
             has_side = false;
             sp = std::move(best->sp);
             axis = n_out;  // oriented out of the material, as take_wall expects
@@ -2136,7 +2267,35 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
             wall_tilt = best->tilt;
           }
         }
-        if (has_side && wall_tilt < 0) {
+        // A wall seen at a graze, whose fit found the lean it was gathered about on the side
+        // taken, gives the axis: on holes_anywhere's 20 degree leans seen head-on its fits'
+        // tilts were within 0.1 degree of the lean, the ellipse's within 1-2 degrees. The rim
+        // samples seen along that axis lie on the cutter's circle, which gives the centre
+        // (pierced into the face) and the radius, the face's rim bias foreshortened by the
+        // lean on average by (1 + cos t) / 2: the wall's own radius runs short at a graze.
+        bool wall_rim = false;
+        if (has_side && best && best->a.dot(side_axis) >= std::cos(lean) && replaces(*best)) {
+          const Vec3 a = best->w.axis.dot(n_out) < 0 ? Vec3(-best->w.axis) : best->w.axis;
+          Vec3 u, v;
+          const circle::Result fa = rim_along(a, &u, &v);
+          Vec3 pierce;
+          if (IsUsable(fa.summary.termination) &&
+              face.Pierce(ec + u * fa.circle.center.x() + v * fa.circle.center.y(), a, &pierce)) {
+            sp = std::move(best->sp);
+            axis = n_out;  // oriented out of the material, as take_wall expects
+            take_wall(best->w, best->pierce, best->arc);
+            center = pierce;
+            hole.axis_source = "wall+rim";
+            hole.axis = axis;
+            hole.diameter_uncorrected = 2 * fa.circle.radius;
+            hole.diameter =
+                2 * (fa.circle.radius -
+                     RimBias(options, f * hole.spacing, fa.summary.rms) * LeanForeshortening(hole));
+            rim_rms = fa.summary.rms;
+            wall_rim = true;
+          }
+        }
+        if (!wall_rim && has_side && wall_tilt < 0) {
           // The bottom and through tests look along the lean.
           sp = oblique_split(ec, side_axis, r_minor);
           axis = side_axis;
@@ -2165,7 +2324,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
                                std::max(std::sin(lean) * std::sin(lean), 1e-12);
           const double var_th = 2 * s2 * (A * A + Bm * Bm) / (n_rim * std::pow(A * A - Bm * Bm, 2));
           rim_axis_sd = std::sqrt(0.5 * (var_t + std::sin(lean) * std::sin(lean) * var_th));
-        } else if (wall_tilt < 0) {
+        } else if (!wall_rim && wall_tilt < 0 && !weak) {
           // A lean whose side nothing shows (the wall unseen, the bore's contents alike
           // under both): the mouth's minor semi-axis is the diameter either way; the axis
           // stays the face normal, its sd the lean's (one of the two leans is the truth).
@@ -2247,23 +2406,33 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     }
     hole.center = center;
     hole.axis = axis;
-    hole.rms = cut.rms;
+    hole.rms = hole.axis_source == "wall+rim" ? rim_rms : cut.rms;
     hole.coverage = coverage;
     {
       Vec3 u, v;
       circle::PlaneBasis(axis, &u, &v);
       Eigen::Matrix2d across = Eigen::Matrix2d::Zero();
       double axis_sd = 0;  // radians
+      // "wall+rim": the axis's sd from the wall, the centre's from the rim.
+      const bool wall_rim = hole.axis_source == "wall+rim";
       const bool from_wall = hole.axis_source == "wall" || hole.axis_source == "wall+face";
-      const bool from_rim = hole.axis_source == "rim";
+      const bool from_rim = hole.axis_source == "rim" || wall_rim;
       double s2 = 0;
-      const internal::WallBound wb = from_wall ? wall_bound(u, v, &s2) : internal::WallBound{};
+      const internal::WallBound wb =
+          from_wall || wall_rim ? wall_bound(u, v, &s2) : internal::WallBound{};
+      double wall_axis_sd = 0;
       if (wb.valid) {
+        wall_axis_sd = std::sqrt(s2 * 0.5 * wb.tilt.trace());
+      } else if (from_wall || wall_rim) {
+        const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
+        wall_axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
+      }
+      if (wb.valid && from_wall) {
         across = s2 * wb.across;
-        axis_sd = std::sqrt(s2 * 0.5 * wb.tilt.trace());
+        axis_sd = wall_axis_sd;
       } else if (from_wall) {
         const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
-        axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
+        axis_sd = wall_axis_sd;
         const double lever = wall_depth_mean * axis_sd;
         across =
             (2 * hole.wall_rms * hole.wall_rms / nw + lever * lever) * Eigen::Matrix2d::Identity();
@@ -2276,7 +2445,9 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         const circle::KcrBound kcr =
             circle::CircleKcr(q2, circle::Circle2{Vec2::Zero(), rr}, std::max(rms, 1e-6));
         if (kcr.valid) across = RimCorrelation(q2, rr) * kcr.covariance.topLeftCorner<2, 2>();
-        axis_sd = from_rim ? rim_axis_sd : std::max(face_axis_sd, rim_axis_sd);
+        axis_sd = wall_rim   ? wall_axis_sd
+                  : from_rim ? rim_axis_sd
+                             : std::max(face_axis_sd, rim_axis_sd);
       }
       if (fused_axis_sd >= 0) axis_sd = fused_axis_sd;
       Eigen::Matrix<double, 3, 2> uv;
@@ -2334,7 +2505,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         continue;
       }
     }
-    if (!wall_led && !sized_by_ellipse && hole.axis_source == "face" && options.correct_bias &&
+    if (!wall_led && !sized_by_ellipse &&
+        (hole.axis_source == "face" || hole.axis_source == "wall+rim") && options.correct_bias &&
         options.rim_bias != RimBiasMode::kCalibrated && options.bias_fraction < 0) {
       const auto measured = VirtualRimBias(P, N, grid, face, cut, hole.spacing, h, sigma, options);
       if (measured) hole.rim_bias_measured = *measured;

@@ -206,7 +206,10 @@ struct Hole {
   // "wall", "face", or "wall+face": the wall's axis fused with the face's normal (they agree
   // within their uncertainties, as for a hole drilled square to its face), or "rim": an
   // oblique hole's axis from its elliptic mouth (the lean from the axes' ratio, its side from
-  // a flat bottom, the bore's contents or a wall seen at a graze), diameter the minor axis.
+  // a flat bottom, the bore's contents or a wall seen at a graze), diameter the minor axis;
+  // or "wall+rim": an oblique hole's axis from its wall seen at a graze (a fit that found the
+  // lean the mouth's ellipse gave, or a weak ellipse's side), its centre and diameter from the
+  // rim samples seen along that axis, where they lie on the cutter's circle.
   // An elliptic mouth whose side nothing shows keeps "face", with the minor axis for the
   // diameter and the lean in axis_sd_deg.
   std::string axis_source = "face";
