@@ -1342,8 +1342,9 @@ TEST(Holes, LeaningBoresTakeTheirAxesFromTheWallSeenAtAGraze) {
         EXPECT_LT(ang, 0.5) << what << " axis from " << found->axis_source;
         EXPECT_LT((found->center - c).norm(), 0.06) << what;
         // The rim samples on the lean's side, where the face meets the wall it sees at an
-        // obtuse crease, lie nearer the edge than the calibrated rim bias (0.01-0.04 mm, 0.06-0.11
-        // elsewhere on these scans), so a leaning mouth comes out up to 0.07 mm small.
+        // obtuse crease, lie nearer the edge than the calibrated rim bias (0.01-0.06 mm from it
+        // on these scans, 0.05-0.14 elsewhere), so a leaning mouth comes out up to 0.07 mm
+        // small.
         EXPECT_NEAR(found->diameter, 2 * bores[k].r, lean_deg > 0 ? 0.08 : 0.05) << what;
         if (lean_deg > 0) {
           EXPECT_EQ(found->axis_source.rfind("wall", 0), 0u) << what;
