@@ -2420,18 +2420,14 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       double s2 = 0;
       const internal::WallBound wb =
           from_wall || wall_rim ? wall_bound(u, v, &s2) : internal::WallBound{};
-      double wall_axis_sd = 0;
-      if (wb.valid) {
-        wall_axis_sd = std::sqrt(s2 * 0.5 * wb.tilt.trace());
-      } else if (from_wall || wall_rim) {
-        const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
-        wall_axis_sd = hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
-      }
+      const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
+      const double wall_axis_sd =
+          wb.valid ? std::sqrt(s2 * 0.5 * wb.tilt.trace())
+                   : hole.wall_rms / (std::sqrt(nw / 2) * std::max(wall_depth_sd, h));
       if (wb.valid && from_wall) {
         across = s2 * wb.across;
         axis_sd = wall_axis_sd;
       } else if (from_wall) {
-        const double nw = static_cast<double>(std::max<std::size_t>(hole.wall_points, 2));
         axis_sd = wall_axis_sd;
         const double lever = wall_depth_mean * axis_sd;
         across =
