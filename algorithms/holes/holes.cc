@@ -2155,10 +2155,10 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         };
         // What the square bore about the mouth's centre gathers as wall, which a weak
         // ellipse's lean must beat: seen through the mouth a square hole's wall lies in the
-        // square band, and a false lean's fit gathers less of it (two square mouths seen at 15
-        // and 70 degrees, weak ellipses at 8 and 10 degrees, took wall fits of 64 and 65
-        // samples at 5.8 and 9.4 degrees, where the square band held 75 and 104), while a
-        // leaning wall leaves the square band within margin / tan t of the mouth.
+        // square band, and a false lean's fit gathers less of it (two square 17-18 mm mouths
+        // on the line scanner seen at 15 degrees took wall fits of 64 and 65 samples leaning
+        // 5.8 and 9.4 degrees, where the square band held 75 and 104), while a leaning wall
+        // leaves the square band within margin / tan t of the mouth.
         const std::size_t square_wall = weak ? oblique_split(ec, n_out, r_minor).wall.size() : 0;
         for (const double side : {1.0, -1.0}) {
           const Vec3 a = std::cos(lean) * n_out + side * std::sin(lean) * major;
