@@ -206,9 +206,19 @@ double RimBias(const Options& options, double bias, double rms) {
 // A "wall+rim" hole's rim circle is fitted seen along its axis, which leans by t from the
 // plane face's normal: the rim's offset from the edge, outward in the face, is foreshortened by
 // 1 across the lean and by cos t along it, (1 + cos t) / 2 on average. 1 for every other hole.
+double LeanForeshortening(const Vec3& axis, const Vec3& face_normal) {
+  return 0.5 * (1 + std::clamp(std::abs(axis.dot(face_normal)), 0.0, 1.0));
+}
 double LeanForeshortening(const Hole& hole) {
   if (hole.axis_source != "wall+rim" || hole.face != FaceKind::kPlane) return 1;
-  return 0.5 * (1 + std::clamp(std::abs(hole.axis.dot(hole.face_normal)), 0.0, 1.0));
+  return LeanForeshortening(hole.axis, hole.face_normal);
+}
+
+// Whether the hole's diameter is its rim circle's less the rim bias, seen along the face
+// normal ("face") or along a leaning wall's axis ("wall+rim"): the holes whose rim bias is
+// measured (VirtualRimBias) and pooled (PoolMeasuredBias).
+bool SizedByRimCircle(const Hole& hole) {
+  return hole.axis_source == "face" || hole.axis_source == "wall+rim";
 }
 
 // The robust refits' band about circle c: the median residual of q2 about it, and 5 robust
@@ -403,8 +413,7 @@ double CalibrationResidual(const Options& options) {
 // Recomputed from each hole's plain fit and measurement, so it may run again over more holes.
 void PoolMeasuredBias(const Options& options, std::vector<Hole>* holes, Summary* summary) {
   auto measured = [](const Hole& hole) {  // still sized by its rim circle in a face
-    return std::isfinite(hole.rim_bias_measured) &&
-           (hole.axis_source == "face" || hole.axis_source == "wall+rim") && hole.spacing > 0 &&
+    return std::isfinite(hole.rim_bias_measured) && SizedByRimCircle(hole) && hole.spacing > 0 &&
            hole.alpha > 0;
   };
   double sum = 0, spacing = 0;
@@ -2044,6 +2053,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           Split sp;
           Vec3 a, pierce;
           double arc = 0, tilt = 0;
+          circle::Result along;  // the rim seen along w.axis (rim_along)
+          Vec3 along_center;     // its circle's centre, in 3D
         };
         std::optional<Candidate> best;
         // At a lean the wall is seen at a graze from most views (head-on at 90 - t): its
@@ -2213,10 +2224,12 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           // mouth on the line scanner, its weak ellipse at 7 degrees, took a wall fit of 75
           // samples seen through it at 18 degrees, which departs from its circle by 0.15 mm).
           Vec3 u, v;
-          const circle::Result seen_along = rim_along(cand.w.axis, &u, &v);
+          cand.along = rim_along(cand.w.axis, &u, &v);
+          cand.along_center =
+              ec + u * cand.along.circle.center.x() + v * cand.along.circle.center.y();
           const double rms_se = 2 / std::sqrt(2 * static_cast<double>(sized.size()));
-          if (!IsUsable(seen_along.summary.termination) ||
-              !(seen_along.summary.rms <= cut.rms * (1 + rms_se)))
+          if (!IsUsable(cand.along.summary.termination) ||
+              !(cand.along.summary.rms <= cut.rms * (1 + rms_se)))
             continue;
           if (!best || cand.w.used > best->w.used) best = std::move(cand);
         }
@@ -2235,7 +2248,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           side_axis = best->a;
         }
         // A weak ellipse stands only with a wall fit on the side taken.
-        if (weak && !(best && has_side && best->a.dot(side_axis) >= std::cos(lean))) {
+        const bool best_on_side = best && has_side && best->a.dot(side_axis) >= std::cos(lean);
+        if (weak && !best_on_side) {
           has_side = false;
           best.reset();
         }
@@ -2268,29 +2282,27 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           }
         }
         // A wall seen at a graze, whose fit found the lean it was gathered about on the side
-        // taken, gives the axis: on holes_anywhere's 20 degree leans seen head-on its fits'
-        // tilts were within 0.1 degree of the lean, the ellipse's within 1-2 degrees. The rim
+        // taken, gives the axis: on holes_anywhere's 20 degree leans seen head-on (tilted-plate,
+        // seed 5, lattice) its fits' tilts were 20.00-20.11 degrees, where the ellipse's axes
+        // were 0.65-1.37 degrees off. The rim
         // samples seen along that axis lie on the cutter's circle, which gives the centre
         // (pierced into the face) and the radius, the face's rim bias foreshortened by the
         // lean on average by (1 + cos t) / 2: the wall's own radius runs short at a graze.
         bool wall_rim = false;
-        if (has_side && best && best->a.dot(side_axis) >= std::cos(lean) && replaces(*best)) {
-          const Vec3 a = best->w.axis.dot(n_out) < 0 ? Vec3(-best->w.axis) : best->w.axis;
-          Vec3 u, v;
-          const circle::Result fa = rim_along(a, &u, &v);
+        // has_side again: a wall seen well enough (above) has taken the hole instead.
+        if (has_side && best_on_side && replaces(*best)) {
+          const circle::Result& fa = best->along;
           Vec3 pierce;
-          if (IsUsable(fa.summary.termination) &&
-              face.Pierce(ec + u * fa.circle.center.x() + v * fa.circle.center.y(), a, &pierce)) {
+          if (face.Pierce(best->along_center, best->w.axis, &pierce)) {
             sp = std::move(best->sp);
             axis = n_out;  // oriented out of the material, as take_wall expects
             take_wall(best->w, best->pierce, best->arc);
             center = pierce;
             hole.axis_source = "wall+rim";
-            hole.axis = axis;
             hole.diameter_uncorrected = 2 * fa.circle.radius;
             hole.diameter =
-                2 * (fa.circle.radius -
-                     RimBias(options, f * hole.spacing, fa.summary.rms) * LeanForeshortening(hole));
+                2 * (fa.circle.radius - RimBias(options, f * hole.spacing, fa.summary.rms) *
+                                            LeanForeshortening(axis, face.normal));
             rim_rms = fa.summary.rms;
             wall_rim = true;
           }
@@ -2501,8 +2513,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         continue;
       }
     }
-    if (!wall_led && !sized_by_ellipse &&
-        (hole.axis_source == "face" || hole.axis_source == "wall+rim") && options.correct_bias &&
+    if (!wall_led && !sized_by_ellipse && SizedByRimCircle(hole) && options.correct_bias &&
         options.rim_bias != RimBiasMode::kCalibrated && options.bias_fraction < 0) {
       const auto measured = VirtualRimBias(P, N, grid, face, cut, hole.spacing, h, sigma, options);
       if (measured) hole.rim_bias_measured = *measured;
