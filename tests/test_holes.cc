@@ -1265,62 +1265,78 @@ TEST(Holes, ObliqueMouthOnAHandMadeSampling) {
   EXPECT_LT(diam_sum / n, 0.06);
 }
 
-// Leaning bores whose walls the camera sees, on a sampling no generator of ours makes: rays
-// from a camera 400 mm above the plate through jittered points 0.2 mm apart on the face, cast
-// into the mouths (the wall, a flat bottom square to the bore, or the table under a through
-// hole). Three bores of 4.4, 6 and 12 mm lean 20 degrees at different azimuths. Their walls,
+// A plate 8 mm thick over a table 14 mm below it, drilled with leaning bores, seen by rays
+// from `eye` through jittered points h apart on the face (z = 0) and cast into the mouths: the
+// wall, a flat bottom square to the bore, or the table under a through bore. No generator of
+// ours makes it.
+struct LeaningBore {
+  Vec3 c;
+  double r, azimuth, depth;  // depth along the axis; 0: through
+};
+Points3 CastLeaningPlate(const std::vector<LeaningBore>& bores, const std::vector<Vec3>& axes,
+                         const Vec3& eye, double h, double noise, Rng* rng) {
+  const double thickness = 8, table = 14;
+  Points3 P;
+  for (double x = -30; x <= 30; x += h)
+    for (double y = -30; y <= 30; y += h) {
+      const Vec3 q(x + 0.5 * h * rng->Uniform(-1, 1), y + 0.5 * h * rng->Uniform(-1, 1), 0);
+      const Vec3 d = (q - eye).normalized();
+      Vec3 hit = q;
+      for (std::size_t k = 0; k < bores.size(); ++k) {
+        const LeaningBore& b = bores[k];
+        const Vec3& a = axes[k];
+        const Vec3 qc = q - b.c;
+        if ((qc - qc.dot(a) * a).norm() > b.r) continue;
+        // Inside the mouth: the ray leaves the bore's cylinder through the wall.
+        const Vec3 o = eye - b.c;
+        const Vec3 op = o - o.dot(a) * a, dp = d - d.dot(a) * a;
+        const double A = dp.squaredNorm(), B = 2 * op.dot(dp), C = op.squaredNorm() - b.r * b.r;
+        const double s = (-B + std::sqrt(std::max(B * B - 4 * A * C, 0.0))) / (2 * A);
+        hit = eye + s * d;
+        if (b.depth > 0 && (hit - b.c).dot(a) < -b.depth) {  // the flat bottom
+          const double sb = (-b.depth - o.dot(a)) / d.dot(a);
+          hit = eye + sb * d;
+        } else if (b.depth == 0 && hit.z() < -thickness) {  // the table seen through
+          hit = eye + (-table - eye.z()) / d.z() * d;
+        }
+        break;
+      }
+      P.push_back(hit + noise * rng->Normal() * d);
+    }
+  return P;
+}
+
+// The axes of `bores` leaning lean_deg from the face normal (+z) toward their azimuths.
+std::vector<Vec3> LeaningAxes(const std::vector<LeaningBore>& bores, double lean_deg) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double lean = lean_deg * kPi / 180;
+  std::vector<Vec3> axes;
+  for (const auto& b : bores) {
+    const double az = b.azimuth * kPi / 180;
+    axes.emplace_back(std::sin(lean) * std::cos(az), std::sin(lean) * std::sin(az), std::cos(lean));
+  }
+  return axes;
+}
+
+// Leaning bores whose walls the camera sees, on a sampling no generator of ours makes
+// (CastLeaningPlate: a camera 400 mm above the plate, jittered points 0.2 mm apart). Three
+// bores of 4.4, 6 and 12 mm lean 20 degrees at different azimuths. Their walls,
 // seen at a graze, give the axes; the rims seen along them give the centres and diameters.
 // The build before "wall+rim", on such plates from an independent ray caster (Poisson rays,
 // 20 degree leans, seeds 1-3 and 11-14), left most mouths under 10 mm with the face normal
 // for their axis (20 degrees off) and sized them as circles (up to 0.24 mm too large).
 TEST(Holes, LeaningBoresTakeTheirAxesFromTheWallSeenAtAGraze) {
   constexpr double kPi = 3.14159265358979323846;
-  struct Bore {
-    Vec3 c;
-    double r, azimuth, depth;  // depth along the axis; 0: through
-  };
-  const Bore bores[] = {{Vec3(-14, -4, 0), 2.2, 30, 5},
-                        {Vec3(2, 13, 0), 3.0, 160, 0},
-                        {Vec3(11, -9, 0), 6.0, 260, 0}};
-  const double thickness = 8, table = 14, h = 0.2, noise = 0.02;
+  const std::vector<LeaningBore> bores = {{Vec3(-14, -4, 0), 2.2, 30, 5},
+                                          {Vec3(2, 13, 0), 3.0, 160, 0},
+                                          {Vec3(11, -9, 0), 6.0, 260, 0}};
+  const double h = 0.2, noise = 0.02;
   for (double lean_deg : {20.0, 0.0})
     for (std::uint64_t seed : {1u, 2u}) {
-      const double lean = lean_deg * kPi / 180;
-      std::vector<Vec3> axes;
-      for (const auto& b : bores) {
-        const double az = b.azimuth * kPi / 180;
-        axes.emplace_back(std::sin(lean) * std::cos(az), std::sin(lean) * std::sin(az),
-                          std::cos(lean));
-      }
+      const std::vector<Vec3> axes = LeaningAxes(bores, lean_deg);
       const Vec3 eye(0, 0, 400);
       Rng rng(seed * 7 + static_cast<std::uint64_t>(lean_deg));
-      Points3 P;
-      for (double x = -30; x <= 30; x += h)
-        for (double y = -30; y <= 30; y += h) {
-          const Vec3 q(x + 0.5 * h * rng.Uniform(-1, 1), y + 0.5 * h * rng.Uniform(-1, 1), 0);
-          const Vec3 d = (q - eye).normalized();
-          Vec3 hit = q;
-          for (std::size_t k = 0; k < 3; ++k) {
-            const Bore& b = bores[k];
-            const Vec3& a = axes[k];
-            const Vec3 qc = q - b.c;
-            if ((qc - qc.dot(a) * a).norm() > b.r) continue;
-            // Inside the mouth: the ray leaves the bore's cylinder through the wall.
-            const Vec3 o = eye - b.c;
-            const Vec3 op = o - o.dot(a) * a, dp = d - d.dot(a) * a;
-            const double A = dp.squaredNorm(), B = 2 * op.dot(dp), C = op.squaredNorm() - b.r * b.r;
-            const double s = (-B + std::sqrt(std::max(B * B - 4 * A * C, 0.0))) / (2 * A);
-            hit = eye + s * d;
-            if (b.depth > 0 && (hit - b.c).dot(a) < -b.depth) {  // the flat bottom
-              const double sb = (-b.depth - o.dot(a)) / d.dot(a);
-              hit = eye + sb * d;
-            } else if (b.depth == 0 && hit.z() < -thickness) {  // the table seen through
-              hit = eye + (-table - eye.z()) / d.z() * d;
-            }
-            break;
-          }
-          P.push_back(hit + noise * rng.Normal() * d);
-        }
+      Points3 P = CastLeaningPlate(bores, axes, eye, h, noise, &rng);
       const Eigen::Matrix3d R =
           Eigen::AngleAxisd(1.1, Vec3(-2, 1, 3).normalized()).toRotationMatrix();
       const Vec3 t(-60, 210, 380);
@@ -1349,6 +1365,51 @@ TEST(Holes, LeaningBoresTakeTheirAxesFromTheWallSeenAtAGraze) {
         if (lean_deg > 0) {
           EXPECT_EQ(found->axis_source.rfind("wall", 0), 0u) << what;
         }
+      }
+    }
+}
+
+// Bores leaning 30 degrees whose mouths no circle holds: a mouth of semi-axes r and
+// r / cos 30 departs from its circle by 0.077 r, past the rim band (2 h, 0.4 mm on these)
+// from about 10 mm on, so their rims came out open or over the RMS gate. The ellipse of the rim
+// closes them (elliptic_rim) and the wall gives the lean. Through bores of 10 and 14 mm, blind
+// ones of 5 and 12 mm, CastLeaningPlate seen from above and from 30 degrees off. Measured:
+// axes 0.005-0.10 degrees off, centres 0.001-0.057 mm, diameters -0.071 to +0.003 mm. The
+// build before found none of the 12 and 14 mm mouths, and the 10 mm one on two of the four
+// scans, along the face normal (30 degrees off) and 0.10-0.12 mm too large.
+TEST(Holes, BoresLeaningThirtyDegreesCloseOnTheirEllipse) {
+  constexpr double kPi = 3.14159265358979323846;
+  const std::vector<LeaningBore> bores = {{Vec3(10, 10, 0), 7.0, 200, 0},
+                                          {Vec3(-14, -12, 0), 5.0, 70, 0},
+                                          {Vec3(-14, 14, 0), 2.5, 300, 5},
+                                          {Vec3(14, -16, 0), 6.0, 120, 8}};
+  const std::vector<Vec3> axes = LeaningAxes(bores, 30);
+  for (const Vec3& eye : {Vec3(0, 0, 400), Vec3(0, -200, 346)})
+    for (std::uint64_t seed : {3u, 4u}) {
+      Rng rng(seed * 11 + static_cast<std::uint64_t>(eye.y() < 0));
+      Points3 P = CastLeaningPlate(bores, axes, eye, 0.2, 0.02, &rng);
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(-0.6, Vec3(3, -1, 2).normalized()).toRotationMatrix();
+      const Vec3 t(40, -120, 300);
+      for (auto& p : P) p = R * p + t;
+      holes::Options o;
+      o.viewpoint = R * eye + t;
+      const auto res = holes::DetectHoles(P, o);
+      ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
+      const std::string view = eye.y() < 0 ? "30 degrees off" : "from above";
+      EXPECT_EQ(res.holes.size(), bores.size()) << view << " seed " << seed;
+      for (std::size_t k = 0; k < bores.size(); ++k) {
+        const Vec3 c = R * bores[k].c + t, a = R * axes[k];
+        const holes::Hole* found = nullptr;
+        for (const auto& hole : res.holes)
+          if ((hole.center - c).norm() < 0.5 * bores[k].r) found = &hole;
+        const std::string what =
+            view + " seed " + std::to_string(seed) + " D " + std::to_string(2 * bores[k].r);
+        ASSERT_NE(found, nullptr) << what;
+        const double ang = std::acos(std::min(1.0, std::abs(found->axis.dot(a)))) * 180 / kPi;
+        EXPECT_LT(ang, 0.5) << what << " axis from " << found->axis_source;
+        EXPECT_LT((found->center - c).norm(), 0.08) << what;
+        EXPECT_NEAR(found->diameter, 2 * bores[k].r, 0.1) << what;
       }
     }
 }

@@ -72,6 +72,28 @@ struct UnionFind {
   }
 };
 
+// The lean (degrees) below which a hole counts as drilled square to its face: an oblique
+// mouth's ellipse, or a wall fit that finds a lean, must lean by more.
+constexpr double kSquareDeg = 5;
+// Rim samples an elliptic mouth (elliptic_rim) is fitted from: six per parameter.
+constexpr std::size_t kEllipseRimPoints = 30;
+
+// The turn [lo, hi] of a gap that starts at `from` (radians; face angles below `from` are
+// taken a turn on) shows no opening across it: `face` holds (angle, within) of the face
+// samples within the rim and beyond it, and the sector has at least `min_beyond` beyond and
+// next to none within (at most 1, or 5 % of those beyond).
+bool FaceAcross(const std::vector<std::pair<double, bool>>& face, double from, double lo, double hi,
+                std::size_t min_beyond) {
+  constexpr double kTurn = 6.283185307179586;
+  std::size_t inside = 0, beyond = 0;
+  for (const auto& [angle, within] : face) {
+    const double ang = angle < from ? angle + kTurn : angle;
+    if (ang >= lo && ang <= hi) ++(within ? inside : beyond);
+  }
+  return beyond >= min_beyond &&
+         static_cast<double>(inside) <= std::max(1.0, 0.05 * static_cast<double>(beyond));
+}
+
 // The samples under a mouth's edge that show a hole narrower than
 // Options::min_diameter_spacings to be one, not a gap in a sparse sampling.
 constexpr std::size_t kNarrowWallPoints = 10;
@@ -1094,15 +1116,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         const int sectors = one_step ? 1 : static_cast<int>(std::ceil((to - from) / (kPi / 6)));
         const double width = (to - from) / sectors;
         for (int k = 0; k < sectors; ++k) {
-          const double lo = from + k * width, hi = lo + width;
-          std::size_t inside = 0, beyond = 0;
-          for (const auto& [angle, within] : face) {
-            const double ang = angle < from ? angle + 2 * kPi : angle;
-            if (ang >= lo && ang <= hi) ++(within ? inside : beyond);
-          }
-          if (beyond < 3 ||
-              static_cast<double>(inside) > std::max(1.0, 0.05 * static_cast<double>(beyond)))
-            open += width;
+          const double lo = from + k * width;
+          if (!FaceAcross(face, from, lo, lo + width, 3)) open += width;
         }
       }
       return 1 - open / (2 * kPi);
@@ -1410,25 +1425,201 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         }
       }
     }
-    const double r = fit.circle.radius;
-    const Vec3 c = fit.circle.center;
-    Vec3 n = fit.circle.normal;
+    // A mouth drilled at a lean t to a plane face is an ellipse of semi-axes r and r / cos t,
+    // the major one along the lean, and a circle's band holds only part of it where the
+    // semi-axes differ by more than the band (0.077 r at 30 degrees: past about 5 mm at a
+    // band of 0.2 mm), so its rim fails as a circle, open or over the RMS gate. The
+    // component's samples on the face about it, seen along the face normal, give the
+    // cutter's section (internal::FitEllipse), refitted twice to those within the
+    // band of it; the boundary points within the band of that section are the rim, and those
+    // out to the median outward gap twice beyond it close it about either lean (both project
+    // the section to the cutter's circle). It stands with a lean of kSquareDeg ..
+    // max_oblique_deg and its minor diameter in range, and below only where the oblique
+    // branch takes its lean. Its circle: the section's centre and face normal, the major
+    // semi-axis (the face about it lies beyond that).
+    struct Mouth {
+      std::vector<int> rim;
+      Points3 pts;
+      circle::Circle3 circle;
+      double closure = 0, rms = 0;
+    };
+    auto elliptic_rim = [&](const std::vector<int>& comp, Mouth* m) {
+      // The face: the plane holding most of the component (RANSAC within the band; the rim
+      // is a plane curve, the wall's edge below it is not), then the face samples about it
+      // (on that plane, their normals along it), fitted. Not local_face: through a wide bore
+      // the table is seen parallel to the face, and its samples took that fit between them.
+      Points3 cp;
+      Vec3 cm = Vec3::Zero();
+      for (int i : comp)
+        if (!used[i]) {
+          cp.push_back(P[i]);
+          cm += P[i];
+        }
+      if (cp.size() < kEllipseRimPoints) return false;
+      cm /= static_cast<double>(cp.size());
+      plane::Options po;
+      po.ransac_threshold = band;
+      const plane::Result pr = plane::Fitters().Get("ransac").Fit(cp, po);
+      if (!IsUsable(pr.summary.termination)) return false;
+      const Vec3 pn = pr.plane.normal;
+      double reach_c = 0;
+      for (const auto& p : cp) reach_c = std::max(reach_c, (p - cm).norm());
+      Points3 fp;
+      for_each_thinned(cm, reach_c + 2, 8 * kLocalFaceSamples, [&](int j) {
+        if (N[j].squaredNorm() > 0 && std::abs(N[j].dot(pn)) >= cos_face &&
+            std::abs(pr.plane.SignedDistance(P[j])) <= band && (P[j] - cm).norm() <= reach_c + 2)
+          fp.push_back(P[j]);
+      });
+      internal::Face lf;
+      if (fp.size() < 10 ||
+          !internal::FitFace(fp, fit.circle.normal.dot(pn) < 0 ? Vec3(-pn) : pn,
+                             std::max(2 * reach_c, options.min_face_radius / 2), 1e4, &lf) ||
+          lf.type != internal::FaceType::kPlane)
+        return false;
+      Vec3 fu, fv;
+      circle::PlaneBasis(lf.normal, &fu, &fv);
+      const Vec3 o = lf.point;
+      auto in_face = [&](const Vec3& p) { return Vec2(fu.dot(p - o), fv.dot(p - o)); };
+      Points2 q;
+      for (int i : comp)
+        if (!used[i] && std::abs(lf.Offset(P[i])) <= band) q.push_back(in_face(P[i]));
+      if (q.size() < kEllipseRimPoints) return false;
+      internal::Ellipse el = internal::FitEllipse(q);
+      // Distance from the cutter's axis less its radius: seen along either lean the major
+      // axis shrinks by cos t = minor / major.
+      auto section = [](const internal::Ellipse& e, const Vec2& x) {
+        const Vec2 d = x - e.center;
+        const double along_major = e.direction.dot(d) * e.minor / e.major;
+        const double across = e.direction.x() * d.y() - e.direction.y() * d.x();
+        return std::hypot(along_major, across) - e.minor;
+      };
+      for (int round = 0; round < 2 && el.ok; ++round) {
+        Points2 near;
+        for (const auto& x : q)
+          if (std::abs(section(el, x)) <= band) near.push_back(x);
+        if (near.size() < kEllipseRimPoints) return false;
+        el = internal::FitEllipse(near);
+      }
+      if (!el.ok) return false;
+      const double lean = std::acos(std::clamp(el.minor / el.major, 0.0, 1.0));
+      if (lean < kSquareDeg * kDegToRad || lean > options.max_oblique_deg * kDegToRad ||
+          !(2 * el.minor >= options.min_diameter && 2 * el.minor <= options.max_diameter))
+        return false;
+      const Vec3 ec = o + fu * el.center.x() + fv * el.center.y();
+      const Vec3 major = fu * el.direction.x() + fv * el.direction.y();
+      const Vec3 lean_axis = std::cos(lean) * lf.normal + std::sin(lean) * major;
+      Points3 rim_pts;
+      std::vector<int> rim_idx;
+      double ss = 0;
+      gb.ForEachInBox(ec, el.major + band, [&](int j) {
+        if (used[j] || std::abs(lf.Offset(P[j])) > band) return true;
+        const double e = section(el, in_face(P[j]));
+        if (std::abs(e) <= band) {
+          rim_idx.push_back(j);
+          rim_pts.push_back(P[j]);
+          ss += e * e;
+        }
+        return true;
+      });
+      if (static_cast<int>(rim_idx.size()) < options.min_rim_points ||
+          rim_idx.size() < kEllipseRimPoints)
+        return false;
+      const double out = band + 2 * median_gap(rim_pts, ec, lf.normal);
+      Points3 loose;
+      gb.ForEachInBox(ec, el.major + out, [&](int j) {
+        if (used[j] || std::abs(lf.Offset(P[j])) > band) return true;
+        const double e = section(el, in_face(P[j]));
+        if (e >= -band && e <= out) loose.push_back(P[j]);
+        return true;
+      });
+      // A gap is bridged where the face comes up to the section all across it: in every bin
+      // of the gap (at least 5 degrees, and wide enough to hold about ten samples of the band
+      // beyond the section) a face sample just beyond the section (within `out` of it) and
+      // next to none within it. On the lean's side the face meets the wall it sees at an
+      // obtuse crease, which the rolling circle marks sparsely, and the wall's samples inside
+      // carry the wall's normals. An ellipse fitted to what is not a leaning mouth (the
+      // outline of a shallow blind bore whose bottom cuts its mouth short, 2.4 mm deep under a
+      // 14.5 mm mouth at 30 degrees) has the hole beyond it over its gaps, and the face far
+      // off: with 3 face samples anywhere within out + link of it per 30 degrees, such rims
+      // of 95 - 101 samples closed over gaps of 120 - 180 degrees.
+      Vec3 gu, gv;
+      circle::PlaneBasis(lean_axis, &gu, &gv);
+      std::vector<std::pair<double, bool>> face_at;  // angle, within
+      bool face_read = false;
+      double open = 0;
+      const double bin = std::max(5 * kDegToRad, 10 * h * h / (std::max(out - band, h) * el.minor));
+      for (const auto& [from, to] : internal::OpenGaps(loose, ec, lean_axis, link)) {
+        if (!face_read) {
+          face_read = true;
+          grid.ForEachInBox(ec, el.major + out, [&](int j) {
+            if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(lf.normal)) < cos_face ||
+                std::abs(lf.Offset(P[j])) > band)
+              return true;
+            const double e = section(el, in_face(P[j]));
+            const bool within = e >= -0.5 * el.minor && e <= -band;
+            if (within || (e > band && e <= out)) {
+              const Vec3 d = P[j] - ec;
+              face_at.emplace_back(std::atan2(gv.dot(d), gu.dot(d)), within);
+            }
+            return true;
+          });
+        }
+        const int bins = static_cast<int>(std::ceil((to - from) / bin));
+        const double width = (to - from) / bins;
+        for (int k = 0; k < bins; ++k) {
+          const double lo = from + k * width;
+          if (!FaceAcross(face_at, from, lo, lo + width, 1)) open += width;
+        }
+      }
+      m->closure = 1 - open / (2 * kPi);
+      if (m->closure < options.min_coverage) return false;
+      m->rim.swap(rim_idx);
+      m->pts.swap(rim_pts);
+      m->circle = circle::Circle3{
+          ec, lf.normal.dot(fit.circle.normal) < 0 ? Vec3(-lf.normal) : lf.normal, el.major};
+      m->rms = std::sqrt(ss / static_cast<double>(m->pts.size()));
+      return true;
+    };
     // In-plane radial RMS (the rim of a hole in a curved face is a saddle: out of plane, but a
-    // circle seen along the axis); the axis oriented like the rim points' normals.
-    double ss = 0, along = 0;
-    for (std::size_t t = 0; t < pts.size(); ++t) {
-      double hn = 0;
-      const double e = residual(pts[t], fit.circle, band, &hn);
-      ss += e * e;
-      along += n.dot(N[rim[t]]);
+    // circle seen along the axis), and the rim points' normals summed along the axis.
+    auto radial_stats = [&](double* along) {
+      double ss = 0;
+      *along = 0;
+      for (std::size_t t = 0; t < pts.size(); ++t) {
+        double hn = 0;
+        const double e = residual(pts[t], fit.circle, band, &hn);
+        ss += e * e;
+        *along += fit.circle.normal.dot(N[rim[t]]);
+      }
+      return std::sqrt(ss / static_cast<double>(pts.size()));
+    };
+    double along = 0;
+    double radial_rms = radial_stats(&along);
+    const bool circle_fits = 2 * fit.circle.radius >= options.min_diameter &&
+                             2 * fit.circle.radius <= options.max_diameter &&
+                             radial_rms <= options.max_rms_spacings * h + 3 * sigma;
+    bool elliptic_mouth = false;
+    if ((!circle_fits || closure < options.min_coverage) && !wall_led) {
+      Mouth m;
+      if (elliptic_rim(rims[ri], &m)) {
+        rim.swap(m.rim);
+        pts.swap(m.pts);
+        fit.circle = m.circle;
+        closure = m.closure;
+        elliptic_mouth = true;
+        radial_stats(&along);
+        radial_rms = m.rms;
+        take_in(rim);
+      }
     }
-    const double radial_rms = std::sqrt(ss / static_cast<double>(pts.size()));
-    if (along < 0) n = -n;
-    if (!(2 * r >= options.min_diameter && 2 * r <= options.max_diameter) ||
-        !(radial_rms <= options.max_rms_spacings * h + 3 * sigma)) {
+    if (!circle_fits && !elliptic_mouth) {
       ++summary->rejected_fit;
       continue;
     }
+    const double r = fit.circle.radius;
+    const Vec3 c = fit.circle.center;
+    // The axis oriented like the rim points' normals.
+    const Vec3 n = along < 0 ? Vec3(-fit.circle.normal) : fit.circle.normal;
     const double coverage = internal::Coverage(pts, c, n);
     if (closure < options.min_coverage) {
       ++summary->rejected_open;
@@ -1655,7 +1846,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       // pull the fit, and the robust sd below with it (a steep view's dropouts link the rims
       // of neighbouring holes): the samples within the rim band of their RANSAC circle, and
       // their fit, get a second chance.
-      if (IsUsable(f2.summary.termination) &&
+      // An elliptic mouth's samples stay whole: its ellipse is fitted to them below.
+      if (!elliptic_mouth && IsUsable(f2.summary.termination) &&
           !(f2.summary.rms <= options.max_rms_spacings * h + 3 * sigma)) {
         circle::Options rr;
         rr.ransac_threshold = band;
@@ -1670,7 +1862,8 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       // the edge and by the noise, lie within that (a uniform spread within 1.9 of its width
       // of the median). With 3 robust sds the skewed outward spread of steep views lost its
       // tail: diameters moved by up to 0.07 mm on holes_anywhere's steep cases.
-      for (int round = 0; round < 2 && IsUsable(f2.summary.termination); ++round) {
+      for (int round = 0; round < 2 && !elliptic_mouth && IsUsable(f2.summary.termination);
+           ++round) {
         const auto [med, tol] = RobustBand(q2, f2.circle, sigma);
         if (!refit_near(f2.circle, med, tol)) break;
       }
@@ -1686,7 +1879,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     }
     if (!cut.ok ||
         !(2 * cut.radius >= options.min_diameter && 2 * cut.radius <= options.max_diameter) ||
-        !(cut.rms <= options.max_rms_spacings * h + 3 * sigma)) {
+        !(elliptic_mouth || cut.rms <= options.max_rms_spacings * h + 3 * sigma)) {
       ++summary->rejected_fit;
       continue;
     }
@@ -1976,7 +2169,6 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
     // 10 degree lean's wall fitted about the normal finds its lean well). A hole drilled
     // square keeps its path: its wall fits return to the normal from either lean, which
     // rejects them (below).
-    constexpr double kSquareDeg = 5;
     const Vec3 square_axis = axis;  // the wall fit's axis if one was taken above
     auto replaces = [&](const auto& lean_fit) {
       return wall_tilt < 0 ||
@@ -2019,7 +2211,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       // Not from fewer than six samples per parameter of the ellipse: a 9.7 mm mouth at a 30
       // degree lean, 21 of its rim samples found, gave a lean line that led a wall fit of 73
       // samples 50 degrees off the axis.
-      if (q2.size() < 30) elliptic = false;
+      if (q2.size() < kEllipseRimPoints) elliptic = false;
       // The mouth's centre, lean line and residual RMS about the cutter it implies (either
       // lean: both cut the face in the ellipse).
       const Vec3 n_out = face.normal.dot(axis) < 0 ? Vec3(-face.normal) : face.normal;
@@ -2171,6 +2363,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         // 5.8 and 9.4 degrees, where the square band held 75 and 104), while a leaning wall
         // leaves the square band within margin / tan t of the mouth.
         const std::size_t square_wall = weak ? oblique_split(ec, n_out, r_minor).wall.size() : 0;
+        int sides_found = 0;  // the leans whose wall fits found them again on min_wall_points
         for (const double side : {1.0, -1.0}) {
           const Vec3 a = std::cos(lean) * n_out + side * std::sin(lean) * major;
           Candidate cand;
@@ -2231,10 +2424,16 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           if (!IsUsable(cand.along.summary.termination) ||
               !(cand.along.summary.rms <= cut.rms * (1 + rms_se)))
             continue;
+          if (cand.w.used >= static_cast<std::size_t>(options.min_wall_points)) ++sides_found;
           if (!best || cand.w.used > best->w.used) best = std::move(cand);
         }
         // The side: a flat bottom's, else the bore's contents', else a wall fit's that found
-        // its lean again; none where the last two disagree.
+        // its lean again; none where the last two disagree, unless the wall fit is the only
+        // one on min_wall_points that found its lean: the bore itself is seen there,
+        // while what lies beyond a through bore is seen along the line of sight, not the
+        // axis (through bores of 12.6 mm leaning 30 degrees, seen 30 degrees off their face:
+        // wall fits of 1308 - 1454 samples at their leans, the other lean's finding nothing,
+        // and the table seen through them counted inside the other lean's bore).
         bool has_side = has_bottom;
         Vec3 side_axis = leans[has_bottom && bottom_axis.dot(leans[1]) > bottom_axis.dot(leans[0])];
         if (!has_side && side_inside >= 0) {
@@ -2242,7 +2441,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           side_axis = leans[side_inside];
         }
         if (best && has_side && best->a.dot(side_axis) < std::cos(lean)) {
-          if (!has_bottom) has_side = false;
+          if (!has_bottom) {
+            // best holds the most wall, so it is the one counted when one is.
+            if (sides_found == 1)
+              side_axis = best->a;
+            else
+              has_side = false;
+          }
         } else if (best && !has_side) {
           has_side = true;
           side_axis = best->a;
@@ -2345,6 +2550,13 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
           rim_axis_sd = lean / std::sqrt(2.0);
         }
       }
+    }
+    // An elliptic mouth (elliptic_rim) stands only where its lean was taken; else it is
+    // rejected as its circle was.
+    if (elliptic_mouth &&
+        std::abs(axis.dot(face.NormalAt(center))) >= std::cos(kSquareDeg * kDegToRad)) {
+      ++(circle_fits ? summary->rejected_open : summary->rejected_fit);
+      continue;
     }
     {
       BottomTests t;

@@ -20,7 +20,13 @@
 // circle close it, a gap of any length counting as closed sector by sector on the same face
 // test; a rim whose circle leans past face_normal_deg from the face about it is first refitted
 // in that face to its samples on it (a steep view's far crease and the lower edge of the wall
-// seen below it make one component); and (4) has
+// seen below it make one component); a rim that fails (2) or (3) as a circle may be the
+// mouth of a bore leaning t (kSquareDeg .. max_oblique_deg) from a plane face, an ellipse of
+// semi-axes r and r / cos t that a circle's band holds only in part: the ellipse of its
+// samples on the face (the plane RANSAC finds in the component) closes it about the lean's
+// axis, a gap counting as closed sector by sector on the same face test, and the hole then
+// stands only where the oblique branch takes its lean (from a flat bottom, the bore's
+// contents or the wall); and (4) has
 // material outside and none inside in its plane: in a slab of +-max(4h, 0.5 mm) about the
 // rim's plane, the annulus from r + 2h to r + 2h + min(max(r, 1), 3) mm holds at least
 // min_density of the density of the ring beyond it and the ring at least that of the
@@ -211,7 +217,10 @@ struct Hole {
   // lean the mouth's ellipse gave, or a weak ellipse's side), its centre and diameter from the
   // rim samples seen along that axis, where they lie on the cutter's circle.
   // An elliptic mouth whose side nothing shows keeps "face", with the minor axis for the
-  // diameter and the lean in axis_sd_deg.
+  // diameter and the lean in axis_sd_deg (a mouth no circle closes is then not reported).
+  // Where the bore's contents and the wall disagree on the side, the wall decides if its fit
+  // is the only one on min_wall_points samples that found its lean (a through bore seen at a
+  // tilt shows what lies beyond it along the line of sight, not the axis).
   std::string axis_source = "face";
   std::size_t wall_points = 0;
   double wall_rms = 0, wall_arc_deg = 0;
