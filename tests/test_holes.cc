@@ -1287,6 +1287,8 @@ Points3 CastLeaningPlate(const std::vector<LeaningBore>& bores, const std::vecto
         const Vec3& a = axes[k];
         const Vec3 qc = q - b.c;
         if ((qc - qc.dot(a) * a).norm() > b.r) continue;
+        // The face below a shallow bore's bottom (deeper than depth along the axis) is not cut.
+        if (b.depth > 0 && qc.dot(a) < -b.depth) continue;
         // Inside the mouth: the ray leaves the bore's cylinder through the wall.
         const Vec3 o = eye - b.c;
         const Vec3 op = o - o.dot(a) * a, dp = d - d.dot(a) * a;
@@ -1371,18 +1373,20 @@ TEST(Holes, LeaningBoresTakeTheirAxesFromTheWallSeenAtAGraze) {
 
 // Bores leaning 30 degrees whose mouths no circle holds: a mouth of semi-axes r and
 // r / cos 30 departs from its circle by 0.077 r, past the rim band (2 h, 0.4 mm on these)
-// from about 10 mm on, so their rims came out open or over the RMS gate. The ellipse of the rim
-// closes them (elliptic_rim) and the wall gives the lean. Through bores of 10 and 14 mm, blind
-// ones of 5 and 12 mm, CastLeaningPlate seen from above and from 30 degrees off. Measured:
-// axes 0.005-0.10 degrees off, centres 0.001-0.057 mm, diameters -0.071 to +0.003 mm. The
-// build before found none of the 12 and 14 mm mouths, and the 10 mm one on two of the four
-// scans, along the face normal (30 degrees off) and 0.10-0.12 mm too large.
+// from about 10 mm on, so their rims came out open or over the RMS gate. The ellipse of the
+// rim closes them (elliptic_rim) and the wall gives the lean. Through bores of 10 and 14 mm,
+// a blind one of 5 mm, and one of 12 mm only 3 mm deep, under r tan 30 (3.5 mm): its bottom
+// cuts its mouth short at one end. CastLeaningPlate seen from above and from 30 degrees off.
+// Measured: axes 0.005-0.10 degrees off, centres 0.001-0.057 mm (the cut mouth's
+// 0.070-0.080: it has no rim over the cut), diameters -0.053 to +0.004 mm. The build before
+// found none of the 12 and 14 mm mouths, and the 10 mm one only from above; the first build
+// of elliptic_rim found all but the cut one.
 TEST(Holes, BoresLeaningThirtyDegreesCloseOnTheirEllipse) {
   constexpr double kPi = 3.14159265358979323846;
   const std::vector<LeaningBore> bores = {{Vec3(10, 10, 0), 7.0, 200, 0},
                                           {Vec3(-14, -12, 0), 5.0, 70, 0},
                                           {Vec3(-14, 14, 0), 2.5, 300, 5},
-                                          {Vec3(14, -16, 0), 6.0, 120, 8}};
+                                          {Vec3(14, -16, 0), 6.0, 120, 3}};
   const std::vector<Vec3> axes = LeaningAxes(bores, 30);
   for (const Vec3& eye : {Vec3(0, 0, 400), Vec3(0, -200, 346)})
     for (std::uint64_t seed : {3u, 4u}) {
@@ -1408,7 +1412,7 @@ TEST(Holes, BoresLeaningThirtyDegreesCloseOnTheirEllipse) {
         ASSERT_NE(found, nullptr) << what;
         const double ang = std::acos(std::min(1.0, std::abs(found->axis.dot(a)))) * 180 / kPi;
         EXPECT_LT(ang, 0.5) << what << " axis from " << found->axis_source;
-        EXPECT_LT((found->center - c).norm(), 0.08) << what;
+        EXPECT_LT((found->center - c).norm(), k == 3 ? 0.1 : 0.08) << what;
         EXPECT_NEAR(found->diameter, 2 * bores[k].r, 0.1) << what;
       }
     }

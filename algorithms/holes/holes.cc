@@ -1551,18 +1551,32 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
       for (const auto& [from, to] : internal::OpenGaps(loose, ec, lean_axis, link)) {
         if (!face_read) {
           face_read = true;
+          std::vector<double> within_u;  // the within samples' offsets along the major axis
           grid.ForEachInBox(ec, el.major + out, [&](int j) {
             if (N[j].squaredNorm() == 0 || std::abs(N[j].dot(lf.normal)) < cos_face ||
                 std::abs(lf.Offset(P[j])) > band)
               return true;
-            const double e = section(el, in_face(P[j]));
+            const Vec2 x = in_face(P[j]);
+            const double e = section(el, x);
             const bool within = e >= -0.5 * el.minor && e <= -band;
             if (within || (e > band && e <= out)) {
               const Vec3 d = P[j] - ec;
               face_at.emplace_back(std::atan2(gv.dot(d), gu.dot(d)), within);
+              if (within) within_u.push_back(el.direction.dot(x - el.center) / el.major);
             }
             return true;
           });
+          // A blind bore shallower than r tan t has its mouth cut short at one end of the
+          // major axis, where its bottom meets the face: the face lies within the section
+          // there, beyond a chord across the major axis (a 15.1 mm mouth 3.6 mm deep at 30
+          // degrees: from 0.75 of the major semi-axis on, over 74 degrees of the turn). Where
+          // every face sample within the section lies at one end, past half the major
+          // semi-axis, it is that face, no opening.
+          if (within_u.size() >= 10) {
+            const auto [lo_u, hi_u] = std::minmax_element(within_u.begin(), within_u.end());
+            if (*lo_u >= 0.5 || *hi_u <= -0.5)
+              for (auto& f : face_at) f.second = false;
+          }
         }
         const int bins = static_cast<int>(std::ceil((to - from) / bin));
         const double width = (to - from) / bins;

@@ -24,7 +24,10 @@
 // mouth of a bore leaning t (kSquareDeg .. max_oblique_deg) from a plane face, an ellipse of
 // semi-axes r and r / cos t that a circle's band holds only in part: the ellipse of its
 // samples on the face (the plane RANSAC finds in the component) closes it about the lean's
-// axis, a gap counting as closed sector by sector on the same face test, and the hole then
+// axis, a gap counting as closed bin by bin where a face sample lies just beyond the ellipse
+// and none within it (a blind bore shallower than r tan t, whose bottom cuts its mouth short
+// at one end, has the face within the ellipse past a chord there: where every face sample
+// within lies at one end, past half the major semi-axis, it counts as face), and the hole then
 // stands only where the oblique branch takes its lean (from a flat bottom, the bore's
 // contents or the wall); and (4) has
 // material outside and none inside in its plane: in a slab of +-max(4h, 0.5 mm) about the
