@@ -1320,6 +1320,15 @@ std::vector<Vec3> LeaningAxes(const std::vector<LeaningBore>& bores, double lean
   return axes;
 }
 
+// The cloud and its camera placed anywhere (x -> R x + t), and its holes with the camera for
+// the viewpoint.
+holes::Result PlaceAndDetect(Points3* P, const Eigen::Matrix3d& R, const Vec3& t, const Vec3& eye) {
+  for (auto& p : *P) p = R * p + t;
+  holes::Options o;
+  o.viewpoint = R * eye + t;
+  return holes::DetectHoles(*P, o);
+}
+
 // Leaning bores whose walls the camera sees, on a sampling no generator of ours makes
 // (CastLeaningPlate: a camera 400 mm above the plate, jittered points 0.2 mm apart). Three
 // bores of 4.4, 6 and 12 mm lean 20 degrees at different azimuths. Their walls,
@@ -1342,10 +1351,7 @@ TEST(Holes, LeaningBoresTakeTheirAxesFromTheWallSeenAtAGraze) {
       const Eigen::Matrix3d R =
           Eigen::AngleAxisd(1.1, Vec3(-2, 1, 3).normalized()).toRotationMatrix();
       const Vec3 t(-60, 210, 380);
-      for (auto& p : P) p = R * p + t;
-      holes::Options o;
-      o.viewpoint = R * eye + t;
-      const auto res = holes::DetectHoles(P, o);
+      const auto res = PlaceAndDetect(&P, R, t, eye);
       ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
       EXPECT_EQ(res.holes.size(), 3u) << "lean " << lean_deg << " seed " << seed;
       for (std::size_t k = 0; k < 3; ++k) {
@@ -1395,10 +1401,7 @@ TEST(Holes, BoresLeaningThirtyDegreesCloseOnTheirEllipse) {
       const Eigen::Matrix3d R =
           Eigen::AngleAxisd(-0.6, Vec3(3, -1, 2).normalized()).toRotationMatrix();
       const Vec3 t(40, -120, 300);
-      for (auto& p : P) p = R * p + t;
-      holes::Options o;
-      o.viewpoint = R * eye + t;
-      const auto res = holes::DetectHoles(P, o);
+      const auto res = PlaceAndDetect(&P, R, t, eye);
       ASSERT_TRUE(IsUsable(res.summary.termination)) << res.summary.message;
       const std::string view = eye.y() < 0 ? "30 degrees off" : "from above";
       EXPECT_EQ(res.holes.size(), bores.size()) << view << " seed " << seed;
