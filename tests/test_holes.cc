@@ -1147,6 +1147,35 @@ TEST(HolesGeometry, EllipseFitRecoversAnObliqueMouth) {
   EXPECT_FALSE(holes::internal::FitEllipse(line).ok);
 }
 
+// The section residual is the distance from the leaning cutter's axis less its radius: zero
+// on the mouth, the offset itself across the lean, and the offset x cos t along it (the cutter
+// seen along its axis). Checked against the 3D distance from the axis of the cutter of
+// radius 4 leaning 30 degrees.
+TEST(HolesGeometry, SectionResidualIsTheDistanceFromTheCuttersAxis) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double lean = 30 * kPi / 180, r = 4, phi = 50 * kPi / 180;
+  holes::internal::Ellipse e;
+  e.center = Vec2(-3, 7);
+  e.direction = Vec2(std::cos(phi), std::sin(phi));
+  e.major = r / std::cos(lean);
+  e.minor = r;
+  e.ok = true;
+  const Vec2 u = e.direction, v(-u.y(), u.x());
+  const Vec3 axis(std::sin(lean) * u.x(), std::sin(lean) * u.y(), std::cos(lean));
+  Rng rng(3);
+  for (int k = 0; k < 50; ++k) {
+    const double t = rng.Uniform(0, 2 * kPi), off = rng.Uniform(-1, 1);
+    const Vec2 x = e.center + (e.major + off) * std::cos(t) * u + (e.minor + off) * std::sin(t) * v;
+    const Vec3 d(x.x() - e.center.x(), x.y() - e.center.y(), 0);
+    const double from_axis = (d - d.dot(axis) * axis).norm() - r;
+    EXPECT_NEAR(holes::internal::SectionResidual(e, x), from_axis, 1e-12);
+  }
+  EXPECT_NEAR(holes::internal::SectionResidual(e, e.center + e.major * u), 0, 1e-12);
+  EXPECT_NEAR(holes::internal::SectionResidual(e, e.center + (r + 0.1) * v), 0.1, 1e-12);
+  EXPECT_NEAR(holes::internal::SectionResidual(e, e.center + (e.major + 0.1) * u),
+              0.1 * std::cos(lean), 1e-12);
+}
+
 // Oblique holes (tilted-plate hole_tilt = 20: every bore leans 20 degrees from the face
 // normal, all one way), seen head-on and at 30 degrees: the mouth is an ellipse, sized by its
 // minor semi-axis; the lean's side comes from the wall, a flat bottom or the bore's contents.

@@ -475,6 +475,13 @@ Ellipse FitEllipse(const Points2& q) {
   return e;
 }
 
+double SectionResidual(const Ellipse& e, const Vec2& x) {
+  const Vec2 d = x - e.center;
+  const double along_major = e.direction.dot(d) * e.minor / e.major;
+  const double across = e.direction.x() * d.y() - e.direction.y() * d.x();
+  return std::hypot(along_major, across) - e.minor;
+}
+
 bool PlaneExtendsBeyond(const spatial::Grid& grid, const std::vector<Vec3>& N, const Vec3& point,
                         const Vec3& normal, double tol, double away, double link, double min_points,
                         double min_extent, const std::function<bool(const Vec3&)>& skip) {

@@ -119,6 +119,10 @@ struct Ellipse {
   bool ok = false;
 };
 Ellipse FitEllipse(const Points2& q);
+// The residual FitEllipse refines on: the distance of x from the cutter's axis less its
+// radius, in the cutter's cross section (along the major axis x shrinks by cos t =
+// minor / major, seen along either lean).
+double SectionResidual(const Ellipse& e, const Vec2& x);
 
 // Whether the plane through `point` with unit normal `normal` holds, farther than `away` from
 // the line through `point` along `normal`, a connected patch of more than `min_points` points

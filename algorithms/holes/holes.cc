@@ -78,22 +78,6 @@ constexpr double kSquareDeg = 5;
 // Rim samples an elliptic mouth (elliptic_rim) is fitted from: six per parameter.
 constexpr std::size_t kEllipseRimPoints = 30;
 
-// The turn [lo, hi] of a gap that starts at `from` (radians; face angles below `from` are
-// taken a turn on) shows no opening across it: `face` holds (angle, within) of the face
-// samples within the rim and beyond it, and the sector has at least `min_beyond` beyond and
-// next to none within (at most 1, or 5 % of those beyond).
-bool FaceAcross(const std::vector<std::pair<double, bool>>& face, double from, double lo, double hi,
-                std::size_t min_beyond) {
-  constexpr double kTurn = 6.283185307179586;
-  std::size_t inside = 0, beyond = 0;
-  for (const auto& [angle, within] : face) {
-    const double ang = angle < from ? angle + kTurn : angle;
-    if (ang >= lo && ang <= hi) ++(within ? inside : beyond);
-  }
-  return beyond >= min_beyond &&
-         static_cast<double>(inside) <= std::max(1.0, 0.05 * static_cast<double>(beyond));
-}
-
 // The samples under a mouth's edge that show a hole narrower than
 // Options::min_diameter_spacings to be one, not a gap in a sparse sampling.
 constexpr std::size_t kNarrowWallPoints = 10;
@@ -184,6 +168,21 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180;
+
+// The turn [lo, hi] of a gap that starts at `from` (radians; face angles below `from` are
+// taken a turn on) shows no opening across it: `face` holds (angle, within) of the face
+// samples within the rim and beyond it, and the sector has at least `min_beyond` beyond and
+// next to none within (at most 1, or 5 % of those beyond).
+bool FaceAcross(const std::vector<std::pair<double, bool>>& face, double from, double lo, double hi,
+                std::size_t min_beyond) {
+  std::size_t inside = 0, beyond = 0;
+  for (const auto& [angle, within] : face) {
+    const double ang = angle < from ? angle + 2 * kPi : angle;
+    if (ang >= lo && ang <= hi) ++(within ? inside : beyond);
+  }
+  return beyond >= min_beyond &&
+         static_cast<double>(inside) <= std::max(1.0, 0.05 * static_cast<double>(beyond));
+}
 
 // The largest angular extent (degrees) covered by `pts` about (c, axis), from the largest gap
 // between occupied 5-degree bins.
@@ -1485,14 +1484,7 @@ std::vector<Hole> ExtractHoles(const Points3& P, const Normals3& N,
         if (!used[i] && std::abs(lf.Offset(P[i])) <= band) q.push_back(in_face(P[i]));
       if (q.size() < kEllipseRimPoints) return false;
       internal::Ellipse el = internal::FitEllipse(q);
-      // Distance from the cutter's axis less its radius: seen along either lean the major
-      // axis shrinks by cos t = minor / major.
-      auto section = [](const internal::Ellipse& e, const Vec2& x) {
-        const Vec2 d = x - e.center;
-        const double along_major = e.direction.dot(d) * e.minor / e.major;
-        const double across = e.direction.x() * d.y() - e.direction.y() * d.x();
-        return std::hypot(along_major, across) - e.minor;
-      };
+      const auto section = internal::SectionResidual;
       for (int round = 0; round < 2 && el.ok; ++round) {
         Points2 near;
         for (const auto& x : q)
